@@ -1,0 +1,1 @@
+surround_test(common_test SOURCES status_test.cpp config_test.cpp DEPS surround::common)
