@@ -79,4 +79,27 @@ struct TrackedObject {
 
 constexpr int kLaneUnknown = -99;
 
+// The type of a lane marking (Eq. 7.6 decides which may be crossed).
+enum class MarkingType { kNotDetected = 0, kSolid = 1, kDashed = 2, kBottsDots = 3 };
+const char* marking_type_name(MarkingType m);
+
+// Which boundary of the up-to-four the lane tracker reports (ego lane and both adjacent lanes).
+enum class BoundaryPosition { kLeftOfLeftLane = -2, kEgoLeft = -1, kEgoRight = 1, kRightOfRightLane = 2 };
+
+// One lane boundary in the ego frame as the clothoid of Eq. 7.1:
+//   x(z) = curvature_rate z^3 / 6 + curvature z^2 / 2 + tan(heading) z + lateral_offset
+// valid to |z| <= 25 m; beyond that, Eq. 7.2's linear extension (see lane_boundary_x()).
+struct LaneBoundary {
+  BoundaryPosition position = BoundaryPosition::kEgoLeft;
+  double lateral_offset = 0.0;   // L0 [m], x of the boundary at z = 0 (right positive)
+  double heading = 0.0;          // psi [rad], boundary direction relative to ego forward (dx/dz = tan psi)
+  double curvature = 0.0;        // C0 [1/m], positive bends toward +x (right)
+  double curvature_rate = 0.0;   // C1 [1/m^2]
+  MarkingType marking = MarkingType::kNotDetected;
+  double confidence = 0.0;       // [0, 1]
+};
+
+// x of the boundary at longitudinal distance z [m]: Eq. 7.1 for |z| <= 25 m, Eq. 7.2 beyond.
+double lane_boundary_x(const LaneBoundary& b, double z);
+
 }  // namespace surround
