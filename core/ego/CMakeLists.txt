@@ -1,0 +1,1 @@
+surround_core_module(ego DEPS surround::common Eigen3::Eigen)
