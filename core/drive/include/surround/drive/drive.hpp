@@ -29,8 +29,9 @@ struct DriveInfo {
 
 struct CameraFrame {
   TimestampNs timestamp_ns = 0;  // [ns]
-  std::string image_path;        // absolute path of the encoded image (JPEG/PNG)
+  std::string image_path;        // absolute path of the encoded image (JPEG/PNG), or of the video
   std::string camera_id = "front";
+  int video_frame_index = -1;    // index of the frame in the video at image_path, from 0; -1 = a still image
 };
 
 // One vehicle of the ground truth, in the ego frame at the frame's timestamp.
@@ -74,10 +75,17 @@ struct Drive {
   std::vector<GroundTruthFrame> ground_truth;    // sorted by time; empty for recorded drives
 };
 
-// Reads a drive directory. Every error names the file, the line and what was wrong.
+// Reads a drive directory. Every error names the file, the line and what was wrong, e.g.
+//   "drive '/data/d1': can.jsonl line 12: 'speed' is NaN".
 Result<Drive> read_drive(const std::string& directory);
 
-// Writes a drive incrementally (a long drive never sits in memory whole).
+// Reads one camera frame as BGR: decodes the still image, or seeks the video to video_frame_index.
+Result<cv::Mat> load_camera_image(const CameraFrame& frame);
+
+// Writes a drive incrementally (a long drive never sits in memory whole): each add_* appends one
+// line to its open file, images are encoded at once. Refuses a directory that already holds a
+// drive.json, non-finite values and timestamps that go backwards within a stream, so everything
+// it writes read_drive() accepts.
 class DriveWriter {
  public:
   static Result<std::unique_ptr<DriveWriter>> create(const std::string& directory, const DriveInfo& info,
