@@ -1,0 +1,1 @@
+surround_core_module(sim DEPS surround::common surround::camera surround::drive ${OpenCV_LIBS})

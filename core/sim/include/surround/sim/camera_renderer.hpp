@@ -1,0 +1,51 @@
+// Renders the forward camera's view of a World with a calibrated PinholeCamera: sky gradient,
+// grass, shoulders, asphalt with its markings in perspective, shaded 3D boxes for vehicles
+// (painter's order, far to near), shadows across the road, lighting and pixel noise.
+// Every polygon is clipped in front of the camera before projection.
+#pragma once
+
+#include <cstdint>
+
+#include <opencv2/core.hpp>
+
+#include "surround/camera/pinhole_camera.hpp"
+#include "surround/common/status.hpp"
+#include "surround/sim/world.hpp"
+
+namespace surround::sim {
+
+struct CameraRenderParams {
+  double frame_rate_hz = 25.0;        // [Hz]
+  double max_distance = 160.0;        // [m] road and vehicles beyond are not drawn
+  double near_distance = 1.0;         // [m] ahead of the camera where polygons are clipped
+  double brightness_jitter = 6.0;     // [grey levels] std of the per-frame offset
+  double contrast_jitter = 0.04;      // [-] std of the per-frame gain around 1
+  double pixel_noise = 3.0;           // [grey levels] std of the Gaussian pixel noise
+  double shadow_probability = 0.15;   // [-] chance that a 60 m stretch of road has a shadow band
+  double shadow_strength = 0.55;      // [-] brightness factor inside a shadow
+  double asphalt_grey = 95.0;         // [grey level]
+  double marking_grey = 225.0;        // [grey level]
+};
+
+Status validate(const CameraRenderParams& params);
+
+class CameraRenderer {
+ public:
+  static Result<CameraRenderer> create(const camera::PinholeCamera& camera, const CameraRenderParams& params,
+                                       std::uint64_t seed);
+  // A BGR 8-bit image of intrinsics().width_px x height_px. Advances the noise stream.
+  cv::Mat render(const World& world);
+  const camera::PinholeCamera& camera() const { return camera_; }
+  const CameraRenderParams& params() const { return params_; }
+
+ private:
+  CameraRenderer(const camera::PinholeCamera& camera, const CameraRenderParams& params, std::uint64_t seed);
+  camera::PinholeCamera camera_;
+  CameraRenderParams params_;
+  std::uint64_t shadow_seed_ = 0;
+  cv::RNG noise_rng_;
+  cv::Mat background_;  // sky gradient and grass, drawn once
+  cv::Mat texture_;     // fixed asphalt/grass grain, CV_16SC3
+};
+
+}  // namespace surround::sim

@@ -1,0 +1,5 @@
+surround_test(sim_test
+  SOURCES
+    road_test.cpp
+    traffic_test.cpp
+  DEPS surround::sim)
