@@ -1,0 +1,79 @@
+#include "cli_args.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace surround::cli {
+
+Result<Args> Args::parse(int argc, char** argv, const std::vector<OptionSpec>& specs) {
+  Args args;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a.rfind("--", 0) != 0) return invalid_argument("unexpected argument '" + a + "' (options start with --; see --help)");
+    std::string name = a.substr(2), value;
+    bool inline_value = false;
+    if (auto eq = name.find('='); eq != std::string::npos) {
+      value = name.substr(eq + 1);
+      name = name.substr(0, eq);
+      inline_value = true;
+    }
+    const OptionSpec* spec = nullptr;
+    for (const auto& s : specs) {
+      if (s.name == name) spec = &s;
+    }
+    if (!spec) return invalid_argument("unknown option '--" + name + "' (see --help)");
+    if (spec->takes_value && !inline_value) {
+      if (i + 1 >= argc) return invalid_argument("option --" + name + " needs a value");
+      value = argv[++i];
+    }
+    if (!spec->takes_value && inline_value) return invalid_argument("option --" + name + " takes no value");
+    args.values_[name] = value;
+  }
+  return args;
+}
+
+std::optional<std::string> Args::get(const std::string& name) const {
+  auto it = values_.find(name);
+  if (it == values_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string Args::get_or(const std::string& name, const std::string& fallback) const {
+  return get(name).value_or(fallback);
+}
+
+Result<std::string> Args::require(const std::string& name) const {
+  auto v = get(name);
+  if (!v || v->empty()) return invalid_argument("--" + name + " is required (see --help)");
+  return *v;
+}
+
+Result<double> Args::number_or(const std::string& name, double fallback, double min, double max) const {
+  auto v = get(name);
+  if (!v) return fallback;
+  char* end = nullptr;
+  const double d = std::strtod(v->c_str(), &end);
+  if (v->empty() || *end != '\0' || !std::isfinite(d)) {
+    return invalid_argument("--" + name + " must be a number, got '" + *v + "'");
+  }
+  if (d < min || d > max) {
+    return invalid_argument("--" + name + " = " + *v + " is out of range [" + std::to_string(min) + ", " +
+                            std::to_string(max) + "]");
+  }
+  return d;
+}
+
+Result<long long> Args::integer_or(const std::string& name, long long fallback, long long min, long long max) const {
+  auto v = get(name);
+  if (!v) return fallback;
+  char* end = nullptr;
+  const long long d = std::strtoll(v->c_str(), &end, 10);
+  if (v->empty() || *end != '\0') return invalid_argument("--" + name + " must be a whole number, got '" + *v + "'");
+  if (d < min || d > max) {
+    return invalid_argument("--" + name + " = " + *v + " is out of range [" + std::to_string(min) + ", " +
+                            std::to_string(max) + "]");
+  }
+  return d;
+}
+
+}  // namespace surround::cli

@@ -1,0 +1,85 @@
+// The per-session perception pipeline: a fixed sequence of stages run on every input frame.
+//
+// Stages in this version: camera_decode (decodes the frame's image, if any), ego_motion (CAN,
+// Eq. 7.4) and tracking (radar/lidar multi-object tracker, Eq. 7.3, plus each track's lane index).
+// Later stages (lanes, camera detection, drivability map, recommendations) plug in as Stage
+// implementations without changing callers.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "surround/camera/pinhole_camera.hpp"
+#include "surround/common/config.hpp"
+#include "surround/common/perception_result.hpp"
+#include "surround/common/status.hpp"
+#include "surround/common/types.hpp"
+#include "surround/tracking/multi_object_tracker.hpp"
+
+namespace surround::pipeline {
+
+// A camera image as it arrived: encoded bytes (JPEG/PNG) or a raw BGR/gray matrix.
+struct CameraInput {
+  std::string camera_id;
+  std::vector<std::uint8_t> encoded;  // a complete JPEG or PNG file, or empty
+  cv::Mat raw;                        // CV_8UC3 (BGR) or CV_8UC1, used when `encoded` is empty
+};
+
+// All inputs of one time step (mirrors surround.v1.SensorFrame).
+struct FrameInput {
+  std::uint64_t frame_index = 0;
+  TimestampNs timestamp_ns = 0;  // [ns]
+  std::optional<CameraInput> camera;
+  std::vector<CanSample> can;
+  std::vector<ObjectScan> scans;
+};
+
+struct PipelineParams {
+  tracking::TrackerParams tracker;
+  double nominal_lane_width = 3.7;  // [m] lane width assumed for lane indices when no lanes are known
+  bool decode_camera = true;        // decode images (needed by camera stages and HUD watchers)
+};
+
+// Reads `pipeline` (nominal_lane_width, decode_camera) and `tracker` sections.
+Result<PipelineParams> load_pipeline_params(const ConfigReader& root);
+
+// Sanity gate on one frame before it enters the pipeline: finite values, sensible ranges, and
+// timestamps that do not go backwards (relative to `previous_timestamp_ns`, and within the
+// frame: CAN and scans in time order, none later than the frame itself). The message names the
+// frame, the field and the value.
+Status validate_frame(const FrameInput& frame, std::optional<TimestampNs> previous_timestamp_ns);
+
+// Per-frame working state shared by the stages.
+struct FrameContext {
+  const FrameInput* input = nullptr;
+  cv::Mat image;  // decoded BGR image (empty if none)
+  PerceptionResult result;
+};
+
+class Stage {
+ public:
+  virtual ~Stage() = default;
+  virtual const char* name() const = 0;
+  virtual Status process(FrameContext& context) = 0;
+};
+
+class Pipeline {
+ public:
+  static Result<std::unique_ptr<Pipeline>> create(const PipelineParams& params,
+                                                  const std::optional<camera::PinholeCamera>& camera);
+  virtual ~Pipeline() = default;
+
+  // Runs every stage on the frame; the result has one timing per stage. An error (e.g. an
+  // undecodable image) leaves the pipeline usable for the next frame.
+  virtual Result<PerceptionResult> process(const FrameInput& frame) = 0;
+  // Feeds only the frame's CAN samples (a frame dropped in live mode keeps ego motion exact).
+  virtual Status absorb_can_only(const FrameInput& frame) = 0;
+  // The last decoded image (for watchers that asked for the camera).
+  virtual const cv::Mat& last_image() const = 0;
+};
+
+}  // namespace surround::pipeline

@@ -1,0 +1,167 @@
+#include "surround/pipeline/pipeline.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "stages.hpp"
+
+namespace surround::pipeline {
+
+Result<PipelineParams> load_pipeline_params(const ConfigReader& root) {
+  PipelineParams params;
+  ConfigReader p = root.section("pipeline");
+  p.read("nominal_lane_width", params.nominal_lane_width, 2.0, 6.0);
+  p.read("decode_camera", params.decode_camera);
+  std::string tracker_config;
+  p.read("tracker_config", tracker_config);  // resolved by the caller that knows the file's folder
+  auto tracker = tracking::load_tracker_params(root.section("tracker"));
+  if (!tracker.ok()) return tracker.status();
+  params.tracker = *tracker;
+  SURROUND_RETURN_IF_ERROR(root.status());
+  return params;
+}
+
+namespace {
+
+std::string frame_prefix(const FrameInput& f) { return "frame " + std::to_string(f.frame_index); }
+
+bool finite2(const Eigen::Vector2d& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+std::string num(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+Status validate_frame(const FrameInput& frame, std::optional<TimestampNs> previous_timestamp_ns) {
+  const std::string at = frame_prefix(frame);
+  if (frame.timestamp_ns <= 0) {
+    return invalid_argument(at + ": timestamp_ns must be positive, got " + std::to_string(frame.timestamp_ns));
+  }
+  if (previous_timestamp_ns && frame.timestamp_ns < *previous_timestamp_ns) {
+    return out_of_range(at + ": timestamp_ns " + std::to_string(frame.timestamp_ns) +
+                        " goes backwards (previous frame was " + std::to_string(*previous_timestamp_ns) + ")");
+  }
+  TimestampNs last_can = std::numeric_limits<TimestampNs>::min();
+  for (std::size_t i = 0; i < frame.can.size(); ++i) {
+    const CanSample& c = frame.can[i];
+    const std::string where = at + ": can[" + std::to_string(i) + "]";
+    if (!std::isfinite(c.speed) || !std::isfinite(c.yaw_rate) || !std::isfinite(c.steering_angle) ||
+        !std::isfinite(c.longitudinal_acceleration)) {
+      return invalid_argument(where + " has a NaN or infinite value (speed " + num(c.speed) + ", yaw_rate " +
+                              num(c.yaw_rate) + ", steering_angle " + num(c.steering_angle) +
+                              ", longitudinal_acceleration " + num(c.longitudinal_acceleration) + ")");
+    }
+    if (c.speed < 0 || c.speed > 100) {
+      return invalid_argument(where + ".speed = " + num(c.speed) + " m/s is out of range [0, 100]");
+    }
+    if (std::abs(c.yaw_rate) > 3.0) {
+      return invalid_argument(where + ".yaw_rate = " + num(c.yaw_rate) + " rad/s is out of range [-3, 3]");
+    }
+    if (c.timestamp_ns < last_can) {
+      return out_of_range(where + ".timestamp_ns goes backwards within the frame");
+    }
+    if (c.timestamp_ns > frame.timestamp_ns) {
+      return out_of_range(where + ".timestamp_ns " + std::to_string(c.timestamp_ns) +
+                          " is later than the frame's timestamp " + std::to_string(frame.timestamp_ns));
+    }
+    last_can = c.timestamp_ns;
+  }
+  TimestampNs last_scan = std::numeric_limits<TimestampNs>::min();
+  for (std::size_t s = 0; s < frame.scans.size(); ++s) {
+    const ObjectScan& scan = frame.scans[s];
+    const std::string where = at + ": scans[" + std::to_string(s) + "] (" + scan.sensor_id + ")";
+    if (scan.timestamp_ns < last_scan) return out_of_range(where + ".timestamp_ns goes backwards within the frame");
+    if (scan.timestamp_ns > frame.timestamp_ns) {
+      return out_of_range(where + ".timestamp_ns " + std::to_string(scan.timestamp_ns) +
+                          " is later than the frame's timestamp " + std::to_string(frame.timestamp_ns));
+    }
+    last_scan = scan.timestamp_ns;
+    for (std::size_t o = 0; o < scan.objects.size(); ++o) {
+      const ObjectMeasurement& m = scan.objects[o];
+      const std::string obj = where + ".objects[" + std::to_string(o) + "]";
+      if (!finite2(m.position)) return invalid_argument(obj + ".position has a NaN or infinite value");
+      if (m.position.norm() > 1000.0) {
+        return invalid_argument(obj + ".position is " + num(m.position.norm()) + " m away (limit 1000 m)");
+      }
+      if (m.relative_velocity && !finite2(*m.relative_velocity)) {
+        return invalid_argument(obj + ".relative_velocity has a NaN or infinite value");
+      }
+      for (auto [field, value] : {std::pair{"width", m.width}, std::pair{"length", m.length}}) {
+        if (value && (!std::isfinite(*value) || *value < 0 || *value > 50)) {
+          return invalid_argument(obj + "." + field + " = " + num(*value) + " m is out of range [0, 50]");
+        }
+      }
+      if (m.heading && !std::isfinite(*m.heading)) return invalid_argument(obj + ".heading is NaN or infinite");
+      if (m.position_covariance) {
+        const Eigen::Matrix2d& c = *m.position_covariance;
+        const bool finite = c.allFinite();
+        const double det = c(0, 0) * c(1, 1) - c(0, 1) * c(1, 0);
+        if (!finite || c(0, 0) <= 0 || c(1, 1) <= 0 || det <= 0) {
+          return invalid_argument(obj + ".position_covariance is not positive definite (xx " + num(c(0, 0)) +
+                                  ", xz " + num(c(0, 1)) + ", zz " + num(c(1, 1)) + ")");
+        }
+      }
+    }
+  }
+  if (frame.camera) {
+    const CameraInput& cam = *frame.camera;
+    if (cam.encoded.empty() && cam.raw.empty()) return invalid_argument(at + ": camera image has no data");
+  }
+  return Status::ok_status();
+}
+
+namespace {
+
+class PipelineImpl final : public Pipeline {
+ public:
+  PipelineImpl(const PipelineParams& params, const std::optional<camera::PinholeCamera>& cam)
+      : shared_(std::make_shared<SharedState>(params, cam)) {
+    if (params.decode_camera) stages_.push_back(make_camera_decode_stage());
+    stages_.push_back(make_ego_motion_stage(shared_));
+    stages_.push_back(make_tracking_stage(shared_));
+  }
+
+  Result<PerceptionResult> process(const FrameInput& frame) override {
+    FrameContext context;
+    context.input = &frame;
+    context.result.frame_index = frame.frame_index;
+    context.result.timestamp_ns = frame.timestamp_ns;
+    for (auto& stage : stages_) {
+      const auto start = std::chrono::steady_clock::now();
+      Status s = stage->process(context);
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      context.result.timings.push_back({stage->name(), elapsed});
+      if (!s.ok()) return s.with_context("frame " + std::to_string(frame.frame_index) + " stage " + stage->name());
+    }
+    last_image_ = context.image;
+    return std::move(context.result);
+  }
+
+  Status absorb_can_only(const FrameInput& frame) override {
+    for (const CanSample& c : frame.can) SURROUND_RETURN_IF_ERROR(shared_->ego.add(c));
+    return Status::ok_status();
+  }
+
+  const cv::Mat& last_image() const override { return last_image_; }
+
+ private:
+  std::shared_ptr<SharedState> shared_;
+  std::vector<std::unique_ptr<Stage>> stages_;
+  cv::Mat last_image_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<Pipeline>> Pipeline::create(const PipelineParams& params,
+                                                   const std::optional<camera::PinholeCamera>& camera) {
+  return std::unique_ptr<Pipeline>(new PipelineImpl(params, camera));
+}
+
+}  // namespace surround::pipeline

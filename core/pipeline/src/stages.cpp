@@ -1,0 +1,97 @@
+#include "stages.hpp"
+
+#include <cmath>
+
+#include <opencv2/imgcodecs.hpp>
+
+namespace surround::pipeline {
+
+namespace {
+
+class CameraDecodeStage final : public Stage {
+ public:
+  const char* name() const override { return "camera_decode"; }
+  Status process(FrameContext& context) override {
+    const auto& cam = context.input->camera;
+    if (!cam) return Status::ok_status();
+    if (!cam->encoded.empty()) {
+      cv::Mat bytes(1, static_cast<int>(cam->encoded.size()), CV_8UC1, const_cast<std::uint8_t*>(cam->encoded.data()));
+      context.image = cv::imdecode(bytes, cv::IMREAD_COLOR);
+      if (context.image.empty()) {
+        return invalid_argument("camera image (" + std::to_string(cam->encoded.size()) +
+                                " bytes) could not be decoded as JPEG or PNG");
+      }
+    } else {
+      context.image = cam->raw;
+    }
+    return Status::ok_status();
+  }
+};
+
+class EgoMotionStage final : public Stage {
+ public:
+  explicit EgoMotionStage(std::shared_ptr<SharedState> shared) : shared_(std::move(shared)) {}
+  const char* name() const override { return "ego_motion"; }
+  Status process(FrameContext& context) override {
+    for (const CanSample& c : context.input->can) SURROUND_RETURN_IF_ERROR(shared_->ego.add(c));
+    auto state = shared_->ego.state_at(context.input->timestamp_ns);
+    context.result.ego_motion_valid = state.has_value();
+    if (state) {
+      context.result.ego_speed = state->speed;
+      context.result.ego_yaw_rate = state->yaw_rate;
+    }
+    return Status::ok_status();
+  }
+
+ private:
+  std::shared_ptr<SharedState> shared_;
+};
+
+class TrackingStage final : public Stage {
+ public:
+  explicit TrackingStage(std::shared_ptr<SharedState> shared) : shared_(std::move(shared)) {}
+  const char* name() const override { return "tracking"; }
+  Status process(FrameContext& context) override {
+    for (const ObjectScan& scan : context.input->scans) {
+      SURROUND_RETURN_IF_ERROR(shared_->tracker.process_scan(scan, shared_->ego));
+    }
+    context.result.tracks = shared_->tracker.tracks_at(context.input->timestamp_ns, shared_->ego);
+    for (TrackedObject& t : context.result.tracks) {
+      t.lane_index = lane_index_of(t.position, context.result.lanes, shared_->params.nominal_lane_width);
+    }
+    context.result.tracks_valid = true;
+    return Status::ok_status();
+  }
+
+ private:
+  std::shared_ptr<SharedState> shared_;
+};
+
+}  // namespace
+
+std::unique_ptr<Stage> make_camera_decode_stage() { return std::make_unique<CameraDecodeStage>(); }
+std::unique_ptr<Stage> make_ego_motion_stage(std::shared_ptr<SharedState> s) {
+  return std::make_unique<EgoMotionStage>(std::move(s));
+}
+std::unique_ptr<Stage> make_tracking_stage(std::shared_ptr<SharedState> s) {
+  return std::make_unique<TrackingStage>(std::move(s));
+}
+
+int lane_index_of(const Eigen::Vector2d& position, const std::vector<LaneEstimate>& lanes, double nominal_lane_width) {
+  const LaneEstimate* left = nullptr;
+  const LaneEstimate* right = nullptr;
+  for (const auto& l : lanes) {
+    if (l.boundary.position == BoundaryPosition::kEgoLeft && l.boundary.marking != MarkingType::kNotDetected) left = &l;
+    if (l.boundary.position == BoundaryPosition::kEgoRight && l.boundary.marking != MarkingType::kNotDetected) right = &l;
+  }
+  const double z = position.y();
+  if (left && right) {
+    const double xl = lane_boundary_x(left->boundary, z);
+    const double xr = lane_boundary_x(right->boundary, z);
+    const double width = xr - xl;
+    if (width > 1.5) return static_cast<int>(std::floor((position.x() - xl) / width));
+  }
+  return static_cast<int>(std::lround(position.x() / nominal_lane_width));
+}
+
+}  // namespace surround::pipeline

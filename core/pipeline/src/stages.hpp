@@ -1,0 +1,30 @@
+// The stages of this version, private to the pipeline module.
+#pragma once
+
+#include <memory>
+
+#include "surround/ego/ego_motion_estimator.hpp"
+#include "surround/pipeline/pipeline.hpp"
+#include "surround/tracking/multi_object_tracker.hpp"
+
+namespace surround::pipeline {
+
+// State the stages share across frames.
+struct SharedState {
+  SharedState(const PipelineParams& p, const std::optional<camera::PinholeCamera>& cam)
+      : params(p), camera(cam), tracker(p.tracker) {}
+  PipelineParams params;
+  std::optional<camera::PinholeCamera> camera;
+  ego::EgoMotionEstimator ego;
+  tracking::MultiObjectTracker tracker;
+};
+
+std::unique_ptr<Stage> make_camera_decode_stage();
+std::unique_ptr<Stage> make_ego_motion_stage(std::shared_ptr<SharedState> shared);
+std::unique_ptr<Stage> make_tracking_stage(std::shared_ptr<SharedState> shared);
+
+// Lane index of a point from lane boundaries when known, else from a nominal lane width
+// centred on the ego vehicle: 0 ego lane, -1 left, +1 right, ...
+int lane_index_of(const Eigen::Vector2d& position, const std::vector<LaneEstimate>& lanes, double nominal_lane_width);
+
+}  // namespace surround::pipeline

@@ -1,0 +1,1 @@
+surround_test(server_test SOURCES server_test.cpp config_test.cpp DEPS surround_server_lib)
