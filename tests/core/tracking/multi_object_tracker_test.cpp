@@ -254,6 +254,40 @@ TEST(MultiObjectTracker, OneObjectSeenByTwoSensorsGivesOneTrack) {
   EXPECT_NEAR((tracks[0].velocity - scenario.truth_at(1.94)[0].velocity).norm(), 0.0, 0.5);
 }
 
+TEST(MultiObjectTracker, HeadingIsCompensatedForEgoRotationAndYawRateIsOverGround) {
+  // A parked car pointing along the initial forward axis, seen while the ego turns left at
+  // 0.2 rad/s: in the ego frame its heading is -omega t, over ground it does not turn.
+  const double omega = 0.2;  // [rad/s]
+  SyntheticScenario scenario(10.0, omega, 4);
+  scenario.add({.truth_id = 1, .position = {-4.0, 30.0}});
+  Runner run{scenario, ego::EgoMotionEstimator(), 0.0};
+  MultiObjectTracker tracker(TrackerParams{});
+  for (int k = 0; k <= 20; ++k) {
+    const double t = k * kScanPeriod;
+    run.can_until(t);
+    ObjectScan scan = scenario.scan_at(t, SensorKind::kLidar, "lidar_front", 0.05);
+    scan.objects[0].heading = -omega * t;
+    scan.objects[0].width = 1.9;
+    scan.objects[0].length = 4.8;
+    ASSERT_TRUE(tracker.process_scan(scan, run.ego).ok());
+  }
+  const auto tracks = tracker.tracks_at(seconds_to_ns(2.5), run.ego);  // 0.5 s predicted ahead
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_NEAR(tracks[0].heading, -omega * 2.5, 1e-9);
+  EXPECT_NEAR(tracks[0].yaw_rate, 0.0, 1e-9);
+  EXPECT_NEAR(tracks[0].width, 1.9, 1e-12);
+  EXPECT_NEAR(tracks[0].length, 4.8, 1e-12);
+  EXPECT_EQ(tracks[0].object_class, ObjectClass::kCar);
+  EXPECT_NEAR(tracks[0].time_since_update, 0.5, 1e-9);
+}
+
+TEST(MultiObjectTracker, NoTracksBeforeTheFirstScan) {
+  MultiObjectTracker tracker(TrackerParams{});
+  ego::EgoMotionEstimator ego;
+  EXPECT_TRUE(tracker.tracks_at(0, ego, true).empty());
+  EXPECT_FALSE(tracker.time().has_value());
+}
+
 void expect_same_tracks(const std::vector<TrackedObject>& a, const std::vector<TrackedObject>& b) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
