@@ -187,12 +187,58 @@ double Simulator::acceleration_with_leader(const Vehicle& v, int lane, std::opti
   return a;
 }
 
+double Simulator::lane_end_urgency(const Vehicle& v) const {
+  // lane_end_urgency at the lookahead distance, growing as 1 / distance to ten times that near the
+  // end, so that in the end any safe gap is taken.
+  const TrafficParams& t = config_.traffic;
+  const auto end = world_.road->lane_end(v.lane);
+  if (!end || *end - v.station >= t.lane_end_lookahead) return 0.0;
+  const double distance = std::max(*end - v.station, 0.1 * t.lane_end_lookahead);
+  return t.lane_end_urgency * t.lane_end_lookahead / distance;
+}
+
+std::optional<int> Simulator::merge_target(const Vehicle& v) const {
+  const Road& road = *world_.road;
+  for (int direction : {-1, +1}) {
+    const int target = v.lane + direction;
+    if (!road.lane_exists(target, v.station) || road.lane_end(target)) continue;
+    if (road.crossable(direction < 0 ? v.lane : v.lane + 1, v.station)) return target;
+  }
+  return std::nullopt;
+}
+
 double Simulator::acceleration_of(std::size_t index) const {
   const Vehicle& v = world_.vehicles[index];
   if (v.is_ego && ego_override_ && ego_override_->acceleration) return *ego_override_->acceleration;
   double a = std::numeric_limits<double>::infinity();
   for (int lane = 0; lane < static_cast<int>(lanes_.size()); ++lane) {
     if (v.occupies(lane)) a = std::min(a, acceleration_with_leader(v, lane, leader_in(lane, v)));
+  }
+  // Gap seeking before a lane end: the vehicle alongside or just ahead in the target lane acts as a
+  // soft leader (braking at most b), so the merging vehicle falls in behind it instead of riding
+  // next to it until the lane ends.
+  if (!v.lane_change && lane_end_urgency(v) > 0.0) {
+    if (const auto target = merge_target(v)) {
+      std::optional<std::size_t> other = follower_in(*target, v);
+      if (!other || gap_between(world_.vehicles[*other], v) >= 0.0) other = leader_in(*target, v);
+      if (other) {
+        const Vehicle& o = world_.vehicles[*other];
+        const double gap = std::max(gap_between(v, o), 0.5);
+        a = std::min(a, std::max(idm_acceleration(v.idm, v.speed, gap, o.speed), -v.idm.comfortable_deceleration));
+      }
+    }
+  }
+  // Courtesy (zip merging): a merging vehicle just ahead in an adjacent ending lane is a soft leader too.
+  for (int direction : {-1, +1}) {
+    const int side = v.lane + direction;
+    if (side < 0 || side >= static_cast<int>(lanes_.size()) || !world_.road->lane_end(side)) continue;
+    const auto other = leader_in(side, v);
+    if (!other) continue;
+    const Vehicle& o = world_.vehicles[*other];
+    if (o.lane_change || lane_end_urgency(o) <= 0.0 || merge_target(o) != v.lane) continue;
+    const double gap = gap_between(v, o);
+    if (gap <= 0.0) continue;
+    a = std::min(a, std::max(idm_acceleration(v.idm, v.speed, gap, o.speed), -v.idm.comfortable_deceleration));
   }
   return std::max(a, -config_.traffic.max_deceleration);
 }
@@ -222,17 +268,15 @@ bool Simulator::try_lane_change(std::size_t index, int direction, bool forced) {
 
 void Simulator::decide_lane_changes() {
   const Road& road = *world_.road;
-  const TrafficParams& t = config_.traffic;
   for (std::size_t i = 0; i < world_.vehicles.size(); ++i) {
     const Vehicle& v = world_.vehicles[i];
-    if (v.lane_change || v.time_since_lane_change < v.mobil.cooldown || v.speed < 1.0) continue;
+    if (v.lane_change || v.time_since_lane_change < v.mobil.cooldown) continue;
     if (v.is_ego && (!config_.ego.autonomous_lane_changes || ego_override_)) continue;
+    const double urgency = lane_end_urgency(v);
+    if (v.speed < 1.0 && urgency == 0.0) continue;  // no discretionary changes out of a standstill
     const double a_current = acceleration_of(i);
     const auto old_follower = follower_in(v.lane, v);
     const auto old_leader = leader_in(v.lane, v);
-    // Urgency to leave a lane that ends ahead.
-    double urgency = 0.0;
-    if (const auto end = road.lane_end(v.lane); end && *end - v.station < t.lane_end_lookahead) urgency = t.lane_end_urgency;
 
     int best_direction = 0;
     double best_incentive = 0.0;

@@ -47,6 +47,8 @@ class Simulator {
   Vehicle make_vehicle(bool truck);
   void rebuild_lanes();
   double acceleration_of(std::size_t index) const;
+  double lane_end_urgency(const Vehicle& v) const;
+  std::optional<int> merge_target(const Vehicle& v) const;
   double acceleration_with_leader(const Vehicle& v, int lane, std::optional<std::size_t> leader) const;
   std::optional<std::size_t> leader_in(int lane, const Vehicle& v) const;
   std::optional<std::size_t> follower_in(int lane, const Vehicle& v) const;
