@@ -11,7 +11,7 @@
 namespace surround::camera {
 namespace {
 
-constexpr double kMinDepth = 0.1;           // [m] along the optical axis; nearer points do not project
+constexpr double kMinDepth = 0.1;                   // [m] along the optical axis; nearer points do not project
 constexpr double kHalfPi = std::numbers::pi / 2.0;  // [rad]
 constexpr int kUndistortIterations = 50;
 constexpr double kUndistortTolerance = 1e-15;  // normalized image units
@@ -37,9 +37,7 @@ Distorted distort(const Intrinsics& in, const Eigen::Vector2d& p) {
   return d;
 }
 
-bool has_distortion(const Intrinsics& in) {
-  return in.k1 != 0 || in.k2 != 0 || in.p1 != 0 || in.p2 != 0 || in.k3 != 0;
-}
+bool has_distortion(const Intrinsics& in) { return in.k1 != 0 || in.k2 != 0 || in.p1 != 0 || in.p2 != 0 || in.k3 != 0; }
 
 // Inverts distort() by Newton's method; tighter than cv::undistortPoints' fixed-point iteration,
 // which matters for ground points far ahead (1 px is about 8 m at 80 m).
@@ -63,6 +61,8 @@ std::string format_double(double v) {
 
 }  // namespace
 
+PinholeCamera::PinholeCamera() { update_pose(); }
+
 PinholeCamera::PinholeCamera(const Intrinsics& intrinsics, const Extrinsics& extrinsics)
     : intrinsics_(intrinsics), extrinsics_(extrinsics) {
   update_pose();
@@ -71,8 +71,8 @@ PinholeCamera::PinholeCamera(const Intrinsics& intrinsics, const Extrinsics& ext
 Result<PinholeCamera> PinholeCamera::create(const Intrinsics& in, const Extrinsics& ex) {
   auto finite = [](double v) { return std::isfinite(v); };
   if (in.width_px <= 0 || in.height_px <= 0) {
-    return invalid_argument("intrinsics.width_px and height_px must be positive, got " +
-                            std::to_string(in.width_px) + "x" + std::to_string(in.height_px));
+    return invalid_argument("intrinsics.width_px and height_px must be positive, got " + std::to_string(in.width_px) +
+                            "x" + std::to_string(in.height_px));
   }
   const std::pair<const char*, double> intrinsic_fields[] = {
       {"fx_px", in.fx_px}, {"fy_px", in.fy_px}, {"cx_px", in.cx_px}, {"cy_px", in.cy_px}, {"k1", in.k1},
@@ -82,9 +82,12 @@ Result<PinholeCamera> PinholeCamera::create(const Intrinsics& in, const Extrinsi
   }
   if (in.fx_px <= 0) return invalid_argument("intrinsics.fx_px = " + format_double(in.fx_px) + " must be positive");
   if (in.fy_px <= 0) return invalid_argument("intrinsics.fy_px = " + format_double(in.fy_px) + " must be positive");
-  const std::pair<const char*, double> extrinsic_fields[] = {
-      {"height", ex.height}, {"forward_offset", ex.forward_offset}, {"lateral_offset", ex.lateral_offset},
-      {"pitch", ex.pitch},   {"yaw", ex.yaw},                       {"roll", ex.roll}};
+  const std::pair<const char*, double> extrinsic_fields[] = {{"height", ex.height},
+                                                             {"forward_offset", ex.forward_offset},
+                                                             {"lateral_offset", ex.lateral_offset},
+                                                             {"pitch", ex.pitch},
+                                                             {"yaw", ex.yaw},
+                                                             {"roll", ex.roll}};
   for (const auto& [name, v] : extrinsic_fields) {
     if (!finite(v)) return invalid_argument(std::string("extrinsics.") + name + " must be finite");
   }
@@ -149,10 +152,10 @@ Result<PinholeCamera> PinholeCamera::from_yaml(const std::string& text, const st
   if (!cfg.ok()) return cfg.status();
   Intrinsics in;
   Extrinsics ex;
-  constexpr double kMaxFocal = 1e7;    // [px]
-  constexpr double kMaxCentre = 1e6;   // [px]
-  constexpr double kMaxCoeff = 1e3;    // dimensionless distortion coefficients
-  constexpr double kMaxOffset = 100.0; // [m]
+  constexpr double kMaxFocal = 1e7;     // [px]
+  constexpr double kMaxCentre = 1e6;    // [px]
+  constexpr double kMaxCoeff = 1e3;     // dimensionless distortion coefficients
+  constexpr double kMaxOffset = 100.0;  // [m]
   ConfigReader i = cfg->section("intrinsics");
   i.read("width_px", in.width_px, 1, 100000);
   i.read("height_px", in.height_px, 1, 100000);
@@ -204,9 +207,12 @@ std::string PinholeCamera::to_yaml() const {
       {"k2", in.k2},       {"p1", in.p1},       {"p2", in.p2},       {"k3", in.k3}};
   for (const auto& [name, v] : intrinsic_fields) s += std::string("  ") + name + ": " + format_double(v) + "\n";
   s += "extrinsics:\n";
-  const std::pair<const char*, double> extrinsic_fields[] = {
-      {"height", ex.height}, {"forward_offset", ex.forward_offset}, {"lateral_offset", ex.lateral_offset},
-      {"pitch", ex.pitch},   {"yaw", ex.yaw},                       {"roll", ex.roll}};
+  const std::pair<const char*, double> extrinsic_fields[] = {{"height", ex.height},
+                                                             {"forward_offset", ex.forward_offset},
+                                                             {"lateral_offset", ex.lateral_offset},
+                                                             {"pitch", ex.pitch},
+                                                             {"yaw", ex.yaw},
+                                                             {"roll", ex.roll}};
   for (const auto& [name, v] : extrinsic_fields) s += std::string("  ") + name + ": " + format_double(v) + "\n";
   return s;
 }

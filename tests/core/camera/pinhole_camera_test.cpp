@@ -35,7 +35,7 @@ bool inside_image(const PinholeCamera& cam, const Eigen::Vector2d& uv) {
 struct Pose {
   double pitch, yaw, roll;  // [rad]
 };
-const Pose kPoses[] = {{0.0, 0.0, 0.0},   {0.02, 0.0, 0.0},  {0.1, 0.05, 0.0}, {-0.03, -0.1, 0.02},
+const Pose kPoses[] = {{0.0, 0.0, 0.0},    {0.02, 0.0, 0.0},  {0.1, 0.05, 0.0}, {-0.03, -0.1, 0.02},
                        {0.05, 0.2, -0.05}, {0.15, -0.3, 0.1}, {0.0, 0.0, 0.08}};
 
 TEST(PinholeCamera, GroundPointInvertsProjectFrom5To80MetresAhead) {
@@ -61,6 +61,16 @@ TEST(PinholeCamera, GroundPointInvertsProjectFrom5To80MetresAhead) {
       EXPECT_GT(checked, 50);
     }
   }
+}
+
+TEST(PinholeCamera, DefaultConstructedCameraHasTheDefaultPose) {
+  const PinholeCamera by_default;
+  const PinholeCamera explicit_defaults(Intrinsics{}, Extrinsics{});
+  auto a = by_default.project(-1.8, 10.0, 0.0);
+  auto b = explicit_defaults.project(-1.8, 10.0, 0.0);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(*a, *b);
+  EXPECT_GT(a->y(), by_default.horizon_row_px() + 10.0);  // a ground point 10 m ahead is well below the horizon
 }
 
 TEST(PinholeCamera, LevelCameraProjectsKnownAnswer) {
@@ -109,8 +119,8 @@ TEST(PinholeCamera, HorizonRowIsWhereAFarPointProjects) {
       ASSERT_TRUE(uv.has_value());
       EXPECT_NEAR(uv->y(), cam.horizon_row_px(), 1e-3) << "pitch=" << pose.pitch << " yaw=" << pose.yaw;
       // And a ground point far ahead approaches the horizon from below.
-      auto ground = cam.project(ex.lateral_offset - std::sin(ex.yaw) * 1e4, ex.forward_offset + std::cos(ex.yaw) * 1e4,
-                                0.0);
+      auto ground =
+          cam.project(ex.lateral_offset - std::sin(ex.yaw) * 1e4, ex.forward_offset + std::cos(ex.yaw) * 1e4, 0.0);
       ASSERT_TRUE(ground.has_value());
       EXPECT_GT(ground->y(), cam.horizon_row_px());
       EXPECT_NEAR(ground->y(), cam.horizon_row_px(), 0.1);

@@ -36,7 +36,8 @@ struct Extrinsics {
 
 class PinholeCamera {
  public:
-  PinholeCamera() = default;
+  // The default intrinsics and extrinsics below.
+  PinholeCamera();
   PinholeCamera(const Intrinsics& intrinsics, const Extrinsics& extrinsics);
 
   // Validates every field (positive focal lengths and size, |angles| < pi/2, finite values);
