@@ -1,11 +1,10 @@
 // read_drive(): validates every file of a drive directory (docs/drive_format.md).
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
-
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 #include <sstream>
 
 #include "json_fields.hpp"
@@ -62,49 +61,50 @@ Status read_camera_frames(const fs::path& dir, std::vector<CameraFrame>& frames)
   std::optional<long long> video_frame_count;  // opened lazily, only if a line refers to the video
   MonotonicClock clock;
   return detail::read_json_lines(index, "camera/frames.jsonl", [&](int, const nlohmann::json& j) {
-        JsonFields f(j, "");
-        CameraFrame frame;
-        frame.timestamp_ns = f.integer("t_ns");
-        clock.advance(frame.timestamp_ns);
-        frame.camera_id = f.string_or("camera_id", "front");
-        const bool has_file = f.has("file"), has_frame = f.has("frame");
-        if (has_file == has_frame) fail("file", "or 'frame' is required, and only one of them");
-        if (has_file) {
-          const std::string file = f.string("file");
-          if (file.empty() || file.find('/') != std::string::npos || file.find('\\') != std::string::npos ||
-              file == "." || file == "..") {
-            fail("file", "= '" + file + "' must be a plain file name inside camera/");
-          }
-          const fs::path image = camera_dir / file;
-          if (!fs::is_regular_file(image)) fail("file", "= '" + file + "': camera/" + file + " does not exist",
-                                                StatusCode::kNotFound);
-          frame.image_path = fs::absolute(image).lexically_normal().string();
-        } else {
-          if (!video) {
-            fail("frame", "refers to a video but neither camera/video.mp4 nor camera/video.avi exists",
-                 StatusCode::kNotFound);
-          }
-          const std::int64_t index_in_video = f.integer("frame");
-          if (index_in_video < 0) fail("frame", "= " + std::to_string(index_in_video) + " must not be negative");
-          if (!video_frame_count) {
-            cv::VideoCapture capture(video->string());
-            if (!capture.isOpened()) {
-              fail("frame", "refers to camera/" + video->filename().string() +
-                                ", which OpenCV cannot open (is the codec supported?)");
-            }
-            video_frame_count = static_cast<long long>(capture.get(cv::CAP_PROP_FRAME_COUNT));
-          }
-          // Some containers do not report a count (0 or negative): then the index is not checked.
-          if (*video_frame_count > 0 && index_in_video >= *video_frame_count) {
-            fail("frame", "= " + std::to_string(index_in_video) + " is past the end of camera/" +
-                              video->filename().string() + " (" + std::to_string(*video_frame_count) + " frames)",
-                 StatusCode::kOutOfRange);
-          }
-          frame.image_path = fs::absolute(*video).lexically_normal().string();
-          frame.video_frame_index = static_cast<int>(index_in_video);
+    JsonFields f(j, "");
+    CameraFrame frame;
+    frame.timestamp_ns = f.integer("t_ns");
+    clock.advance(frame.timestamp_ns);
+    frame.camera_id = f.string_or("camera_id", "front");
+    const bool has_file = f.has("file"), has_frame = f.has("frame");
+    if (has_file == has_frame) fail("file", "or 'frame' is required, and only one of them");
+    if (has_file) {
+      const std::string file = f.string("file");
+      if (file.empty() || file.find('/') != std::string::npos || file.find('\\') != std::string::npos || file == "." ||
+          file == "..") {
+        fail("file", "= '" + file + "' must be a plain file name inside camera/");
+      }
+      const fs::path image = camera_dir / file;
+      if (!fs::is_regular_file(image))
+        fail("file", "= '" + file + "': camera/" + file + " does not exist", StatusCode::kNotFound);
+      frame.image_path = fs::absolute(image).lexically_normal().string();
+    } else {
+      if (!video) {
+        fail("frame", "refers to a video but neither camera/video.mp4 nor camera/video.avi exists",
+             StatusCode::kNotFound);
+      }
+      const std::int64_t index_in_video = f.integer("frame");
+      if (index_in_video < 0) fail("frame", "= " + std::to_string(index_in_video) + " must not be negative");
+      if (!video_frame_count) {
+        cv::VideoCapture capture(video->string());
+        if (!capture.isOpened()) {
+          fail("frame", "refers to camera/" + video->filename().string() +
+                            ", which OpenCV cannot open (is the codec supported?)");
         }
-        frames.push_back(std::move(frame));
-      });
+        video_frame_count = static_cast<long long>(capture.get(cv::CAP_PROP_FRAME_COUNT));
+      }
+      // Some containers do not report a count (0 or negative): then the index is not checked.
+      if (*video_frame_count > 0 && index_in_video >= *video_frame_count) {
+        fail("frame",
+             "= " + std::to_string(index_in_video) + " is past the end of camera/" + video->filename().string() + " (" +
+                 std::to_string(*video_frame_count) + " frames)",
+             StatusCode::kOutOfRange);
+      }
+      frame.image_path = fs::absolute(*video).lexically_normal().string();
+      frame.video_frame_index = static_cast<int>(index_in_video);
+    }
+    frames.push_back(std::move(frame));
+  });
 }
 
 // Splits one CSV line on commas and trims blanks (the format has no quoted fields).
@@ -215,12 +215,11 @@ Status read_scans(const fs::path& dir, std::vector<ObjectScan>& scans) {
 Status read_ground_truth(const fs::path& dir, std::vector<GroundTruthFrame>& frames) {
   if (!fs::exists(dir / "ground_truth.jsonl")) return Status::ok_status();
   MonotonicClock clock;
-  return detail::read_json_lines(dir / "ground_truth.jsonl", "ground_truth.jsonl",
-                                 [&](int, const nlohmann::json& j) {
-                                   GroundTruthFrame frame = detail::parse_ground_truth(j);
-                                   clock.advance(frame.timestamp_ns);
-                                   frames.push_back(std::move(frame));
-                                 });
+  return detail::read_json_lines(dir / "ground_truth.jsonl", "ground_truth.jsonl", [&](int, const nlohmann::json& j) {
+    GroundTruthFrame frame = detail::parse_ground_truth(j);
+    clock.advance(frame.timestamp_ns);
+    frames.push_back(std::move(frame));
+  });
 }
 
 Result<Drive> read_drive_unlabelled(const fs::path& dir) {

@@ -1,10 +1,9 @@
 // DriveWriter: streams each record to its open file as it arrives (docs/drive_format.md).
-#include <opencv2/imgcodecs.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
 
 #include "json_fields.hpp"
 #include "record_codec.hpp"
@@ -180,7 +179,8 @@ Result<std::unique_ptr<DriveWriter>> DriveWriter::create(const std::string& dire
                                                          const std::optional<camera::PinholeCamera>& camera) {
   const fs::path dir(directory);
   if (fs::exists(dir / "drive.json")) {
-    return failed_precondition("'" + directory + "' already holds a drive (drive.json exists); remove it or "
+    return failed_precondition("'" + directory +
+                               "' already holds a drive (drive.json exists); remove it or "
                                "choose another directory");
   }
   if (info.format_version != kDriveFormatVersion) {

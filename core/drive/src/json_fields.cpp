@@ -171,8 +171,9 @@ Status read_json_lines(const std::filesystem::path& path, const std::string& dis
     nlohmann::json record = nlohmann::json::parse(quote_non_finite_tokens(line), nullptr, /*allow_exceptions=*/false);
     if (record.is_discarded()) {
       if (!ends_with_newline) {
-        return data_loss(where + ": truncated (the file ends mid-record, without a newline); "
-                                 "remove the incomplete last line or re-record");
+        return data_loss(where +
+                         ": truncated (the file ends mid-record, without a newline); "
+                         "remove the incomplete last line or re-record");
       }
       return data_loss(where + ": not valid JSON");
     }

@@ -41,7 +41,7 @@ class JsonFields {
   std::uint64_t unsigned_integer_or(const std::string& key, std::uint64_t fallback) const;
   std::string string(const std::string& key) const;
   std::string string_or(const std::string& key, const std::string& fallback) const;
-  const nlohmann::json& array(const std::string& key) const;  // required array
+  const nlohmann::json& array(const std::string& key) const;   // required array
   const nlohmann::json& object(const std::string& key) const;  // required object
   std::string key_path(const std::string& key) const { return prefix_ + key; }
 

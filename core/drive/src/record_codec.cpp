@@ -25,11 +25,11 @@ constexpr std::array<SensorKind, 2> kSensorKinds = {SensorKind::kRadar, SensorKi
 constexpr std::array<ObjectClass, 6> kObjectClasses = {ObjectClass::kUnknown,    ObjectClass::kCar,
                                                        ObjectClass::kTruck,      ObjectClass::kMotorcycle,
                                                        ObjectClass::kPedestrian, ObjectClass::kBicycle};
-constexpr std::array<MarkingType, 4> kMarkings = {MarkingType::kNotDetected, MarkingType::kSolid,
-                                                  MarkingType::kDashed, MarkingType::kBottsDots};
-constexpr std::array<BoundaryPosition, 4> kBoundaryPositions = {
-    BoundaryPosition::kLeftOfLeftLane, BoundaryPosition::kEgoLeft, BoundaryPosition::kEgoRight,
-    BoundaryPosition::kRightOfRightLane};
+constexpr std::array<MarkingType, 4> kMarkings = {MarkingType::kNotDetected, MarkingType::kSolid, MarkingType::kDashed,
+                                                  MarkingType::kBottsDots};
+constexpr std::array<BoundaryPosition, 4> kBoundaryPositions = {BoundaryPosition::kLeftOfLeftLane,
+                                                                BoundaryPosition::kEgoLeft, BoundaryPosition::kEgoRight,
+                                                                BoundaryPosition::kRightOfRightLane};
 
 ObjectClass parse_class(const JsonFields& f, const std::string& key) {
   return parse_enum(f.key_path(key), f.string_or(key, "unknown"), kObjectClasses, object_class_name);
@@ -46,10 +46,14 @@ int to_int(const JsonFields& f, const std::string& key, std::int64_t v) {
 
 const char* turn_signal_name(TurnSignal s) {
   switch (s) {
-    case TurnSignal::kOff: return "off";
-    case TurnSignal::kLeft: return "left";
-    case TurnSignal::kRight: return "right";
-    case TurnSignal::kHazard: return "hazard";
+    case TurnSignal::kOff:
+      return "off";
+    case TurnSignal::kLeft:
+      return "left";
+    case TurnSignal::kRight:
+      return "right";
+    case TurnSignal::kHazard:
+      return "hazard";
   }
   return "off";
 }
@@ -58,10 +62,14 @@ const char* sensor_kind_name(SensorKind k) { return k == SensorKind::kRadar ? "r
 
 const char* boundary_position_name(BoundaryPosition p) {
   switch (p) {
-    case BoundaryPosition::kLeftOfLeftLane: return "left_of_left_lane";
-    case BoundaryPosition::kEgoLeft: return "ego_left";
-    case BoundaryPosition::kEgoRight: return "ego_right";
-    case BoundaryPosition::kRightOfRightLane: return "right_of_right_lane";
+    case BoundaryPosition::kLeftOfLeftLane:
+      return "left_of_left_lane";
+    case BoundaryPosition::kEgoLeft:
+      return "ego_left";
+    case BoundaryPosition::kEgoRight:
+      return "ego_right";
+    case BoundaryPosition::kRightOfRightLane:
+      return "right_of_right_lane";
   }
   return "ego_left";
 }
@@ -71,8 +79,12 @@ TurnSignal parse_turn_signal(const std::string& key, const std::string& value) {
 }
 
 nlohmann::json to_json(const DriveInfo& info) {
-  return {{"format_version", info.format_version}, {"name", info.name},         {"source", info.source},
-          {"preset", info.preset},                 {"seed", info.seed},         {"duration", info.duration},
+  return {{"format_version", info.format_version},
+          {"name", info.name},
+          {"source", info.source},
+          {"preset", info.preset},
+          {"seed", info.seed},
+          {"duration", info.duration},
           {"lane_count", info.lane_count}};
 }
 
@@ -144,7 +156,9 @@ nlohmann::json to_json(const GroundTruthFrame& frame) {
                           {"marking", marking_type_name(b.marking)},
                           {"confidence", b.confidence}});
   }
-  return {{"t_ns", frame.timestamp_ns}, {"ego", std::move(ego)}, {"vehicles", std::move(vehicles)},
+  return {{"t_ns", frame.timestamp_ns},
+          {"ego", std::move(ego)},
+          {"vehicles", std::move(vehicles)},
           {"boundaries", std::move(boundaries)}};
 }
 
@@ -203,10 +217,12 @@ ObjectScan parse_scan(const nlohmann::json& j) {
     m.length = o.optional_number("length");
     m.heading = o.optional_number("heading");
     if (m.width && *m.width < 0) fail(o.key_path("width"), "= " + format_double(*m.width) + " must not be negative");
-    if (m.length && *m.length < 0) fail(o.key_path("length"), "= " + format_double(*m.length) + " must not be negative");
+    if (m.length && *m.length < 0)
+      fail(o.key_path("length"), "= " + format_double(*m.length) + " must not be negative");
     if (o.has("cov")) {
       const nlohmann::json& cov = o.array("cov");
-      if (cov.size() != 3) fail(o.key_path("cov"), "must hold 3 numbers [xx, xz, zz], got " + std::to_string(cov.size()));
+      if (cov.size() != 3)
+        fail(o.key_path("cov"), "must hold 3 numbers [xx, xz, zz], got " + std::to_string(cov.size()));
       const nlohmann::json named = {{"xx", cov[0]}, {"xz", cov[1]}, {"zz", cov[2]}};
       JsonFields c(named, o.key_path("cov."));
       const double xx = c.number("xx"), xz = c.number("xz"), zz = c.number("zz");

@@ -176,8 +176,8 @@ class DriveTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("surround_drive_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    dir_ =
+        fs::temp_directory_path() / ("surround_drive_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -278,7 +278,8 @@ TEST_F(DriveTest, WrittenDriveReadsBackEqual) {
     EXPECT_EQ(drive->scans[i].kind, scans[i].kind);
     EXPECT_EQ(drive->scans[i].sensor_id, scans[i].sensor_id);
     ASSERT_EQ(drive->scans[i].objects.size(), scans[i].objects.size());
-    for (std::size_t k = 0; k < scans[i].objects.size(); ++k) expect_equal(drive->scans[i].objects[k], scans[i].objects[k]);
+    for (std::size_t k = 0; k < scans[i].objects.size(); ++k)
+      expect_equal(drive->scans[i].objects[k], scans[i].objects[k]);
   }
 
   const auto truth = sample_ground_truth();
@@ -490,9 +491,9 @@ TEST_F(DriveTest, VideoFramesReferToTheVideo) {
     for (int i = 0; i < 3; ++i) writer.write(test_image(i));
   }
   for (int i = 0; i < 3; ++i) fs::remove(dir_ / "camera" / cv::format("%06d.jpg", i));
-  write_lines(dir_ / "camera" / "frames.jsonl", {R"({"t_ns":1000000000,"frame":0,"camera_id":"front"})",
-                                                 R"({"t_ns":1033333333,"frame":1,"camera_id":"front"})",
-                                                 R"({"t_ns":1066666666,"frame":2})"});
+  write_lines(dir_ / "camera" / "frames.jsonl",
+              {R"({"t_ns":1000000000,"frame":0,"camera_id":"front"})",
+               R"({"t_ns":1033333333,"frame":1,"camera_id":"front"})", R"({"t_ns":1066666666,"frame":2})"});
   auto drive = read_drive(dir_.string());
   ASSERT_TRUE(drive.ok()) << drive.status().to_string();
   ASSERT_EQ(drive->camera_frames.size(), 3u);
