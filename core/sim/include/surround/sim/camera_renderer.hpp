@@ -46,6 +46,7 @@ class CameraRenderer {
   cv::RNG noise_rng_;
   cv::Mat background_;  // sky gradient and grass, drawn once
   cv::Mat texture_;     // fixed asphalt/grass grain, CV_16SC3
+  cv::Mat noise_bank_;  // pixel noise larger than the image, cropped at random per frame, CV_16SC3
 };
 
 }  // namespace surround::sim
