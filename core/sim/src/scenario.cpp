@@ -45,7 +45,7 @@ ScenarioConfig dense(std::uint64_t seed) {
   c.preset_name = "dense";
   c.road.lane_count = 4;
   c.road.lane_width = 3.6;
-  c.traffic.density = 42.0;
+  c.traffic.density = 36.0;
   c.traffic.truck_fraction = 0.08;
   c.traffic.car_min_desired_speed = 19.0;
   c.traffic.car_max_desired_speed = 27.0;
@@ -178,6 +178,8 @@ Status validate(const ScenarioConfig& c) {
   SURROUND_RETURN_IF_ERROR(check("traffic.slowdown_max_duration", t.slowdown_max_duration, 0.0, 120.0));
   SURROUND_RETURN_IF_ERROR(check_order("traffic.slowdown_min_duration", t.slowdown_min_duration,
                                        "traffic.slowdown_max_duration", t.slowdown_max_duration));
+  SURROUND_RETURN_IF_ERROR(check("traffic.min_lane_change_speed", t.min_lane_change_speed, 0.0, 30.0));
+  SURROUND_RETURN_IF_ERROR(check("traffic.max_lane_change_heading", t.max_lane_change_heading, 0.01, 0.5));
   SURROUND_RETURN_IF_ERROR(check("traffic.lane_end_urgency", t.lane_end_urgency, 0.0, 20.0));
   SURROUND_RETURN_IF_ERROR(check("traffic.lane_end_lookahead", t.lane_end_lookahead, 0.0, 5000.0));
   const EgoParams& e = c.ego;

@@ -273,7 +273,7 @@ void Simulator::decide_lane_changes() {
     if (v.lane_change || v.time_since_lane_change < v.mobil.cooldown) continue;
     if (v.is_ego && (!config_.ego.autonomous_lane_changes || ego_override_)) continue;
     const double urgency = lane_end_urgency(v);
-    if (v.speed < 1.0 && urgency == 0.0) continue;  // no discretionary changes out of a standstill
+    if (v.speed < config_.traffic.min_lane_change_speed && urgency == 0.0) continue;  // discretionary changes need some speed
     const double a_current = acceleration_of(i);
     const auto old_follower = follower_in(v.lane, v);
     const auto old_leader = leader_in(v.lane, v);
@@ -438,11 +438,16 @@ void Simulator::step() {
     const double old_lateral = v.lateral;
     if (v.lane_change) {
       LaneChange& c = *v.lane_change;
-      c.elapsed += dt;
-      const double tau = c.elapsed / c.duration;
       const double target = road.lane_center(c.to_lane, v.station);
+      // A slow vehicle stretches the manoeuvre so its heading stays below max_lane_change_heading
+      // (the profile's peak lateral speed is 1.875 offset / duration).
+      const double peak_lateral_speed = 1.875 * std::abs(target - c.start_lateral) / c.duration;
+      const double allowed = std::tan(config_.traffic.max_lane_change_heading) * v.speed;
+      const double rate = peak_lateral_speed > allowed ? allowed / peak_lateral_speed : 1.0;
+      c.elapsed += dt * rate;
+      const double tau = c.elapsed / c.duration;
       v.lateral = c.start_lateral + (target - c.start_lateral) * lane_change_profile(tau);
-      v.lateral_speed = (target - c.start_lateral) / c.duration * lane_change_profile_rate(tau);
+      v.lateral_speed = (target - c.start_lateral) / c.duration * lane_change_profile_rate(tau) * rate;
       if (tau >= 1.0) {
         v.lane_change.reset();
         v.lateral = target;

@@ -3,4 +3,8 @@ surround_test(sim_test
     road_test.cpp
     traffic_test.cpp
     simulator_test.cpp
+    sensors_test.cpp
+    ground_truth_test.cpp
+    camera_renderer_test.cpp
+    drive_export_test.cpp
   DEPS surround::sim)

@@ -43,6 +43,8 @@ struct TrafficParams {
   double slowdown_speed = 1.0;            // [m/s] desired speed of a perturbed vehicle
   double slowdown_min_duration = 4.0;     // [s]
   double slowdown_max_duration = 8.0;     // [s]
+  double min_lane_change_speed = 5.0;     // [m/s] no discretionary lane change slower than this
+  double max_lane_change_heading = 0.1;   // [rad] slow vehicles stretch a lane change to stay below this angle
   double lane_end_urgency = 3.0;          // [m/s^2] MOBIL incentive to leave a lane that ends ahead
   double lane_end_lookahead = 500.0;      // [m] a lane ending closer than this is left / not entered
 };
