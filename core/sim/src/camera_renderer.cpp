@@ -67,16 +67,21 @@ class Painter {
     cv::fillConvexPoly(image_, pixels.data(), static_cast<int>(pixels.size()), colour, line_type, kShift);
   }
 
-  // A disc on the ground of the given diameter [m], at least min_radius_px.
+  // A disc on the ground of the given diameter [m], foreshortened into an ellipse, at least
+  // min_radius_px wide.
   void dot(const Point3& centre, double diameter, const cv::Scalar& colour, double min_radius_px) {
     if (centre.y() < z_near_) return;
     const auto uv = camera_.project(centre.x(), centre.y(), centre.z());
     if (!uv) return;
-    const double distance = std::max(centre.y() - z_near_ + 1.0, 1.0);
+    const camera::Extrinsics& ex = camera_.extrinsics();
+    const double distance = std::max(std::hypot(centre.y() - ex.forward_offset, centre.x() - ex.lateral_offset), 0.5);
     const double radius = std::max(min_radius_px, 0.5 * diameter * camera_.intrinsics().fx_px / distance);
-    cv::circle(image_, cv::Point(static_cast<int>(std::lround(uv->x() * kShiftScale)),
-                                 static_cast<int>(std::lround(uv->y() * kShiftScale))),
-               static_cast<int>(std::lround(radius * kShiftScale)), colour, cv::FILLED, cv::LINE_AA, kShift);
+    const double squash = std::clamp(ex.height / distance, 0.05, 1.0);  // ground foreshortening
+    cv::ellipse(image_,
+                cv::Point(static_cast<int>(std::lround(uv->x() * kShiftScale)), static_cast<int>(std::lround(uv->y() * kShiftScale))),
+                cv::Size(static_cast<int>(std::lround(radius * kShiftScale)),
+                         static_cast<int>(std::lround(std::max(0.5, radius * squash) * kShiftScale))),
+                0.0, 0.0, 360.0, colour, cv::FILLED, cv::LINE_AA, kShift);
   }
 
  private:

@@ -256,3 +256,28 @@ TEST(Simulator, YawRateIsPositiveOnALeftCurve) {
 
 }  // namespace
 }  // namespace surround::sim
+
+namespace surround::sim {
+namespace {
+
+TEST(ScenarioConfig, YamlOverridesApplyAndUnknownKeysFail) {
+  ScenarioConfig config = preset("free-flow", 1).value();
+  ConfigReader reader = ConfigReader::from_string("traffic:\n  density: 22\ncan:\n  rate_hz: 100\n").value();
+  ASSERT_TRUE(apply_config(reader, config).ok());
+  EXPECT_DOUBLE_EQ(config.traffic.density, 22.0);
+  EXPECT_DOUBLE_EQ(config.sensors.can.rate_hz, 100.0);
+  ConfigReader typo = ConfigReader::from_string("traffic:\n  densty: 22\n").value();
+  const Status st = apply_config(typo, config);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("densty"), std::string::npos) << st.message();
+}
+
+TEST(ScenarioConfig, ShippedExampleConfigIsValid) {
+  ScenarioConfig config = preset("free-flow", 1).value();
+  Result<ConfigReader> reader = ConfigReader::from_file(SURROUND_SOURCE_DIR "/deploy/config/sim/heavier-free-flow.yaml");
+  ASSERT_TRUE(reader.ok()) << reader.status().to_string();
+  EXPECT_TRUE(apply_config(*reader, config).ok());
+}
+
+}  // namespace
+}  // namespace surround::sim
