@@ -23,7 +23,11 @@ Result<v1::PerceptionResult> result_from_json_line(const std::string& line) {
   google::protobuf::util::JsonParseOptions options;
   options.ignore_unknown_fields = true;  // newer servers may add fields
   auto status = google::protobuf::util::JsonStringToMessage(line, &r, options);
-  if (!status.ok()) return data_loss("not a PerceptionResult: " + std::string(status.message()));
+  if (!status.ok()) {
+    std::string why(status.message());
+    why = why.substr(0, why.find('\n'));  // the parser adds the offending text on further lines
+    return data_loss("not a PerceptionResult: " + why);
+  }
   return r;
 }
 

@@ -33,6 +33,8 @@ options:
   --fps F             video frame rate                                       [25]
   --truth             offline: draw ground-truth vehicles as outlines
   --max-frames N      stop after N frames (0 = all)                          [0]
+  --snapshot FILE.png also save one rendered frame as a picture
+  --snapshot-frame N  which frame --snapshot saves (0-based)                 [0]
   --quiet             no progress output
   --help              this text
 )";
@@ -48,7 +50,7 @@ int main(int argc, char** argv) {
   using namespace surround;
   auto args = cli::Args::parse(argc, argv,
                                {{"server"}, {"session"}, {"wait"}, {"results"}, {"drive"}, {"out"}, {"fps"},
-                                {"truth", false}, {"max-frames"}, {"quiet", false}, {"help", false}});
+                                {"truth", false}, {"max-frames"}, {"snapshot"}, {"snapshot-frame"}, {"quiet", false}, {"help", false}});
   if (!args.ok()) {
     std::cerr << "surround-hud: " << args.status().message() << "\n";
     return 2;
@@ -61,7 +63,8 @@ int main(int argc, char** argv) {
   auto fps = args->number_or("fps", 25.0, 1.0, 240.0);
   auto wait = args->number_or("wait", 10.0, 0.0, 3600.0);
   auto max_frames = args->integer_or("max-frames", 0, 0, 100000000);
-  for (const Status& s : {out_path.status(), fps.status(), wait.status(), max_frames.status()}) {
+  auto snapshot_frame = args->integer_or("snapshot-frame", 0, 0, 100000000);
+  for (const Status& s : {out_path.status(), fps.status(), wait.status(), max_frames.status(), snapshot_frame.status()}) {
     if (!s.ok()) {
       std::cerr << "surround-hud: " << s.message() << "\n";
       return 2;
@@ -76,7 +79,13 @@ int main(int argc, char** argv) {
   const bool quiet = args->has("quiet");
   std::unique_ptr<hud::Mp4Writer> video;
   std::size_t written = 0;
+  const std::string snapshot = args->get_or("snapshot", "");
+  bool snapshot_saved = false;
   auto write = [&](const cv::Mat& image) -> Status {
+    if (!snapshot.empty() && written == static_cast<std::size_t>(*snapshot_frame)) {
+      if (!cv::imwrite(snapshot, image)) return Status(StatusCode::kInvalidArgument, "cannot write snapshot '" + snapshot + "'");
+      snapshot_saved = true;
+    }
     if (!video) {
       auto w = hud::Mp4Writer::open(*out_path, *fps, image.size());
       if (!w.ok()) return w.status();
@@ -187,6 +196,10 @@ int main(int argc, char** argv) {
   if (!video) return fail("no frames to render");
   Status s = video->close();
   if (!s.ok()) return fail(s.message());
+  if (!snapshot.empty() && !snapshot_saved) {
+    return fail("--snapshot-frame " + std::to_string(*snapshot_frame) + " is past the last frame (" +
+                std::to_string(written) + " rendered)");
+  }
   if (!quiet) std::cerr << "surround-hud: wrote " << written << " frames to " << *out_path << "\n";
   return 0;
 }

@@ -41,8 +41,8 @@ std::string num(double v) {
 
 Status validate_frame(const FrameInput& frame, std::optional<TimestampNs> previous_timestamp_ns) {
   const std::string at = frame_prefix(frame);
-  if (frame.timestamp_ns <= 0) {
-    return invalid_argument(at + ": timestamp_ns must be positive, got " + std::to_string(frame.timestamp_ns));
+  if (frame.timestamp_ns < 0) {
+    return invalid_argument(at + ": timestamp_ns must not be negative, got " + std::to_string(frame.timestamp_ns));
   }
   if (previous_timestamp_ns && frame.timestamp_ns < *previous_timestamp_ns) {
     return out_of_range(at + ": timestamp_ns " + std::to_string(frame.timestamp_ns) +

@@ -1,0 +1,122 @@
+#include "surround/pipeline/pipeline.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+namespace surround::pipeline {
+namespace {
+
+FrameInput frame_at(std::uint64_t index, double t, double speed = 20.0) {
+  FrameInput f;
+  f.frame_index = index;
+  f.timestamp_ns = seconds_to_ns(t);
+  CanSample c;
+  c.timestamp_ns = f.timestamp_ns;
+  c.speed = speed;
+  f.can.push_back(c);
+  ObjectScan s;
+  s.timestamp_ns = f.timestamp_ns;
+  s.kind = SensorKind::kLidar;
+  s.sensor_id = "lidar_front";
+  ObjectMeasurement m;
+  m.object_id = 1;
+  m.position = {3.7, 30.0};
+  s.objects.push_back(m);
+  f.scans.push_back(s);
+  return f;
+}
+
+TEST(ValidateFrame, AcceptsAWellFormedFrame) { EXPECT_TRUE(validate_frame(frame_at(0, 1.0), std::nullopt).ok()); }
+
+TEST(ValidateFrame, RejectsNonFiniteAndOutOfRangeValuesNamingTheField) {
+  auto f = frame_at(3, 1.0);
+  f.can[0].yaw_rate = std::nan("");
+  Status s = validate_frame(f, std::nullopt);
+  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(s.message().find("frame 3: can[0]"), std::string::npos) << s.message();
+
+  f = frame_at(3, 1.0);
+  f.can[0].speed = -1;
+  s = validate_frame(f, std::nullopt);
+  EXPECT_NE(s.message().find("speed"), std::string::npos) << s.message();
+
+  f = frame_at(3, 1.0);
+  f.scans[0].objects[0].width = -2.0;
+  s = validate_frame(f, std::nullopt);
+  EXPECT_NE(s.message().find("objects[0].width"), std::string::npos) << s.message();
+
+  f = frame_at(3, 1.0);
+  f.scans[0].objects[0].position_covariance = Eigen::Matrix2d{{1.0, 2.0}, {2.0, 1.0}};  // not PD
+  s = validate_frame(f, std::nullopt);
+  EXPECT_NE(s.message().find("not positive definite"), std::string::npos) << s.message();
+}
+
+TEST(ValidateFrame, RejectsTimeGoingBackwardsAndMeasurementsFromTheFuture) {
+  Status back = validate_frame(frame_at(1, 1.0), seconds_to_ns(2.0));
+  EXPECT_EQ(back.code(), StatusCode::kOutOfRange);
+  auto f = frame_at(1, 1.0);
+  f.scans[0].timestamp_ns = seconds_to_ns(1.5);
+  Status future = validate_frame(f, std::nullopt);
+  EXPECT_EQ(future.code(), StatusCode::kOutOfRange);
+  EXPECT_NE(future.message().find("later than the frame"), std::string::npos);
+}
+
+TEST(Pipeline, RunsEveryStageAndReportsItsTiming) {
+  auto p = Pipeline::create(PipelineParams{}, std::nullopt);
+  ASSERT_TRUE(p.ok());
+  auto r = (*p)->process(frame_at(0, 1.0));
+  ASSERT_TRUE(r.ok()) << r.status().to_string();
+  std::vector<std::string> names;
+  for (const auto& t : r->timings) {
+    names.push_back(t.stage);
+    EXPECT_GE(t.duration, 0.0);
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"camera_decode", "ego_motion", "tracking"}));
+  EXPECT_TRUE(r->ego_motion_valid);
+  EXPECT_DOUBLE_EQ(r->ego_speed, 20.0);
+}
+
+TEST(Pipeline, ConfirmedTrackGetsTheLaneOfItsLateralPosition) {
+  auto p = Pipeline::create(PipelineParams{}, std::nullopt);
+  ASSERT_TRUE(p.ok());
+  PerceptionResult last;
+  for (int i = 0; i < 10; ++i) {
+    auto f = frame_at(i, 1.0 + 0.1 * i, 0.0);
+    auto r = (*p)->process(f);
+    ASSERT_TRUE(r.ok());
+    last = *r;
+  }
+  ASSERT_EQ(last.tracks.size(), 1u);
+  EXPECT_EQ(last.tracks[0].lane_index, 1);  // x = 3.7 m: the right adjacent lane
+}
+
+TEST(Pipeline, UndecodableImageIsAnErrorAndThePipelineCarriesOn) {
+  auto p = Pipeline::create(PipelineParams{}, std::nullopt);
+  ASSERT_TRUE(p.ok());
+  auto bad = frame_at(0, 1.0);
+  bad.camera = CameraInput{"front", {1, 2, 3, 4}, {}};
+  auto r = (*p)->process(bad);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("could not be decoded"), std::string::npos);
+  cv::Mat img(48, 64, CV_8UC3, cv::Scalar(10, 20, 30));
+  std::vector<std::uint8_t> png;
+  cv::imencode(".png", img, png);
+  auto good = frame_at(1, 1.1);
+  good.camera = CameraInput{"front", png, {}};
+  auto ok = (*p)->process(good);
+  ASSERT_TRUE(ok.ok()) << ok.status().to_string();
+  EXPECT_EQ((*p)->last_image().cols, 64);
+}
+
+TEST(PipelineParams, LoadsFromConfigAndNamesBadKeys) {
+  auto cfg = ConfigReader::from_string("pipeline:\n  nominal_lane_width: 9\n");
+  ASSERT_TRUE(cfg.ok());
+  auto params = load_pipeline_params(*cfg);
+  ASSERT_FALSE(params.ok());
+  EXPECT_NE(params.status().message().find("pipeline.nominal_lane_width"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace surround::pipeline
