@@ -96,14 +96,14 @@ Run run_streams(const std::string& address, int streams, int frames, bool lockst
   using namespace surround;
   Run run;
   std::mutex mu;
-  grpc::ChannelArguments args;
-  args.SetMaxSendMessageSize(64 << 20);
-  args.SetMaxReceiveMessageSize(64 << 20);
   const auto start = Clock::now();
   std::vector<std::thread> threads;
   for (int s = 0; s < streams; ++s) {
     threads.emplace_back([&, s] {
       // One channel per stream, as separate clients would have.
+      grpc::ChannelArguments args;
+      args.SetMaxSendMessageSize(64 << 20);
+      args.SetMaxReceiveMessageSize(64 << 20);
       args.SetInt("surround.bench.stream", s);
       auto channel = grpc::CreateCustomChannel(address, grpc::InsecureChannelCredentials(), args);
       auto stub = v1::Perception::NewStub(channel);
@@ -206,7 +206,7 @@ int main(int argc, char** argv) {
               static_cast<long long>(*frames), jpegs[0].size());
   std::printf("# server in-process on %s, %lld pipeline threads, %u hardware threads\n\n", (*srv)->address().c_str(),
               static_cast<long long>(*threads), cores);
-  std::printf("| streams | mode | p50 latency [ms] | p99 latency [ms] | throughput [frames/s] |\n");
+  std::printf("| streams | mode | p50 round trip [ms] | p99 round trip [ms] | throughput [frames/s] |\n");
   std::printf("|---|---|---|---|---|\n");
   std::ostringstream json;
   json << "{\"frames_per_stream\":" << *frames << ",\"hardware_threads\":" << cores << ",\"runs\":[";

@@ -71,13 +71,13 @@ class StreamReactor final : public grpc::ServerBidiReactor<v1::StreamRequest, v1
     if (request_.frame().has_camera()) {
       camera = std::make_shared<v1::CameraImage>(std::move(*request_.mutable_frame()->mutable_camera()));
     }
-    auto session = session_;
+    // Submitted under the lock: a read resumed by OnWriteDone must not overtake this frame.
+    session_->submit(std::move(*frame), std::move(camera));
     const bool pause = session_->mode() == v1::SESSION_MODE_REPLAY &&
                        in_flight_ >= static_cast<std::size_t>(service_.config().server.replay_max_in_flight);
     read_paused_ = pause;
     if (!pause) reading_ = true;
     lock.unlock();
-    session->submit(std::move(*frame), std::move(camera));
     if (!pause) StartRead(&request_);
   }
 

@@ -2,6 +2,8 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "server_fixture.hpp"
@@ -381,6 +383,32 @@ TEST(PerceptionServerModes, ReplayModeStopsReadingInsteadOfDropping) {
   ASSERT_TRUE(stream->Finish().ok());
   ASSERT_EQ(results.size(), 12u);
   for (const auto& res : results) EXPECT_FALSE(res.dropped());
+}
+
+TEST(PerceptionServerModes, ReplayFlowControlNeverReordersFrames) {
+  // Stress for a race once found by surround-bench-stream: a read resumed by a finished write
+  // overtook the frame still being submitted, and the pipeline saw CAN time go backwards. The
+  // window is narrow, so this test does not reproduce the old bug reliably; it guards the ordering.
+  ServerConfig config = test_config();
+  config.server.replay_max_in_flight = 1;
+  RunningServer s(config);
+  std::vector<StreamOutcome> outcomes(3);
+  std::vector<std::thread> streams;
+  cv::Mat image(240, 320, CV_8UC3);
+  cv::randu(image, 0, 255);  // noise: slow to decode, so reads and writes interleave
+  std::vector<std::uint8_t> jpeg;
+  cv::imencode(".jpg", image, jpeg);
+  auto requests = target_drive(300, 10.0);
+  for (std::size_t i = 1; i < requests.size(); ++i) {
+    requests[i].mutable_frame()->mutable_camera()->set_encoded(jpeg.data(), jpeg.size());
+  }
+  for (auto& o : outcomes) streams.emplace_back([&s, &o, &requests] { o = run_stream(*s.stub, requests); });
+  for (auto& t : streams) t.join();
+  for (const auto& o : outcomes) {
+    ASSERT_TRUE(o.status.ok()) << o.status.error_message();
+    ASSERT_EQ(o.results.size(), 300u);
+    for (std::size_t i = 0; i < o.results.size(); ++i) ASSERT_EQ(o.results[i].frame_index(), i);
+  }
 }
 
 TEST(PerceptionServerModes, ClientDeadlineCancelsTheStreamAndTheServerLivesOn) {
