@@ -1,0 +1,290 @@
+#include "surround/dpdm/drivability_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "surround/ego/ego_motion.hpp"
+
+namespace surround::dpdm {
+
+namespace {
+
+constexpr double kMaxEgoSpeed = 100.0;        // [m/s] as core/ego's CAN gate
+constexpr double kMaxEgoYawRate = 3.0;        // [rad/s] as core/ego's CAN gate
+constexpr double kMaxBoundaryHeading = 1.5;   // [rad] tan(psi) of Eq. 7.1 explodes toward pi/2
+constexpr double kMaxObjectExtent = 50.0;     // [m] width or length
+
+bool finite(double v) { return std::isfinite(v); }
+bool finite(const Eigen::Vector2d& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+Status check_inputs(const std::vector<LaneBoundary>& boundaries, const std::vector<TrackedObject>& objects,
+                    double ego_speed, double ego_yaw_rate) {
+  if (!finite(ego_speed) || ego_speed < 0.0 || ego_speed > kMaxEgoSpeed) {
+    return invalid_argument("ego_speed = " + std::to_string(ego_speed) + " m/s must lie in [0, 100]");
+  }
+  if (!finite(ego_yaw_rate) || std::abs(ego_yaw_rate) > kMaxEgoYawRate) {
+    return invalid_argument("ego_yaw_rate = " + std::to_string(ego_yaw_rate) + " rad/s must lie in [-3, 3]");
+  }
+  bool seen[4] = {false, false, false, false};
+  for (std::size_t i = 0; i < boundaries.size(); ++i) {
+    const LaneBoundary& b = boundaries[i];
+    const std::string name = "boundaries[" + std::to_string(i) + "]";
+    if (!finite(b.lateral_offset) || !finite(b.heading) || !finite(b.curvature) || !finite(b.curvature_rate)) {
+      return invalid_argument(name + " has a non-finite coefficient");
+    }
+    if (std::abs(b.heading) >= kMaxBoundaryHeading) {
+      return invalid_argument(name + ".heading = " + std::to_string(b.heading) + " rad must be below 1.5 in size");
+    }
+    const int slot = boundary_index(b.position) + 1;
+    if (slot < 0 || slot > 3) return invalid_argument(name + ".position is not a known BoundaryPosition");
+    if (seen[slot]) return invalid_argument(name + ".position repeats an earlier boundary's position");
+    seen[slot] = true;
+  }
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const TrackedObject& o = objects[i];
+    const std::string name = "objects[" + std::to_string(i) + "]";
+    if (!finite(o.position)) return invalid_argument(name + ".position is not finite");
+    if (!finite(o.velocity)) return invalid_argument(name + ".velocity is not finite");
+    if (!finite(o.heading) || !finite(o.yaw_rate)) return invalid_argument(name + ".heading/yaw_rate is not finite");
+    if (!(o.width > 0.0 && o.width <= kMaxObjectExtent) || !(o.length > 0.0 && o.length <= kMaxObjectExtent)) {
+      return invalid_argument(name + " width/length must lie in (0, 50] m");
+    }
+    if (!o.covariance.allFinite()) return invalid_argument(name + ".covariance is not finite");
+  }
+  return Status::ok_status();
+}
+
+// Eq. 7.3 with the linearized constant-velocity model over (X, dX, Z, dZ, W, L, psi, dpsi), then
+// the ego's own motion over the same dt (Eq. 7.4) into the ego frame at t + dt.
+TrackedObject predict_object(const TrackedObject& o, double dt, double accel_sigma, const ego::EgoDelta& ego) {
+  TrackedObject p = o;
+  if (dt <= 0.0) return p;
+  const Eigen::Vector2d ahead = o.position + o.velocity * dt;
+  p.position = ego::transform_point(ego, ahead);
+  p.velocity = ego::transform_vector(ego, o.velocity);
+  p.heading = o.heading + o.yaw_rate * dt - ego.rotation;
+  // Sigma' = J (A Sigma A^T + Q) J^T over (x, vx, z, vz); J rotates positions and velocities.
+  Eigen::Matrix4d A = Eigen::Matrix4d::Identity();
+  A(0, 1) = dt;
+  A(2, 3) = dt;
+  const double q = accel_sigma * accel_sigma;
+  Eigen::Matrix2d q_axis;
+  q_axis << dt * dt * dt * dt / 4.0, dt * dt * dt / 2.0, dt * dt * dt / 2.0, dt * dt;
+  Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
+  Q.block<2, 2>(0, 0) = q * q_axis;
+  Q.block<2, 2>(2, 2) = q * q_axis;
+  const Eigen::Matrix2d R = ego::rotation_matrix(-ego.rotation);
+  Eigen::Matrix4d J = Eigen::Matrix4d::Zero();
+  for (int v = 0; v < 2; ++v) {  // v = 0 positions, 1 velocities
+    J(0 + v, 0 + v) = R(0, 0);
+    J(0 + v, 2 + v) = R(0, 1);
+    J(2 + v, 0 + v) = R(1, 0);
+    J(2 + v, 2 + v) = R(1, 1);
+  }
+  p.covariance = J * (A * o.covariance * A.transpose() + Q) * J.transpose();
+  p.time_since_update = o.time_since_update + dt;
+  return p;
+}
+
+Occupant to_occupant(const TrackedObject& o) {
+  return Occupant{o.track_id, o.position, o.velocity, o.width, o.length, o.heading, o.yaw_rate};
+}
+
+}  // namespace
+
+Result<DrivabilityMap> DrivabilityMap::create(const DpdmParams& params) {
+  SURROUND_RETURN_IF_ERROR(validate(params));
+  return DrivabilityMap(params);
+}
+
+DrivabilityMap::DrivabilityMap(const DpdmParams& params)
+    : params_(params),
+      chain_(params.p_drivable_given_drivable, params.p_drivable_given_blocked, params.transition_period),
+      vehicle_model_{params.p_vehicle_free_given_drivable, params.p_vehicle_free_given_blocked},
+      lane_model_{params.p_lane_pass_given_drivable, params.p_lane_pass_given_blocked} {
+  const int n = params_.rows * params_.lanes;
+  cells_.resize(n);
+  exported_.resize(n);
+  last_marked_by_.assign(n, -1);
+  row_edge_x_.resize(static_cast<std::size_t>(params_.rows + 1) * (params_.lanes + 1));
+  for (int r = 0; r < params_.rows; ++r) {
+    for (int l = -lanes_per_side(); l <= lanes_per_side(); ++l) {
+      MapCell& c = cells_[cell_index(r, l)];
+      c.row = r;
+      c.lane = l;
+    }
+  }
+  geometry_ = LaneGeometry::build({}, params_, 0.0, 0.0);
+  rebuild_geometry();
+  reset();
+}
+
+void DrivabilityMap::reset() {
+  for (MapCell& c : cells_) {
+    c.probability_drivable = params_.initial_probability;
+    c.probability_given_vehicles = params_.initial_probability;
+    c.probability_given_lanes = params_.initial_probability;
+    c.occupied = false;
+    c.occupants.clear();
+  }
+  objects_.clear();
+  last_update_.reset();
+  export_cells();
+}
+
+void DrivabilityMap::rebuild_geometry() {
+  const int slots = params_.lanes + 1;
+  for (int e = 0; e <= params_.rows; ++e) {
+    geometry_.boundaries_x(row_start_z(e), &row_edge_x_[static_cast<std::size_t>(e) * slots]);
+  }
+  const int m = lanes_per_side();
+  for (int r = 0; r < params_.rows; ++r) {
+    const double z0 = row_start_z(r), z1 = row_start_z(r + 1);
+    const double* rear = &row_edge_x_[static_cast<std::size_t>(r) * slots];
+    const double* front = rear + slots;
+    for (int l = -m; l <= m; ++l) {
+      const int s = l + m;  // slot of the lane's left boundary
+      MapCell& c = cells_[cell_index(r, l)];
+      c.quad = ConvexQuad::from_corners({Eigen::Vector2d(rear[s], z0), Eigen::Vector2d(rear[s + 1], z0),
+                                         Eigen::Vector2d(front[s + 1], z1), Eigen::Vector2d(front[s], z1)});
+      // Eq. 7.6 over every boundary between the ego lane and this one.
+      bool passable = true;
+      for (int k = 1; k <= l; ++k) passable = passable && geometry_.passable(k);
+      for (int k = 0; k >= l + 1; --k) passable = passable && geometry_.passable(k);
+      c.lane_passable = passable;
+    }
+  }
+}
+
+double DrivabilityMap::edge_x(int row, int slot, double z) const {
+  const int slots = params_.lanes + 1;
+  const double x0 = row_edge_x_[static_cast<std::size_t>(row) * slots + slot];
+  const double x1 = row_edge_x_[static_cast<std::size_t>(row + 1) * slots + slot];
+  const double s = (z - row_start_z(row)) / params_.cell_length;
+  return x0 + s * (x1 - x0);
+}
+
+std::optional<int> DrivabilityMap::locate(const Eigen::Vector2d& p) const {
+  const double z_min = row_start_z(0), z_max = row_start_z(params_.rows);
+  if (!(p.y() >= z_min - kEdgeTolerance && p.y() <= z_max + kEdgeTolerance)) return std::nullopt;
+  // Hash: the row from z (rows are slabs of constant z), the lane from x across the row's width.
+  int row = std::clamp(static_cast<int>(std::floor((p.y() - z_min) / params_.cell_length)), 0, params_.rows - 1);
+  const double left = edge_x(row, 0, p.y());
+  const double right = edge_x(row, params_.lanes, p.y());
+  if (!(p.x() >= left - 1.0 && p.x() <= right + 1.0)) return std::nullopt;  // clearly outside every lane
+  const double mean_width = (right - left) / params_.lanes;
+  const int m = lanes_per_side();
+  int lane = std::clamp(static_cast<int>(std::floor((p.x() - left) / mean_width)), 0, params_.lanes - 1) - m;
+  // Algorithm 1 on the guess; when it fails, step across the violated edge (lanes differ in width).
+  for (int step = 0; step <= params_.lanes + 2; ++step) {
+    const int edge = cells_[cell_index(row, lane)].quad.first_violated_edge(p);
+    switch (edge) {
+      case -1: return cell_index(row, lane);
+      case 0: --row; break;   // rear
+      case 1: ++lane; break;  // right
+      case 2: ++row; break;   // front
+      case 3: --lane; break;  // left
+    }
+    if (!has_cell(row, lane)) return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+int DrivabilityMap::lane_at(double x, double z) const {
+  if (auto idx = locate({x, z})) return cells_[*idx].lane;
+  const double z_min = row_start_z(0), z_max = row_start_z(params_.rows);
+  if (z >= z_min && z <= z_max) return kLaneUnknown;  // inside the rows but outside every lane
+  double xs[32];
+  geometry_.boundaries_x(z, xs);
+  const int m = lanes_per_side();
+  for (int s = 0; s < params_.lanes; ++s) {
+    if (x >= xs[s] && x <= xs[s + 1]) return s - m;
+  }
+  return kLaneUnknown;
+}
+
+void DrivabilityMap::mark_point(const Eigen::Vector2d& p, std::size_t object_index, const TrackedObject& o) {
+  const std::optional<int> idx = locate(p);
+  if (!idx) return;
+  MapCell& c = cells_[*idx];
+  c.occupied = true;
+  if (last_marked_by_[*idx] != static_cast<int>(object_index)) {
+    last_marked_by_[*idx] = static_cast<int>(object_index);
+    c.occupants.push_back(to_occupant(o));
+  }
+}
+
+Status DrivabilityMap::update(TimestampNs t, const std::vector<LaneBoundary>& boundaries,
+                              const std::vector<TrackedObject>& objects, double ego_speed, double ego_yaw_rate) {
+  if (last_update_ && t < *last_update_) {
+    return out_of_range("map update at t = " + std::to_string(t) + " ns is before the previous one at " +
+                        std::to_string(*last_update_) + " ns; call reset() to start over");
+  }
+  SURROUND_RETURN_IF_ERROR(check_inputs(boundaries, objects, ego_speed, ego_yaw_rate));
+  const double dt = last_update_ ? ns_to_seconds(t - *last_update_) : 0.0;  // [s]
+  last_update_ = t;
+  ego_speed_ = ego_speed;
+  ego_yaw_rate_ = ego_yaw_rate;
+
+  // Geometry (Sec. 7.3.1).
+  geometry_ = LaneGeometry::build(boundaries, params_, ego_speed, ego_yaw_rate);
+  rebuild_geometry();
+
+  // Occupancy (Eq. 7.7, Algorithm 1): every corner, plus points along the sides no more than
+  // occupancy_sample_spacing apart, of the footprint now and delta-t ahead (Eq. 7.3, 7.4).
+  for (MapCell& c : cells_) {
+    c.occupied = false;
+    c.occupants.clear();
+  }
+  std::fill(last_marked_by_.begin(), last_marked_by_.end(), -1);
+  const double horizon = params_.prediction_horizon;
+  const ego::EgoDelta ego_ahead = ego::ego_motion_arc(ego_speed, ego_yaw_rate, horizon);
+  objects_.resize(objects.size());
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    MapObject& mo = objects_[i];
+    mo.object = objects[i];
+    mo.predicted = predict_object(objects[i], horizon, params_.prediction_accel_sigma, ego_ahead);
+    mo.lane = lane_at(objects[i].position.x(), objects[i].position.y());
+    const int footprints = horizon > 0.0 ? 2 : 1;
+    for (int f = 0; f < footprints; ++f) {
+      const TrackedObject& o = f == 0 ? mo.object : mo.predicted;
+      const Eigen::Vector2d forward(-std::sin(o.heading), std::cos(o.heading));
+      const Eigen::Vector2d right(std::cos(o.heading), std::sin(o.heading));
+      const Eigen::Vector2d hl = 0.5 * o.length * forward, hw = 0.5 * o.width * right;
+      const Eigen::Vector2d corners[4] = {o.position - hl - hw, o.position - hl + hw, o.position + hl + hw,
+                                          o.position + hl - hw};
+      for (int k = 0; k < 4; ++k) {
+        const Eigen::Vector2d& a = corners[k];
+        const Eigen::Vector2d& b = corners[(k + 1) % 4];
+        const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / params_.occupancy_sample_spacing)));
+        for (int s = 0; s < pieces; ++s) mark_point(a + (b - a) * (static_cast<double>(s) / pieces), i, mo.object);
+      }
+    }
+  }
+
+  // P(D) per cell: Markov prediction (Eq. 7.8), then Bayes on each observation (Eq. 7.5-7.7), min.
+  for (MapCell& c : cells_) {
+    const double prior = chain_.predict(c.probability_drivable, dt);
+    c.probability_given_vehicles = bayes_update(prior, vehicle_model_, !c.occupied);
+    c.probability_given_lanes = bayes_update(prior, lane_model_, c.lane_passable);
+    c.probability_drivable = std::min(c.probability_given_vehicles, c.probability_given_lanes);
+  }
+  export_cells();
+  return Status::ok_status();
+}
+
+void DrivabilityMap::export_cells() {
+  for (std::size_t i = 0; i < cells_.size(); ++i) {
+    const MapCell& c = cells_[i];
+    DrivabilityCell& e = exported_[i];
+    e.row = c.row;
+    e.lane = c.lane;
+    e.corners = c.quad.corners;
+    e.probability_drivable = c.probability_drivable;
+    e.occupant_track_ids.clear();
+    for (const Occupant& o : c.occupants) e.occupant_track_ids.push_back(o.track_id);
+  }
+}
+
+}  // namespace surround::dpdm
