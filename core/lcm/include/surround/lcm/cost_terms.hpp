@@ -1,0 +1,52 @@
+// The three cost terms of the seed's Sec. 7.4.1 as pure functions.
+#pragma once
+
+#include "surround/lcm/lcm_params.hpp"
+
+namespace surround::lcm {
+
+// Eq. 7.9: K (1 - P(D)).
+inline double spatial_cost(double probability_drivable, double gain) { return gain * (1.0 - probability_drivable); }
+
+// Eq. 7.10 solved for a: the constant acceleration [m/s^2] that puts the ego `distance` [m] ahead
+// of where constant speed would after `time` [s] (time > 0): a = 2 D / t^2.
+inline double distance_acceleration(double distance, double time) { return 2.0 * distance / (time * time); }
+
+// Eq. 7.11: a D with unit mass, >= 0 since a and D share their sign.
+inline double distance_cost(double acceleration, double distance) { return acceleration * distance; }
+
+// Eq. 7.12 for one vehicle in the lane the ego will be in.
+struct SafeDynamics {
+  bool pertinent = false;     // closing with TTC < tau
+  bool feasible = true;       // false: no acceleration within max_acceleration keeps a safe gap
+  double ttc = 0.0;           // [s] bumper-to-bumper time to collision; +inf when not closing
+  double acceleration = 0.0;  // [m/s^2] a_safe, toward the vehicle's speed
+  double time = 0.0;          // [s] t_safe = (v_o - v_ego) / a_safe
+  double distance = 0.0;      // [m] D_safe = a_safe t_safe^2 / 2
+  double cost = 0.0;          // a_safe D_safe = (v_o - v_ego)^2 / 2
+};
+
+// x_o [m]: the vehicle's centre relative to the ego's centre along the lane (ahead positive);
+// v_o, v_ego [m/s] over ground; lengths [m] give the bumper-to-bumper gap
+// g = |x_o| - (ego_length + other_length) / 2. With the room left beyond the safe headway,
+// r = g - min_gap - v_o t_s:
+//   - g < min_gap: infeasible (the ego would overlap or touch it);
+//   - not closing, i.e. (v_ego - v_o) sign(x_o) <= min_closing_speed (this covers the seed's
+//     singular v_ego = v_o, TTC = x_o / 0): not pertinent; still infeasible when r <= 0 unless the
+//     gap is opening (a vehicle held inside the safe headway);
+//   - TTC = g / closing speed >= tau: not pertinent;
+//   - else r <= 0 (the seed's v_o t_s = x_o, where a_safe divides by zero, and beyond it, where
+//     a_safe flips sign and would accelerate toward a slower leader): infeasible;
+//   - else a_safe = sign(v_o - v_ego) 3/2 (v_o - v_ego)^2 / r, infeasible beyond max_acceleration.
+// The seed writes the denominator v_o t_s - x_o, which is -r for a leader (x_o > 0, so a_safe < 0
+// behind a slower car); for a follower we use the same room r rather than v_o t_s + |x_o|, so that
+// the rule is the mirror image of the leader's.
+SafeDynamics safe_dynamics(double x_o, double v_o, double other_length, double v_ego, const LcmParams& params);
+
+// Whether the ego, accelerating at `acceleration` [m/s^2] from speed v_ego [m/s] for `time` [s] in
+// its own lane, keeps at least min_gap to a vehicle at relative centre offset x_o [m] with speed v_o
+// [m/s] at every instant (and never passes through it).
+bool keeps_gap_while_preparing(double x_o, double v_o, double other_length, double v_ego, double acceleration,
+                               double time, const LcmParams& params);
+
+}  // namespace surround::lcm

@@ -1,0 +1,34 @@
+// Parameters of the lane change / merge recommender, loaded from deploy/config/lcm.yaml.
+#pragma once
+
+#include "surround/common/config.hpp"
+#include "surround/common/status.hpp"
+
+namespace surround::lcm {
+
+struct LcmParams {
+  // Cost function (Sec. 7.4.1).
+  double spatial_cost_gain = 100.0;    // K of Eq. 7.9 (dimensionless)
+  int search_cells = 5;                // cells probed ahead and behind the ego: 5 x 5 m = 25 m
+  double preparation_time = 5.0;       // [s] t of Eq. 7.10: the 4-6 s a driver takes to change lanes
+  double ttc_threshold = 5.0;          // [s] tau of Eq. 7.12: only vehicles closing faster matter
+  double safe_time_gap = 1.0;          // [s] t_s of Eq. 7.12: headway kept after matching speeds
+  double min_gap = 2.0;                // [m] bumper-to-bumper gap below which a cell is infeasible
+  double safe_acceleration_gain = 1.5; // the 3/2 of Eq. 7.12 (3x the kinematic minimum 1/2)
+  double max_acceleration = 3.0;       // [m/s^2] |a| beyond this is infeasible (distance or safe)
+  double min_closing_speed = 0.1;      // [m/s] below this a vehicle is not closing (TTC infinite)
+  double infeasible_cost = 1000.0;     // cost of a cell no bounded acceleration makes safe
+  double max_valid_cost = 60.0;        // a recommendation costing more is invalid (Sec. 7.4.2)
+
+  // The ego vehicle.
+  double ego_length = 4.8;             // [m]
+  double ego_centre_z = 1.4;           // [m] from the rear axle (the ego frame's origin) forward to its centre
+};
+
+Status validate(const LcmParams& params);
+
+// Reads the keys of `section` (e.g. cfg.section("lcm")) over the defaults; errors name the key and
+// the allowed range. Call finish() on the root reader afterwards to catch unknown keys.
+Result<LcmParams> load_lcm_params(ConfigReader section);
+
+}  // namespace surround::lcm

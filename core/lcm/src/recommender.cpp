@@ -1,0 +1,216 @@
+#include "surround/lcm/recommender.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "surround/lcm/cost_terms.hpp"
+
+namespace surround::lcm {
+
+namespace {
+
+// A vehicle reduced to what the cost needs, along the lane.
+struct LaneVehicle {
+  double offset = 0.0;  // [m] its centre relative to the ego's centre, ahead positive
+  double speed = 0.0;   // [m/s] over ground along z
+  double length = 0.0;  // [m]
+};
+
+struct DirectionInput {
+  const dpdm::DrivabilityMap* map = nullptr;
+  const LcmParams* params = nullptr;
+  const ManeuverContext* context = nullptr;
+  const std::vector<LaneVehicle>* ego_lane = nullptr;
+  const std::vector<LaneVehicle>* target_lane = nullptr;
+  int target_lane_index = 0;  // -1 left, +1 right
+  int direction = 1;          // +1 forward, -1 rearward
+  double ego_speed = 0.0;     // [m/s]
+};
+
+// Algorithm 2's loop body for cell (i, j): spatial + distance + dynamics cost.
+CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j) {
+  const dpdm::DrivabilityMap& map = *in.map;
+  const LcmParams& p = *in.params;
+  const int lane = in_target_lane ? in.target_lane_index : 0;
+  const int row = map.ego_row() + in.direction * j;
+  CellCost c;
+  c.available = map.has_cell(row, lane);
+  if (!c.available) return c;
+  if (!in_target_lane && j == 0) return c;  // the ego's own cell: where it is, no cost
+
+  double probability = map.cell(row, lane).probability_drivable;
+  // A merge: the ego lane does not go on past its end.
+  if (!in_target_lane && map.row_start_z(row + 1) > in.context->ego_lane_end) probability = 0.0;
+  c.spatial = spatial_cost(probability, p.spatial_cost_gain);  // Eq. 7.9
+
+  // Eq. 7.10-7.11: reach the cell j cells ahead (or behind) of constant speed within t; the cell
+  // beside the ego needs no preparation (a constant-velocity change now).
+  const double distance = in.direction * j * map.cell_length();  // [m] D_j in the moving frame
+  c.preparation_time = j == 0 ? 0.0 : p.preparation_time;
+  c.preparation_acceleration = j == 0 ? 0.0 : distance_acceleration(distance, p.preparation_time);
+  c.distance = distance_cost(c.preparation_acceleration, distance);
+  bool feasible = std::abs(c.preparation_acceleration) <= p.max_acceleration;
+
+  // Eq. 7.12 against the vehicles of the cell's lane, at the moment the ego would reach the cell:
+  // everything predicted at constant speed over the preparation time.
+  const double speed_there = in.ego_speed + c.preparation_acceleration * c.preparation_time;  // [m/s]
+  double dynamics = 0.0;
+  double strongest_up = 0.0, strongest_down = 0.0;  // [m/s^2] a_safe > 0 and < 0 demanded
+  double up_time = 0.0, down_time = 0.0;            // [s]
+  const std::vector<LaneVehicle>& vehicles = in_target_lane ? *in.target_lane : *in.ego_lane;
+  for (const LaneVehicle& v : vehicles) {
+    if (!in_target_lane && !keeps_gap_while_preparing(v.offset, v.speed, v.length, in.ego_speed,
+                                                      c.preparation_acceleration, c.preparation_time, p)) {
+      feasible = false;
+    }
+    const double offset_there = v.offset + (v.speed - in.ego_speed) * c.preparation_time - distance;
+    const SafeDynamics s = safe_dynamics(offset_there, v.speed, v.length, speed_there, p);
+    if (!s.feasible) feasible = false;
+    if (!s.pertinent) continue;
+    dynamics += s.cost;
+    if (s.acceleration > strongest_up) {
+      strongest_up = s.acceleration;
+      up_time = s.time;
+    }
+    if (s.acceleration < strongest_down) {
+      strongest_down = s.acceleration;
+      down_time = s.time;
+    }
+  }
+  // A leader that asks for braking and a follower that asks for acceleration squeeze the gap shut.
+  if (strongest_up > 0.0 && strongest_down < 0.0) feasible = false;
+  c.safe_acceleration = strongest_up > 0.0 ? strongest_up : strongest_down;
+  c.safe_time = strongest_up > 0.0 ? up_time : down_time;
+  c.feasible = feasible;
+  c.dynamics = feasible ? dynamics : p.infeasible_cost;
+  c.local = c.spatial + c.distance + c.dynamics;
+  return c;
+}
+
+ManeuverPlan plan_direction(const DirectionInput& in, bool side_usable) {
+  const LcmParams& p = *in.params;
+  const int n = p.search_cells;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  ManeuverPlan plan;
+  std::array<std::vector<bool>, 2> switched_here;  // for i = 1: came from the ego lane at j
+  for (int i = 0; i < 2; ++i) {
+    plan.cells[i].assign(n + 1, CellCost{});
+    plan.cumulative[i].assign(n + 1, kInf);
+    switched_here[i].assign(n + 1, false);
+  }
+  if (!side_usable) return plan;
+
+  // Algorithm 2. cost(0, 0): the ego's cell; cost(1, 0): change lanes right beside it.
+  plan.cells[0][0] = evaluate_cell(in, false, 0);
+  plan.cumulative[0][0] = 0.0;
+  plan.cells[1][0] = evaluate_cell(in, true, 0);
+  if (plan.cells[1][0].available) {
+    plan.cumulative[1][0] = plan.cells[1][0].local;
+    switched_here[1][0] = true;
+  }
+  for (int j = 1; j <= n; ++j) {
+    const CellCost ego_cell = evaluate_cell(in, false, j);
+    const CellCost target_cell = evaluate_cell(in, true, j);
+    if (!ego_cell.available || !target_cell.available) break;
+    plan.cells[0][j] = ego_cell;
+    plan.cells[1][j] = target_cell;
+    plan.cumulative[0][j] = plan.cumulative[0][j - 1] + ego_cell.local;  // stay in the ego lane
+    const double switch_here = plan.cumulative[0][j];                    // B: switch lanes at j
+    const double stay = plan.cumulative[1][j - 1];                       // A: continue in the target lane
+    switched_here[1][j] = switch_here <= stay;
+    plan.cumulative[1][j] = std::min(switch_here, stay) + target_cell.local;
+  }
+
+  int best = -1;
+  for (int j = 0; j <= n; ++j) {
+    if (plan.cumulative[1][j] < (best < 0 ? kInf : plan.cumulative[1][best])) best = j;
+  }
+  if (best < 0) return plan;
+
+  const CellCost& target = plan.cells[1][best];
+  plan.cost = plan.cumulative[1][best];
+  plan.acceleration = target.preparation_acceleration + target.safe_acceleration;
+  plan.timing = std::max(target.preparation_time, target.safe_time);
+  plan.target_offset = in.direction * best;
+  plan.target_row = in.map->ego_row() + plan.target_offset;
+  plan.valid = plan.cost <= p.max_valid_cost;
+
+  // Back-track: along the target lane while the cell was reached by staying, then the ego lane.
+  std::vector<PathCell> reversed;
+  int j = best;
+  while (!switched_here[1][j]) {
+    reversed.push_back({in.target_lane_index, in.map->ego_row() + in.direction * j});
+    --j;
+  }
+  reversed.push_back({in.target_lane_index, in.map->ego_row() + in.direction * j});
+  for (; j >= 0; --j) reversed.push_back({0, in.map->ego_row() + in.direction * j});
+  plan.path.assign(reversed.rbegin(), reversed.rend());
+  return plan;
+}
+
+Recommendation to_recommendation(const ManeuverPlan& plan, Side side, ManeuverKind kind, bool usable) {
+  Recommendation r;
+  r.side = side;
+  r.kind = kind;
+  r.valid = usable && plan.valid;
+  r.cost = plan.cost;
+  r.acceleration = plan.acceleration;
+  r.timing = plan.timing;
+  r.target_row = plan.target_row;
+  return r;
+}
+
+}  // namespace
+
+std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double ego_speed, const LcmParams& params,
+                                       const ManeuverContext& context) {
+  std::array<SidePlan, 2> plans;
+  plans[0].side = Side::kLeft;
+  plans[1].side = Side::kRight;
+  const bool inputs_sane = std::isfinite(ego_speed) && ego_speed >= 0.0 && validate(params).ok();
+
+  // Vehicles by lane, relative to the ego's centre.
+  const int m = map.lanes_per_side();
+  std::vector<std::vector<LaneVehicle>> by_lane(2 * m + 1);
+  for (const dpdm::MapObject& o : map.objects()) {
+    if (o.lane == kLaneUnknown || o.lane < -m || o.lane > m) continue;
+    by_lane[o.lane + m].push_back({o.object.position.y() - params.ego_centre_z, o.object.velocity.y(), o.object.length});
+  }
+  static const std::vector<LaneVehicle> kNone;
+
+  for (SidePlan& sp : plans) {
+    const int target_lane = sp.side == Side::kLeft ? -1 : 1;
+    sp.kind = context.merge_side && *context.merge_side == sp.side ? ManeuverKind::kMerge : ManeuverKind::kLaneChange;
+    sp.lane_exists = m >= 1;
+    sp.crossing_allowed = sp.lane_exists && map.crossing_allowed(sp.side);
+    const bool usable = inputs_sane && sp.lane_exists && map.updated();
+    DirectionInput in;
+    in.map = &map;
+    in.params = &params;
+    in.context = &context;
+    in.ego_lane = m >= 0 ? &by_lane[m] : &kNone;
+    in.target_lane = sp.lane_exists ? &by_lane[target_lane + m] : &kNone;
+    in.target_lane_index = target_lane;
+    in.ego_speed = ego_speed;
+    in.direction = 1;
+    sp.forward = plan_direction(in, usable);
+    in.direction = -1;
+    sp.rearward = plan_direction(in, usable);
+    // Eq. 7.6: no recommendation across a solid or undetected boundary, whatever the cost says.
+    if (!sp.crossing_allowed) {
+      sp.forward.valid = false;
+      sp.rearward.valid = false;
+    }
+    const ManeuverPlan& better = sp.rearward.cost < sp.forward.cost ? sp.rearward : sp.forward;
+    sp.best = to_recommendation(better, sp.side, sp.kind, usable && sp.crossing_allowed);
+  }
+  return plans;
+}
+
+std::vector<Recommendation> recommend(const dpdm::DrivabilityMap& map, double ego_speed, const LcmParams& params,
+                                      const ManeuverContext& context) {
+  const std::array<SidePlan, 2> plans = plan_maneuvers(map, ego_speed, params, context);
+  return {plans[0].best, plans[1].best};
+}
+
+}  // namespace surround::lcm
