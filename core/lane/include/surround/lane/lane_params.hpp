@@ -1,0 +1,92 @@
+// Parameters of the lane tracker (core/lane), loaded from deploy/config/lane.yaml (section `lane`).
+#pragma once
+
+#include "surround/common/config.hpp"
+#include "surround/common/status.hpp"
+
+namespace surround::lane {
+
+// The road region the inverse perspective mapped (IPM) image covers, in the ego frame.
+struct IpmParams {
+  double x_min = -8.0;         // [m] lateral, left edge
+  double x_max = 8.0;          // [m] lateral, right edge
+  double z_min = 6.0;          // [m] longitudinal, near edge
+  double z_max = 40.0;         // [m] longitudinal, far edge
+  double resolution_x = 0.05;  // [m/px] across the road
+  double resolution_z = 0.10;  // [m/px] along the road (far rows are interpolated anyway)
+};
+
+struct FilterParams {
+  double sigma_px = 1.5;              // [px] scale of the second derivative of Gaussian (Eq. 5.4), IPM columns
+  double min_ridge_response = 5.0;    // grey levels: scale-normalised -G2 at theta_min a candidate needs
+  double max_marking_slope = 0.45;    // |dx/dz| of a marking's direction kept as a candidate
+};
+
+struct FitParams {
+  int ransac_iterations = 100;     // Section 5.3.1: 100 iterations of RANSAC
+  double inlier_tolerance = 0.15;  // [m] lateral residual of an inlier
+  int min_inliers = 12;            // candidates a boundary fit needs
+  double min_length = 3.0;         // [m] z extent the inliers of one boundary must span
+  double search_gate = 0.7;        // [m] lateral gate around a predicted boundary when tracked
+  int seed = 1;                    // RANSAC random stream (deterministic runs)
+};
+
+struct TrackParams {
+  // Process noise of Eq. 5.6 as standard deviations per sqrt(second).
+  double sigma_phi = 0.25;          // [m/sqrt(s)] lateral position in the lane
+  double sigma_phi_rate = 0.01;     // [1/sqrt(s)] d(phi)/d(distance travelled)
+  double sigma_slope = 0.03;        // [1/sqrt(s)] boundary slopes b_l, b_r
+  double sigma_curvature = 5e-4;    // [1/(m sqrt(s))] C of Eq. 5.5
+  double sigma_width = 0.05;        // [m/sqrt(s)] lane width
+  // Measurement noise of y = (X_l(0), X_r(0), b_l, b_r, C).
+  double meas_sigma_offset = 0.10;  // [m]
+  double meas_sigma_slope = 0.01;   // [-]
+  double meas_sigma_curvature = 3e-4;  // [1/m]
+  double default_speed = 0.0;       // [m/s] used when the caller gives no ego speed
+  double max_coast = 1.5;           // [s] a boundary without measurements for longer is dropped
+  double min_lane_width = 2.4;      // [m]
+  double max_lane_width = 5.0;      // [m]
+  double prior_lane_width = 3.6;    // [m] width assumed when only one ego boundary is seen
+  double lane_change_margin = 0.15; // [m] a boundary this far past the camera triggers a re-index
+};
+
+struct MarkingParams {
+  double z_max = 30.0;              // [m] the marking pattern is read from z_min of the IPM to here
+  double relative_threshold = 0.4;  // a row is painted when its response exceeds this share of the 90th percentile
+  double solid_coverage = 0.70;     // painted share of rows above which a boundary is solid
+  double min_coverage = 0.06;       // painted share below which it is not detected
+  double max_dot_length = 0.6;      // [m] painted runs shorter than this (on average) are Botts' dots
+  double smoothing = 0.2;           // weight of one frame's vote in the temporal filter, (0, 1]
+};
+
+struct CalibrationParams {
+  // Used only without a calibration file: a pinhole camera whose pitch and yaw come from the
+  // vanishing point estimated from the lanes.
+  double default_height = 1.3;          // [m] camera height above the road
+  double default_focal_ratio = 0.9;     // fx = fy = this * image width [px]
+  double horizon_smoothing = 0.1;       // weight of one frame's vanishing point, (0, 1]
+  double rebuild_threshold_px = 1.0;    // [px] the IPM maps are rebuilt when the vanishing point moves more
+  bool refine_with_calibration = false; // also refine pitch/yaw of a given calibration from the lanes
+};
+
+struct OutputParams {
+  double min_confidence = 0.3;  // boundaries below this confidence are not reported
+  double polyline_z_max = 80.0; // [m] the image polyline runs from the image bottom up to this distance
+  double polyline_step = 1.0;   // [m] spacing of polyline points on the ground
+};
+
+struct LaneParams {
+  IpmParams ipm;
+  FilterParams filter;
+  FitParams fit;
+  TrackParams track;
+  MarkingParams marking;
+  CalibrationParams calibration;
+  OutputParams output;
+};
+
+// Reads the keys of `section` (e.g. cfg.section("lane")) over the defaults; errors name the key
+// and its range. Call finish() on the root reader afterwards to catch unknown keys.
+Result<LaneParams> load_lane_params(ConfigReader section);
+
+}  // namespace surround::lane

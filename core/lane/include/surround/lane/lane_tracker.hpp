@@ -1,0 +1,62 @@
+// Lane detection and tracking from one forward camera (Section 5.3.1 of the seed):
+// IPM image -> steerable filters (Eq. 5.4) -> marking candidates -> RANSAC fit of Eq. 5.5 ->
+// Kalman tracking of Eq. 5.6 -> up to four boundaries as Eq. 7.1 clothoids with marking types.
+//
+//   auto tracker = surround::lane::LaneTracker::create(params, camera_or_nullopt);
+//   if (!tracker.ok()) return tracker.status();
+//   auto out = (*tracker)->process(bgr, t_ns, speed_mps, yaw_rate_rps);
+//   for (const LaneEstimate& lane : out->lanes) ...   // left to right
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <vector>
+
+#include "surround/camera/pinhole_camera.hpp"
+#include "surround/common/perception_result.hpp"
+#include "surround/common/status.hpp"
+#include "surround/common/types.hpp"
+#include "surround/lane/lane_params.hpp"
+
+namespace surround::lane {
+
+struct LaneFrameOutput {
+  std::vector<LaneEstimate> lanes;   // reported boundaries, ordered left to right
+  std::vector<StageTiming> timings;  // [s] per stage: camera, ipm, filter, candidates, fit, track, marking, output
+  bool valid = false;                // at least one boundary is reported
+  int lane_change = 0;               // -1: the ego vehicle entered the left lane this frame, +1: the right, 0: none
+  bool calibrated = false;           // a calibration was given (else the camera is estimated)
+  Eigen::Vector2d vanishing_point_px{0, 0};  // [px] of the camera used for this frame
+  int candidates = 0;                // marking candidates found in the IPM image
+};
+
+class LaneTracker {
+ public:
+  virtual ~LaneTracker() = default;
+
+  // Validates the parameters. Without a camera, a default one (CalibrationParams) is pitched and
+  // yawed to the vanishing point estimated from the first frames and refined from the lanes.
+  static Result<std::unique_ptr<LaneTracker>> create(const LaneParams& params,
+                                                     std::optional<camera::PinholeCamera> camera);
+
+  // One BGR (or grey) frame. Timestamps must not go backwards. ego_speed [m/s] drives Eq. 5.6's
+  // A matrix (TrackParams::default_speed without it); yaw_rate [rad/s], positive left, rotates the
+  // boundaries. Errors: empty image, wrong size for the calibration, time going backwards,
+  // non-finite or implausible speed/yaw rate.
+  virtual Result<LaneFrameOutput> process(const cv::Mat& bgr, TimestampNs t, std::optional<double> ego_speed,
+                                          std::optional<double> yaw_rate) = 0;
+
+  // Forgets every boundary (e.g. before an unrelated image); keeps the camera estimate.
+  virtual void reset_tracks() = 0;
+
+  // The camera used for the last frame (estimated or given); nullopt before the first frame.
+  virtual std::optional<camera::PinholeCamera> camera() const = 0;
+
+  // The last IPM grey image and its ridge strength (CV_8U, CV_32F), for debugging and tools.
+  virtual cv::Mat last_ipm() const = 0;
+  virtual cv::Mat last_ridge() const = 0;
+};
+
+}  // namespace surround::lane

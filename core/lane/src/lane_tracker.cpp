@@ -1,0 +1,715 @@
+#include "surround/lane/lane_tracker.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+#include "surround/lane/ground_homography.hpp"
+#include "surround/lane/lane_kalman.hpp"
+#include "surround/lane/marking_classifier.hpp"
+#include "surround/lane/road_model.hpp"
+#include "surround/lane/steerable_filter.hpp"
+#include "surround/lane/vanishing_point.hpp"
+
+namespace surround::lane {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Slots of the four boundaries, left to right.
+enum Slot : int { kLeftLeft = 0, kLeft = 1, kRight = 2, kRightRight = 3, kSlots = 4 };
+constexpr BoundaryPosition kSlotPosition[kSlots] = {BoundaryPosition::kLeftOfLeftLane, BoundaryPosition::kEgoLeft,
+                                                    BoundaryPosition::kEgoRight, BoundaryPosition::kRightOfRightLane};
+
+constexpr double kMaxSpeed = 100.0;     // [m/s] sanity gate on the ego speed
+constexpr double kMaxYawRate = 3.0;     // [rad/s] sanity gate on the yaw rate
+constexpr double kMaxDt = 5.0;          // [s] a longer gap starts the tracks afresh
+constexpr double kGateChi2 = 30.0;      // squared Mahalanobis gate of an ego measurement (5 dof, generous)
+constexpr int kVanishingPointFrames = 15;  // frames with an image-based vanishing point before lanes take over
+
+// An outer boundary relative to its ego neighbour: X_outer(z) = X_ego(z) -+ (d + e z).
+struct OuterBoundary {
+  bool active = false;
+  double d = 3.6;         // [m] adjacent lane width at z = 0
+  double e = 0.0;         // [-] its change per metre
+  double var_d = 0.25;    // [m^2]
+};
+
+struct SlotState {
+  double confidence = 0;
+  double last_seen = -1e9;  // [s]
+  bool seen_this_frame = false;
+  MarkingTypeFilter marking;
+  BoundaryFit fit;  // this frame's fit (valid or not)
+};
+
+struct Candidate {
+  double x, z, w;
+};
+
+class LaneTrackerImpl final : public LaneTracker {
+ public:
+  LaneTrackerImpl(const LaneParams& p, std::optional<camera::PinholeCamera> cam)
+      : p_(p), given_(std::move(cam)), bank_(p.filter.sigma_px), kf_(p.track), rng_(p.fit.seed) {}
+
+  Result<LaneFrameOutput> process(const cv::Mat& bgr, TimestampNs t, std::optional<double> ego_speed,
+                                  std::optional<double> yaw_rate) override;
+  void reset_tracks() override {
+    kf_.reset();
+    for (auto& s : slots_) s = SlotState{};
+    outer_[0] = outer_[1] = OuterBoundary{};
+    has_time_ = false;
+  }
+  std::optional<camera::PinholeCamera> camera() const override { return camera_; }
+  cv::Mat last_ipm() const override { return ipm_grey_; }
+  cv::Mat last_ridge() const override { return ridge_; }
+
+ private:
+  Status update_camera(const cv::Mat& bgr);
+  void find_candidates();
+  bool initialise_ego(double now);
+  void track_ego(double now);
+  void track_outer(double now);
+  void check_lane_change(LaneFrameOutput& out);
+  void classify_markings();
+  void refine_vanishing_point();
+  void output(LaneFrameOutput& out) const;
+
+  double slot_x(int slot, double z) const;
+  BoundaryFit slot_fit_model(int slot) const;  // a, b of the tracked boundary with the shared C
+  void gate_candidates(std::vector<MarkingPoint>& pts, const std::array<bool, kSlots>& use, double gate) const;
+  RansacOptions ransac_options() const;
+
+  LaneParams p_;
+  std::optional<camera::PinholeCamera> given_;
+  std::optional<camera::PinholeCamera> camera_;
+  std::optional<IpmMapper> mapper_;
+  SteerableFilterBank bank_;
+  LaneKalmanFilter kf_;
+  std::mt19937 rng_;
+
+  std::optional<Eigen::Vector2d> vp_;      // estimated vanishing point [px]
+  Eigen::Vector2d vp_used_{0, 0};          // the one the current camera was built with
+  int vp_frames_ = 0;
+  int frame_ = 0;
+
+  bool has_time_ = false;
+  TimestampNs last_t_ = 0;
+  double speed_ = 0, yaw_rate_ = 0, dt_ = 0;
+
+  cv::Mat ipm_bgr_, ipm_grey_, ridge_;
+  SteerableResponses resp_;
+  std::vector<Candidate> cands_;
+  std::array<SlotState, kSlots> slots_;
+  OuterBoundary outer_[2];  // [0] left of the left lane, [1] right of the right lane
+  double ego_fit_C_ = 0;
+  double camera_x_ = 0;     // [m] lateral position of the camera
+  double camera_z_ = 1.5;   // [m] longitudinal position of the camera
+};
+
+RansacOptions LaneTrackerImpl::ransac_options() const {
+  RansacOptions o;
+  o.iterations = p_.fit.ransac_iterations;
+  o.tolerance = p_.fit.inlier_tolerance;
+  o.min_inliers = p_.fit.min_inliers;
+  o.min_length = p_.fit.min_length;
+  o.max_slope = 0.5;
+  o.max_curvature = 0.01;
+  return o;
+}
+
+Status LaneTrackerImpl::update_camera(const cv::Mat& bgr) {
+  if (given_) {
+    const auto& in = given_->intrinsics();
+    if (in.width_px != bgr.cols || in.height_px != bgr.rows) {
+      return invalid_argument("lane: the image is " + std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) +
+                              " px but the calibration is for " + std::to_string(in.width_px) + "x" +
+                              std::to_string(in.height_px) + "; give the calibration of this camera or none");
+    }
+    if (!camera_) {
+      camera_ = given_;
+      vp_used_ = forward_vanishing_point(*camera_);
+      vp_ = vp_used_;
+    }
+  } else if (camera_ && (camera_->intrinsics().width_px != bgr.cols || camera_->intrinsics().height_px != bgr.rows)) {
+    camera_.reset();  // a new image size: start the estimate again
+    mapper_.reset();
+    vp_.reset();
+    vp_frames_ = 0;
+  }
+  const bool estimate = !given_ || p_.calibration.refine_with_calibration;
+  if (!given_ && !camera_) {
+    camera::Intrinsics in;
+    in.width_px = bgr.cols;
+    in.height_px = bgr.rows;
+    in.fx_px = in.fy_px = p_.calibration.default_focal_ratio * bgr.cols;
+    in.cx_px = 0.5 * bgr.cols;
+    in.cy_px = 0.5 * bgr.rows;
+    camera_ = camera_from_vanishing_point(in, p_.calibration.default_height, {in.cx_px, 0.45 * bgr.rows});
+    vp_used_ = forward_vanishing_point(*camera_);
+  }
+  // Image-based vanishing point for the first frames, and whenever no ego lane is tracked.
+  if (estimate && !given_ && (vp_frames_ < kVanishingPointFrames || !kf_.initialised())) {
+    if (auto vp = estimate_vanishing_point(bgr)) {
+      const double a = vp_ ? std::max(p_.calibration.horizon_smoothing, 1.0 / (vp_frames_ + 1)) : 1.0;
+      vp_ = vp_ ? Eigen::Vector2d((1 - a) * *vp_ + a * vp->point_px) : vp->point_px;
+      ++vp_frames_;
+    }
+  }
+  if (estimate && vp_ && (*vp_ - vp_used_).norm() > p_.calibration.rebuild_threshold_px) {
+    camera_ = camera_from_vanishing_point(camera_->intrinsics(), camera_->extrinsics().height, *vp_);
+    if (given_) {  // keep the calibration's mounting position
+      camera::Extrinsics ex = given_->extrinsics();
+      ex.pitch = camera_->extrinsics().pitch;
+      ex.yaw = camera_->extrinsics().yaw;
+      camera_ = camera::PinholeCamera(given_->intrinsics(), ex);
+    }
+    vp_used_ = *vp_;
+    mapper_.reset();
+  }
+  if (!mapper_) {
+    auto m = IpmMapper::create(*camera_, p_.ipm);
+    if (!m.ok()) return m.status();
+    mapper_ = std::move(*m);
+    camera_x_ = camera_->extrinsics().lateral_offset;
+    camera_z_ = camera_->extrinsics().forward_offset;
+  }
+  return Status::ok_status();
+}
+
+void LaneTrackerImpl::find_candidates() {
+  cands_.clear();
+  const double min_r = p_.filter.min_ridge_response;
+  const double rx = p_.ipm.resolution_x, rz = p_.ipm.resolution_z;
+  const cv::Mat& valid = mapper_->valid_mask();
+  for (int j = 0; j < ridge_.rows; ++j) {
+    const float* r = ridge_.ptr<float>(j);
+    const std::uint8_t* ok = valid.ptr<std::uint8_t>(j);
+    const double z = mapper_->z_of_row(j);
+    for (int i = 2; i + 2 < ridge_.cols; ++i) {
+      const float v = r[i];
+      if (v < min_r || v < r[i - 1] || v <= r[i + 1] || !ok[i]) continue;
+      // Orientation gate: the stripe runs along theta_max; (cos, sin) of it in (x, z) metres.
+      const float gxx = resp_.gxx.at<float>(j, i), gyy = resp_.gyy.at<float>(j, i), gxy = resp_.gxy.at<float>(j, i);
+      const double th = SteerableFilterBank::max_response_angle(gxx, gyy, gxy);
+      const double dx = std::cos(th) * rx, dz = std::sin(th) * rz;
+      if (std::abs(dx) > p_.filter.max_marking_slope * std::abs(dz)) continue;
+      // Sub-pixel peak along x.
+      const double den = r[i - 1] - 2.0 * v + r[i + 1];
+      const double off = den < 0 ? 0.5 * (r[i - 1] - r[i + 1]) / den : 0.0;
+      cands_.push_back({mapper_->x_of_col(i + off), z, v});
+    }
+  }
+}
+
+double LaneTrackerImpl::slot_x(int slot, double z) const {
+  switch (slot) {
+    case kLeft: return kf_.left_x(z);
+    case kRight: return kf_.right_x(z);
+    case kLeftLeft: return kf_.left_x(z) - (outer_[0].d + outer_[0].e * z);
+    default: return kf_.right_x(z) + (outer_[1].d + outer_[1].e * z);
+  }
+}
+
+BoundaryFit LaneTrackerImpl::slot_fit_model(int slot) const {
+  BoundaryFit f;
+  f.a = slot_x(slot, 0.0);
+  f.b = slot_x(slot, 1.0) - f.a - kf_.state()(kCurvature);
+  return f;
+}
+
+void LaneTrackerImpl::gate_candidates(std::vector<MarkingPoint>& pts, const std::array<bool, kSlots>& use,
+                                      double gate) const {
+  pts.clear();
+  for (const Candidate& c : cands_) {
+    int best = -1;
+    double best_d = gate;
+    for (int s = 0; s < kSlots; ++s) {
+      if (!use[s]) continue;
+      const double d = std::abs(c.x - slot_x(s, c.z));
+      if (d < best_d) {
+        best_d = d;
+        best = s;
+      }
+    }
+    if (best >= 0) pts.push_back({c.x, c.z, c.w, best});
+  }
+}
+
+// Finds the ego boundaries without a track: a histogram of candidates over x, sheared by a range of
+// headings; the best pair of peaks straddling the camera with a plausible width (or one peak).
+bool LaneTrackerImpl::initialise_ego(double now) {
+  const double bin = 0.1;  // [m]
+  const int nb = static_cast<int>((p_.ipm.x_max - p_.ipm.x_min) / bin);
+  const double z0 = p_.ipm.z_min, z1 = std::min(p_.ipm.z_max, p_.ipm.z_min + 20.0);
+  double best_score = 0;
+  double best_h = 0, best_l = NAN, best_r = NAN;
+  std::vector<double> hist(nb);
+  for (double h = -0.15; h <= 0.1501; h += 0.025) {
+    std::fill(hist.begin(), hist.end(), 0.0);
+    for (const Candidate& c : cands_) {
+      if (c.z < z0 || c.z > z1) continue;
+      const int b = static_cast<int>((c.x - h * (c.z - z0) - p_.ipm.x_min) / bin);
+      if (b >= 0 && b < nb) hist[b] += c.w;
+    }
+    std::vector<double> sm(nb, 0.0);
+    for (int b = 1; b + 1 < nb; ++b) sm[b] = 0.25 * hist[b - 1] + 0.5 * hist[b] + 0.25 * hist[b + 1];
+    const double min_peak = p_.fit.min_inliers * p_.filter.min_ridge_response;
+    std::vector<std::pair<double, double>> peaks;  // (x at z0, value)
+    for (int b = 1; b + 1 < nb; ++b) {
+      if (sm[b] >= min_peak && sm[b] >= sm[b - 1] && sm[b] > sm[b + 1]) {
+        peaks.push_back({p_.ipm.x_min + (b + 0.5) * bin, sm[b]});
+      }
+    }
+    const double cx = camera_x_ + h * (camera_z_ - z0);
+    for (const auto& [xl, vl] : peaks) {
+      if (xl >= cx) continue;
+      for (const auto& [xr, vr] : peaks) {
+        if (xr <= cx) continue;
+        const double w = xr - xl;
+        if (w < p_.track.min_lane_width || w > p_.track.max_lane_width) continue;
+        const double s = (vl + vr) * (1.0 - 0.15 * std::abs(w - p_.track.prior_lane_width));
+        if (s > best_score) {
+          best_score = s;
+          best_h = h;
+          best_l = xl;
+          best_r = xr;
+        }
+      }
+    }
+    // One side only: the strongest peak within a lane width of the camera, scored at a discount.
+    for (const auto& [x, v] : peaks) {
+      if (std::abs(x - cx) > p_.track.max_lane_width * 0.75 || std::abs(x - cx) < 0.3) continue;
+      const double s = 0.6 * v;
+      if (s > best_score) {
+        best_score = s;
+        best_h = h;
+        best_l = x < cx ? x : NAN;
+        best_r = x > cx ? x : NAN;
+      }
+    }
+  }
+  if (best_score <= 0) return false;
+  // Gate candidates to the initial straight lines and fit Eq. 5.5.
+  std::vector<MarkingPoint> pts;
+  const double gate = p_.fit.search_gate;
+  for (const Candidate& c : cands_) {
+    const double grow = 1.0 + (c.z - z0) / 15.0;  // allow for curvature far away
+    for (int s = 0; s < 2; ++s) {
+      const double x0 = s == 0 ? best_l : best_r;
+      if (std::isnan(x0)) continue;
+      if (std::abs(c.x - (x0 + best_h * (c.z - z0))) < gate * grow) pts.push_back({c.x, c.z, c.w, s});
+    }
+  }
+  RoadFit fit = fit_road_model(pts, 2, ransac_options(), rng_);
+  if (!fit.valid) return false;
+  const bool hl = fit.boundaries[0].valid, hr = fit.boundaries[1].valid;
+  if (hl && hr) {
+    const double w = fit.boundaries[1].a - fit.boundaries[0].a;
+    if (w < p_.track.min_lane_width || w > p_.track.max_lane_width) return false;
+  }
+  LaneMeasurement y;
+  y << fit.boundaries[0].a, fit.boundaries[1].a, fit.boundaries[0].b, fit.boundaries[1].b, fit.C;
+  kf_.initialise(y, hl, hr);
+  ego_fit_C_ = fit.C;
+  slots_[kLeft].fit = fit.boundaries[0];
+  slots_[kRight].fit = fit.boundaries[1];
+  for (int s : {kLeft, kRight}) {
+    SlotState& st = slots_[s];
+    st.marking.reset();
+    st.seen_this_frame = st.fit.valid;
+    st.confidence = 0;
+    if (st.fit.valid) st.last_seen = now;
+  }
+  return true;
+}
+
+void LaneTrackerImpl::track_ego(double now) {
+  std::vector<MarkingPoint> pts;
+  // The gate widens with the lateral uncertainty.
+  const double sigma = std::sqrt(kf_.covariance()(kPhi, kPhi));
+  const double gate = std::clamp(p_.fit.search_gate * 0.6 + 2.0 * sigma, 0.3, 1.2 * p_.fit.search_gate + 0.3);
+  std::array<bool, kSlots> use = {outer_[0].active, true, true, outer_[1].active};
+  gate_candidates(pts, use, gate);
+  std::vector<MarkingPoint> ego;
+  for (const auto& q : pts) {
+    if (q.boundary == kLeft || q.boundary == kRight) ego.push_back({q.x, q.z, q.weight, q.boundary - kLeft});
+  }
+  RoadFit fit = fit_road_model(ego, 2, ransac_options(), rng_);
+  bool hl = fit.boundaries[0].valid, hr = fit.boundaries[1].valid;
+  if (hl || hr) {
+    LaneMeasurement y;
+    y << fit.boundaries[0].a, fit.boundaries[1].a, fit.boundaries[0].b, fit.boundaries[1].b, fit.C;
+    if (hl && hr) {
+      const double w = y(kOffsetRight) - y(kOffsetLeft);
+      if (w < p_.track.min_lane_width || w > p_.track.max_lane_width) hl = hr = false;
+    }
+    if ((hl || hr) && kf_.mahalanobis_squared(y, hl, hr) > kGateChi2) {
+      // Keep the better-supported side only, if it alone agrees.
+      const bool keep_left = fit.boundaries[0].inlier_weight >= fit.boundaries[1].inlier_weight;
+      hl = hl && keep_left;
+      hr = hr && !keep_left;
+      if ((hl || hr) && kf_.mahalanobis_squared(y, hl, hr) > kGateChi2) hl = hr = false;
+    }
+    if (hl || hr) {
+      kf_.update(y, hl, hr);
+      ego_fit_C_ = fit.C;
+    }
+  }
+  fit.boundaries[0].valid = hl;
+  fit.boundaries[1].valid = hr;
+  slots_[kLeft].fit = fit.boundaries[0];
+  slots_[kRight].fit = fit.boundaries[1];
+  slots_[kLeft].seen_this_frame = hl;
+  slots_[kRight].seen_this_frame = hr;
+  if (hl) slots_[kLeft].last_seen = now;
+  if (hr) slots_[kRight].last_seen = now;
+}
+
+void LaneTrackerImpl::track_outer(double now) {
+  const double C = kf_.state()(kCurvature);
+  for (int side = 0; side < 2; ++side) {
+    const int slot = side == 0 ? kLeftLeft : kRightRight;
+    const int inner = side == 0 ? kLeft : kRight;
+    const double sign = side == 0 ? -1.0 : 1.0;  // outward
+    OuterBoundary& ob = outer_[side];
+    SlotState& st = slots_[slot];
+    st.seen_this_frame = false;
+    st.fit = BoundaryFit{};
+    // Inner boundary must be tracked (seen recently) for its neighbour to be searched.
+    if (now - slots_[inner].last_seen > p_.track.max_coast) {
+      ob.active = false;
+      continue;
+    }
+    std::vector<MarkingPoint> pts;
+    if (ob.active) {
+      const double gate = std::clamp(0.3 + 2.0 * std::sqrt(ob.var_d), 0.3, 1.0);
+      for (const Candidate& c : cands_) {
+        const double pred = slot_x(slot, c.z);
+        const double inner_x = slot_x(inner, c.z);
+        if (std::abs(c.x - pred) < gate && sign * (c.x - inner_x) > 1.5) pts.push_back({c.x, c.z, c.w, 0});
+      }
+    } else {
+      // Search: histogram of the outward distance from the inner boundary.
+      const double bin = 0.1;
+      const int nb = static_cast<int>((p_.track.max_lane_width - p_.track.min_lane_width) / bin) + 1;
+      std::vector<double> hist(nb, 0.0);
+      for (const Candidate& c : cands_) {
+        const double d = sign * (c.x - slot_x(inner, c.z));
+        const int b = static_cast<int>((d - p_.track.min_lane_width) / bin);
+        if (b >= 0 && b < nb) hist[b] += c.w;
+      }
+      int bb = -1;
+      double bv = p_.fit.min_inliers * p_.filter.min_ridge_response;
+      for (int b = 0; b < nb; ++b) {
+        const double v = (b > 0 ? hist[b - 1] : 0) * 0.5 + hist[b] + (b + 1 < nb ? hist[b + 1] : 0) * 0.5;
+        if (v > bv) {
+          bv = v;
+          bb = b;
+        }
+      }
+      if (bb < 0) continue;
+      const double d0 = p_.track.min_lane_width + (bb + 0.5) * bin;
+      for (const Candidate& c : cands_) {
+        const double d = sign * (c.x - slot_x(inner, c.z));
+        if (std::abs(d - d0) < 0.5) pts.push_back({c.x, c.z, c.w, 0});
+      }
+    }
+    RoadFit fit = fit_road_model(pts, 1, ransac_options(), rng_, C);
+    if (!fit.valid) continue;
+    const BoundaryFit& bf = fit.boundaries[0];
+    const BoundaryFit inner_model = slot_fit_model(inner);
+    const double d_meas = sign * (bf.a - inner_model.a);
+    const double e_meas = sign * (bf.b - inner_model.b);
+    if (d_meas < p_.track.min_lane_width || d_meas > p_.track.max_lane_width || std::abs(e_meas) > 0.1) continue;
+    if (!ob.active) {
+      ob = OuterBoundary{true, d_meas, e_meas, 0.05};
+      st.marking.reset();
+      st.confidence = 0;
+    } else {
+      // Scalar Kalman update of d (random walk); e low-passed.
+      const double r = p_.track.meas_sigma_offset * p_.track.meas_sigma_offset * 2.0;
+      const double k = ob.var_d / (ob.var_d + r);
+      ob.d += k * (d_meas - ob.d);
+      ob.var_d *= (1 - k);
+      ob.e += 0.3 * (e_meas - ob.e);
+    }
+    st.fit = bf;
+    st.seen_this_frame = true;
+    st.last_seen = now;
+  }
+  for (int side = 0; side < 2; ++side) {
+    OuterBoundary& ob = outer_[side];
+    ob.var_d = std::min(1.0, ob.var_d + p_.track.sigma_width * p_.track.sigma_width * dt_ * 4.0);
+    if (ob.active && now - slots_[side == 0 ? kLeftLeft : kRightRight].last_seen > p_.track.max_coast) ob.active = false;
+  }
+}
+
+// Re-index when the camera has crossed a boundary: the boundaries shift by one slot.
+void LaneTrackerImpl::check_lane_change(LaneFrameOutput& out) {
+  const double m = p_.track.lane_change_margin;
+  const double xl = kf_.left_x(camera_z_) - camera_x_, xr = kf_.right_x(camera_z_) - camera_x_;
+  LaneState& l = kf_.mutable_state();
+  LaneCovariance& P = kf_.mutable_covariance();
+  const double W = l(kWidth);
+  if (xl > m) {  // into the left lane: old left becomes the right boundary
+    const double new_w = outer_[0].active ? outer_[0].d : W;
+    const double right_a = l(kPhi) - 0.5 * W;
+    const double b_l = l(kSlopeLeft);
+    outer_[1] = OuterBoundary{true, W, l(kSlopeRight) - b_l, 0.05};
+    l(kSlopeRight) = b_l;
+    l(kSlopeLeft) = b_l - (outer_[0].active ? outer_[0].e : 0.0);
+    l(kWidth) = new_w;
+    l(kPhi) = right_a - 0.5 * new_w;
+    slots_[kRightRight] = slots_[kRight];
+    slots_[kRight] = slots_[kLeft];
+    slots_[kLeft] = slots_[kLeftLeft];
+    slots_[kLeftLeft] = SlotState{};
+    outer_[0] = OuterBoundary{};
+    out.lane_change = -1;
+  } else if (xr < -m) {  // into the right lane
+    const double new_w = outer_[1].active ? outer_[1].d : W;
+    const double left_a = l(kPhi) + 0.5 * W;
+    const double b_r = l(kSlopeRight);
+    outer_[0] = OuterBoundary{true, W, b_r - l(kSlopeLeft), 0.05};
+    l(kSlopeLeft) = b_r;
+    l(kSlopeRight) = b_r + (outer_[1].active ? outer_[1].e : 0.0);
+    l(kWidth) = new_w;
+    l(kPhi) = left_a + 0.5 * new_w;
+    slots_[kLeftLeft] = slots_[kLeft];
+    slots_[kLeft] = slots_[kRight];
+    slots_[kRight] = slots_[kRightRight];
+    slots_[kRightRight] = SlotState{};
+    outer_[1] = OuterBoundary{};
+    out.lane_change = +1;
+  } else {
+    return;
+  }
+  // The shuffled state is less certain than the filtered one.
+  P(kPhi, kPhi) += 0.1;
+  P(kWidth, kWidth) += 0.1;
+  P(kSlopeLeft, kSlopeLeft) += 1e-4;
+  P(kSlopeRight, kSlopeRight) += 1e-4;
+}
+
+void LaneTrackerImpl::classify_markings() {
+  const int r_far = std::max(0, static_cast<int>(std::lround(mapper_->row_of_z(p_.marking.z_max))));
+  const int r_near = ridge_.rows - 1;
+  const int half = std::max(1, static_cast<int>(std::lround(0.1 / p_.ipm.resolution_x)));
+  std::vector<float> profile;
+  for (int s = 0; s < kSlots; ++s) {
+    SlotState& st = slots_[s];
+    const bool tracked = (s == kLeft || s == kRight) ? kf_.initialised() : outer_[s == kLeftLeft ? 0 : 1].active;
+    if (!tracked) continue;
+    profile.clear();
+    const cv::Mat& valid = mapper_->valid_mask();
+    for (int j = r_far; j <= r_near; ++j) {
+      const double z = mapper_->z_of_row(j);
+      const int c = static_cast<int>(std::lround(mapper_->col_of_x(slot_x(s, z))));
+      if (c - half < 0 || c + half >= ridge_.cols || !valid.at<std::uint8_t>(j, c)) continue;
+      const float* r = ridge_.ptr<float>(j);
+      float m = 0;
+      for (int i = c - half; i <= c + half; ++i) m = std::max(m, r[i]);
+      profile.push_back(m);
+    }
+    if (profile.size() < 10) continue;
+    const MarkingProfileFeatures f = marking_features(profile, p_.ipm.resolution_z, p_.marking, p_.filter.min_ridge_response);
+    const MarkingType vote = classify_marking(f, p_.marking, p_.filter.min_ridge_response);
+    st.marking.update(vote, p_.marking.smoothing);
+    // Confidence: low-pass of this frame's support (painted share and fit length).
+    double q = 0;
+    if (st.seen_this_frame) {
+      const double span = (p_.ipm.z_max - p_.ipm.z_min);
+      const double len = std::clamp((st.fit.z_max - st.fit.z_min) / (0.5 * span), 0.0, 1.0);
+      q = std::clamp(0.5 + 0.5 * len + f.coverage, 0.0, 1.0);
+    }
+    st.confidence = st.confidence <= 0 ? q : 0.7 * st.confidence + 0.3 * q;
+  }
+}
+
+void LaneTrackerImpl::refine_vanishing_point() {
+  if (given_ && !p_.calibration.refine_with_calibration) return;
+  if (!slots_[kLeft].seen_this_frame || !slots_[kRight].seen_this_frame) return;
+  // The two ego boundaries as straight lines over the near range, in the image; their intersection.
+  const double za = p_.ipm.z_min + 2.0, zb = std::min(p_.ipm.z_max, za + 15.0);
+  Eigen::Vector3d lines[2];
+  for (int s = 0; s < 2; ++s) {
+    const int slot = s == 0 ? kLeft : kRight;
+    auto a = camera_->project(slot_x(slot, za), za, 0.0), b = camera_->project(slot_x(slot, zb), zb, 0.0);
+    if (!a || !b) return;
+    lines[s] = a->homogeneous().cross(b->homogeneous());
+  }
+  const Eigen::Vector3d x = lines[0].cross(lines[1]);
+  if (std::abs(x.z()) < 1e-9) return;
+  const Eigen::Vector2d vp = x.hnormalized();
+  const auto& in = camera_->intrinsics();
+  if (!(vp.allFinite()) || vp.x() < 0 || vp.x() > in.width_px || vp.y() < 0 || vp.y() > in.height_px) return;
+  const double a = 0.5 * p_.calibration.horizon_smoothing;
+  vp_ = vp_ ? Eigen::Vector2d((1 - a) * *vp_ + a * vp) : vp;
+}
+
+void LaneTrackerImpl::output(LaneFrameOutput& out) const {
+  if (!kf_.initialised()) return;
+  const auto& in = camera_->intrinsics();
+  // Polyline from the ground under the image bottom row up to polyline_z_max.
+  double z_start = p_.ipm.z_min;
+  if (auto g = camera_->ground_point(in.cx_px, in.height_px - 1.0)) z_start = std::max(camera_z_ + 0.5, g->y() - 2.0);
+  const double C = kf_.state()(kCurvature);
+  for (int s = 0; s < kSlots; ++s) {
+    const SlotState& st = slots_[s];
+    const bool tracked = (s == kLeft || s == kRight) ? true : outer_[s == kLeftLeft ? 0 : 1].active;
+    if (!tracked || st.confidence < p_.output.min_confidence) continue;
+    LaneEstimate e;
+    const BoundaryFit f = slot_fit_model(s);
+    e.boundary.position = kSlotPosition[s];
+    e.boundary.lateral_offset = f.a;
+    e.boundary.heading = std::atan(f.b);
+    e.boundary.curvature = 2.0 * C;  // Eq. 5.5's C Z^2 = C0 Z^2 / 2 of Eq. 7.1
+    e.boundary.curvature_rate = 0.0;
+    e.boundary.marking = st.marking.current();
+    e.boundary.confidence = std::clamp(st.confidence, 0.0, 1.0);
+    // Steps shrink near the camera, where a metre spans many rows; the first point inside the image
+    // is joined to the image border along the segment from the previous one.
+    std::optional<Eigen::Vector2d> prev;
+    const double w = in.width_px - 1.0, h = in.height_px - 1.0;
+    auto inside = [&](const Eigen::Vector2d& q) { return q.x() >= 0 && q.x() <= w && q.y() >= 0 && q.y() <= h; };
+    for (double z = z_start; z <= p_.output.polyline_z_max + 1e-9;
+         z += std::clamp(0.05 * z, 0.1, p_.output.polyline_step)) {
+      auto uv = camera_->project(lane_boundary_x(e.boundary, z), z, 0.0);
+      if (!uv) continue;
+      if (inside(*uv)) {
+        if (e.image_polyline.empty() && prev && !inside(*prev)) {
+          // Bisect the segment prev -> uv to the border.
+          Eigen::Vector2d a = *prev, b = *uv;
+          for (int it = 0; it < 30; ++it) {
+            const Eigen::Vector2d m = 0.5 * (a + b);
+            (inside(m) ? b : a) = m;
+          }
+          e.image_polyline.push_back(b);
+        }
+        e.image_polyline.push_back(*uv);
+      } else if (!e.image_polyline.empty()) {
+        break;  // left the image again (far end or the side)
+      }
+      prev = uv;
+    }
+    std::sort(e.image_polyline.begin(), e.image_polyline.end(),
+              [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.y() < b.y(); });
+    if (e.image_polyline.size() < 2) continue;
+    out.lanes.push_back(std::move(e));
+  }
+  out.valid = !out.lanes.empty();
+}
+
+Result<LaneFrameOutput> LaneTrackerImpl::process(const cv::Mat& bgr, TimestampNs t, std::optional<double> ego_speed,
+                                                 std::optional<double> yaw_rate) {
+  if (bgr.empty()) return invalid_argument("lane: empty image");
+  if (bgr.depth() != CV_8U || (bgr.channels() != 3 && bgr.channels() != 1)) {
+    return invalid_argument("lane: the image must be 8-bit BGR or grey");
+  }
+  if (has_time_ && t < last_t_) {
+    return out_of_range("lane: timestamp " + std::to_string(t) + " ns is before the previous frame's " +
+                        std::to_string(last_t_) + " ns");
+  }
+  if (ego_speed && (!std::isfinite(*ego_speed) || std::abs(*ego_speed) > kMaxSpeed)) {
+    return invalid_argument("lane: ego speed must be finite and within +-100 m/s");
+  }
+  if (yaw_rate && (!std::isfinite(*yaw_rate) || std::abs(*yaw_rate) > kMaxYawRate)) {
+    return invalid_argument("lane: yaw rate must be finite and within +-3 rad/s");
+  }
+  LaneFrameOutput out;
+  auto stamp = Clock::now();
+  auto lap = [&](const char* stage) {
+    const auto now = Clock::now();
+    out.timings.push_back({stage, std::chrono::duration<double>(now - stamp).count()});
+    stamp = now;
+  };
+
+  SURROUND_RETURN_IF_ERROR(update_camera(bgr));
+  lap("camera");
+
+  mapper_->warp(bgr, ipm_bgr_);
+  if (ipm_bgr_.channels() == 3) cv::cvtColor(ipm_bgr_, ipm_grey_, cv::COLOR_BGR2GRAY);
+  else ipm_grey_ = ipm_bgr_;
+  lap("ipm");
+
+  bank_.apply(ipm_grey_, resp_);
+  SteerableFilterBank::ridge_strength(resp_, ridge_);
+  lap("filter");
+
+  find_candidates();
+  out.candidates = static_cast<int>(cands_.size());
+  lap("candidates");
+
+  const double now = ns_to_seconds(t);
+  dt_ = has_time_ ? ns_to_seconds(t - last_t_) : 0.0;
+  if (dt_ > kMaxDt) reset_tracks();
+  has_time_ = true;
+  last_t_ = t;
+  speed_ = ego_speed.value_or(p_.track.default_speed);
+  yaw_rate_ = yaw_rate.value_or(0.0);
+  for (auto& s : slots_) s.seen_this_frame = false;
+  if (kf_.initialised()) {
+    kf_.predict(dt_, speed_, yaw_rate_);
+    track_ego(now);
+  } else {
+    initialise_ego(now);
+  }
+  lap("fit");
+
+  if (kf_.initialised()) {
+    track_outer(now);
+    check_lane_change(out);
+    // Both ego sides unseen for too long: the lane is lost.
+    if (now - slots_[kLeft].last_seen > p_.track.max_coast && now - slots_[kRight].last_seen > p_.track.max_coast) {
+      reset_tracks();
+      has_time_ = true;
+      last_t_ = t;
+    }
+  }
+  lap("track");
+
+  if (kf_.initialised()) classify_markings();
+  for (int s = 0; s < kSlots; ++s) {
+    if (now - slots_[s].last_seen > p_.track.max_coast) slots_[s].confidence = 0;
+  }
+  lap("marking");
+
+  if (kf_.initialised()) refine_vanishing_point();
+  output(out);
+  out.calibrated = given_.has_value();
+  out.vanishing_point_px = vp_used_;
+  ++frame_;
+  lap("output");
+  return out;
+}
+
+Status validate(const LaneParams& p) {
+  if (!(p.ipm.x_max > p.ipm.x_min) || !(p.ipm.z_max > p.ipm.z_min)) {
+    return invalid_argument("lane.ipm: need x_max > x_min and z_max > z_min");
+  }
+  if (!(p.track.max_lane_width > p.track.min_lane_width)) {
+    return invalid_argument("lane.track: max_lane_width must exceed min_lane_width");
+  }
+  return Status::ok_status();
+}
+
+}  // namespace
+
+Result<std::unique_ptr<LaneTracker>> LaneTracker::create(const LaneParams& params,
+                                                         std::optional<camera::PinholeCamera> camera) {
+  SURROUND_RETURN_IF_ERROR(validate(params));
+  if (camera) {
+    auto checked = camera::PinholeCamera::create(camera->intrinsics(), camera->extrinsics());
+    if (!checked.ok()) return checked.status().with_context("lane: calibration: ");
+    auto ipm = IpmMapper::create(*camera, params.ipm);
+    if (!ipm.ok()) return ipm.status();
+  }
+  return std::unique_ptr<LaneTracker>(new LaneTrackerImpl(params, std::move(camera)));
+}
+
+}  // namespace surround::lane

@@ -1,0 +1,2 @@
+add_executable(surround-lanes main.cpp)
+target_link_libraries(surround-lanes PRIVATE surround::lane)

@@ -1,0 +1,291 @@
+// surround-lanes: runs the lane tracker (core/lane) over images or a video and writes the lanes in
+// CULane or TuSimple form, the marking types per frame, overlays and per-stage timings.
+//
+//   surround-lanes --images ../shared/data/culane-sample --culane-out /tmp/culane-pred
+//   surround-lanes --video solidWhiteRight.mp4 --types-out /tmp/types.csv --timing
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "surround/common/config.hpp"
+#include "surround/lane/lane_metrics.hpp"
+#include "surround/lane/lane_tracker.hpp"
+
+namespace fs = std::filesystem;
+using namespace surround;
+using lane::ImageLane;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: surround-lanes (--images DIR | --video FILE) [outputs] [options]\n"
+    "\n"
+    "Detects and tracks up to four lane boundaries per frame.\n"
+    "Inputs (one of):\n"
+    "  --images DIR        every *.jpg under DIR (recursively, in sorted order)\n"
+    "  --video FILE        a video file (frames at its frame rate)\n"
+    "Outputs (any):\n"
+    "  --culane-out OUT    OUT/<relative path of the image with .lines.txt> (video: OUT/NNNNN.lines.txt),\n"
+    "                      one lane a line 'x1 y1 x2 y2 ...' [px], left to right, up to 4 lanes\n"
+    "  --tusimple-out FILE TuSimple JSON lines (raw_file, h_samples every 10 px, lanes, run_time [ms])\n"
+    "  --types-out FILE    CSV per frame: frame,file,left_left,left,right,right_right marking types\n"
+    "  --overlay-out DIR   PNG of each frame with the boundaries drawn (debugging)\n"
+    "  --timing            print the mean ms/frame of every stage at the end\n"
+    "Options:\n"
+    "  --camera FILE       calibration YAML (core/camera); without it the camera is estimated\n"
+    "  --config FILE       YAML with a `lane` section (deploy/config/lane.yaml)\n"
+    "  --sequence          treat --images as consecutive frames (default: each image on its own)\n"
+    "  --fps F             frame rate for timestamps of --images --sequence, default 10\n"
+    "  --speed V           ego speed [m/s] given to the tracker (default: none)\n"
+    "  --max-frames N      stop after N frames\n"
+    "  --help              this text\n";
+
+int fail(const std::string& m) {
+  std::cerr << "surround-lanes: " << m << "\n";
+  return 2;
+}
+
+std::optional<double> parse_double(const std::string& t) {
+  if (t.empty()) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(t.c_str(), &end);
+  if (errno != 0 || end != t.c_str() + t.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+struct Options {
+  std::string images, video, culane_out, tusimple_out, types_out, overlay_out, camera, config;
+  bool sequence = false, timing = false;
+  double fps = 10.0;
+  std::optional<double> speed;
+  long max_frames = -1;
+};
+
+std::vector<ImageLane> to_image_lanes(const lane::LaneFrameOutput& out) {
+  std::vector<ImageLane> lanes;
+  for (const auto& e : out.lanes) lanes.push_back(e.image_polyline);
+  return lanes;
+}
+
+const char* type_at(const lane::LaneFrameOutput& out, BoundaryPosition pos) {
+  for (const auto& e : out.lanes) {
+    if (e.boundary.position == pos) return marking_type_name(e.boundary.marking);
+  }
+  return "none";
+}
+
+void draw_overlay(cv::Mat& img, const lane::LaneFrameOutput& out) {
+  for (const auto& e : out.lanes) {
+    std::vector<cv::Point> pts;
+    for (const auto& p : e.image_polyline) pts.emplace_back(static_cast<int>(p.x()), static_cast<int>(p.y()));
+    cv::Scalar colour = e.boundary.marking == MarkingType::kSolid    ? cv::Scalar(0, 255, 255)
+                        : e.boundary.marking == MarkingType::kDashed ? cv::Scalar(0, 255, 0)
+                        : e.boundary.marking == MarkingType::kBottsDots ? cv::Scalar(255, 0, 255)
+                                                                     : cv::Scalar(128, 128, 128);
+    cv::polylines(img, pts, false, colour, 3);
+    if (!pts.empty()) {
+      cv::putText(img, marking_type_name(e.boundary.marking), pts.back() + cv::Point(-30, -10),
+                  cv::FONT_HERSHEY_SIMPLEX, 0.6, colour, 2);
+    }
+  }
+  const auto& vp = out.vanishing_point_px;
+  cv::circle(img, cv::Point(static_cast<int>(vp.x()), static_cast<int>(vp.y())), 5, cv::Scalar(0, 0, 255), 2);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](std::string& out) -> bool {
+      if (i + 1 >= args.size()) return false;
+      out = args[++i];
+      return true;
+    };
+    std::string v;
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "--images") {
+      if (!value(o.images)) return fail("--images needs a directory (see --help)");
+    } else if (a == "--video") {
+      if (!value(o.video)) return fail("--video needs a file (see --help)");
+    } else if (a == "--culane-out") {
+      if (!value(o.culane_out)) return fail("--culane-out needs a directory (see --help)");
+    } else if (a == "--tusimple-out") {
+      if (!value(o.tusimple_out)) return fail("--tusimple-out needs a file (see --help)");
+    } else if (a == "--types-out") {
+      if (!value(o.types_out)) return fail("--types-out needs a file (see --help)");
+    } else if (a == "--overlay-out") {
+      if (!value(o.overlay_out)) return fail("--overlay-out needs a directory (see --help)");
+    } else if (a == "--camera") {
+      if (!value(o.camera)) return fail("--camera needs a file (see --help)");
+    } else if (a == "--config") {
+      if (!value(o.config)) return fail("--config needs a file (see --help)");
+    } else if (a == "--sequence") {
+      o.sequence = true;
+    } else if (a == "--timing") {
+      o.timing = true;
+    } else if (a == "--fps") {
+      auto d = value(v) ? parse_double(v) : std::nullopt;
+      if (!d || *d <= 0 || *d > 1000) return fail("--fps needs a number in (0, 1000]");
+      o.fps = *d;
+    } else if (a == "--speed") {
+      auto d = value(v) ? parse_double(v) : std::nullopt;
+      if (!d || std::abs(*d) > 100) return fail("--speed needs a number in [-100, 100] m/s");
+      o.speed = d;
+    } else if (a == "--max-frames") {
+      auto d = value(v) ? parse_double(v) : std::nullopt;
+      if (!d || *d < 1 || *d != std::floor(*d)) return fail("--max-frames needs a positive integer");
+      o.max_frames = static_cast<long>(*d);
+    } else {
+      return fail("unknown flag '" + a + "' (see --help)");
+    }
+  }
+  if (o.images.empty() == o.video.empty()) return fail("give exactly one of --images DIR or --video FILE (see --help)");
+
+  lane::LaneParams params;
+  if (!o.config.empty()) {
+    auto cfg = ConfigReader::from_file(o.config);
+    if (!cfg.ok()) return fail(cfg.status().message());
+    auto p = lane::load_lane_params(cfg->section("lane"));
+    if (!p.ok()) return fail(p.status().message());
+    Status fin = cfg->finish();
+    if (!fin.ok()) return fail(fin.message());
+    params = *p;
+  }
+  std::optional<camera::PinholeCamera> cam;
+  if (!o.camera.empty()) {
+    auto c = camera::PinholeCamera::load(o.camera);
+    if (!c.ok()) return fail(c.status().message());
+    cam = *c;
+  }
+  auto tracker = lane::LaneTracker::create(params, cam);
+  if (!tracker.ok()) return fail(tracker.status().message());
+
+  // The frames: (relative name, reader).
+  std::vector<fs::path> files;
+  cv::VideoCapture video;
+  double video_fps = 25.0;
+  if (!o.images.empty()) {
+    std::error_code ec;
+    if (!fs::is_directory(o.images, ec)) return fail("--images '" + o.images + "' is not a readable directory");
+    for (auto it = fs::recursive_directory_iterator(o.images, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec)) {
+      if (it->is_regular_file() && it->path().extension() == ".jpg") files.push_back(it->path());
+    }
+    if (ec) return fail("cannot list '" + o.images + "': " + ec.message());
+    std::sort(files.begin(), files.end());
+    if (files.empty()) return fail("no *.jpg under '" + o.images + "'");
+  } else {
+    if (!fs::is_regular_file(o.video)) return fail("--video '" + o.video + "' is not a readable file");
+    if (!video.open(o.video)) return fail("cannot decode video '" + o.video + "'");
+    const double f = video.get(cv::CAP_PROP_FPS);
+    if (f > 0 && f < 1000) video_fps = f;
+  }
+  for (const std::string& d : {o.culane_out, o.overlay_out}) {
+    if (d.empty()) continue;
+    std::error_code ec;
+    fs::create_directories(d, ec);
+    if (!fs::is_directory(d)) return fail("cannot create output directory '" + d + "'");
+  }
+  std::ofstream tusimple, types;
+  if (!o.tusimple_out.empty()) {
+    tusimple.open(o.tusimple_out);
+    if (!tusimple) return fail("cannot write '" + o.tusimple_out + "'");
+  }
+  if (!o.types_out.empty()) {
+    types.open(o.types_out);
+    if (!types) return fail("cannot write '" + o.types_out + "'");
+    types << "frame,file,left_left,left,right,right_right\n";
+  }
+
+  std::map<std::string, double> stage_total;
+  std::vector<std::string> stage_order;
+  long frames = 0, with_lanes = 0;
+  double total_time = 0;
+  for (long k = 0;; ++k) {
+    if (o.max_frames > 0 && k >= o.max_frames) break;
+    cv::Mat img;
+    std::string rel;
+    if (!files.empty()) {
+      if (k >= static_cast<long>(files.size())) break;
+      img = cv::imread(files[k].string(), cv::IMREAD_COLOR);
+      if (img.empty()) return fail("cannot read image '" + files[k].string() + "'");
+      rel = fs::relative(files[k], o.images).string();
+      if (!o.sequence) (*tracker)->reset_tracks();
+    } else {
+      if (!video.read(img) || img.empty()) break;
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%05ld.jpg", k);
+      rel = buf;
+    }
+    const double fps = files.empty() ? video_fps : o.fps;
+    // Independent images get timestamps 10 s apart so no motion model links them.
+    const double t = (files.empty() || o.sequence) ? k / fps : k * 10.0;
+    auto out = (*tracker)->process(img, seconds_to_ns(t), o.speed, std::nullopt);
+    if (!out.ok()) return fail(rel + ": " + out.status().message());
+    ++frames;
+    if (out->valid) ++with_lanes;
+    for (const auto& st : out->timings) {
+      if (!stage_total.count(st.stage)) stage_order.push_back(st.stage);
+      stage_total[st.stage] += st.duration;
+      total_time += st.duration;
+    }
+    const std::vector<ImageLane> lanes = to_image_lanes(*out);
+    if (!o.culane_out.empty()) {
+      fs::path p = fs::path(o.culane_out) / rel;
+      p.replace_extension(".lines.txt");
+      std::error_code ec;
+      fs::create_directories(p.parent_path(), ec);
+      Status s = lane::write_culane_lines(p.string(), lanes);
+      if (!s.ok()) return fail(s.message());
+    }
+    if (tusimple) {
+      lane::TusimpleFrame f;
+      f.raw_file = rel;
+      const double start = std::ceil((out->vanishing_point_px.y() + 10.0) / 10.0) * 10.0;
+      for (double y = std::max(0.0, start); y < img.rows; y += 10.0) f.h_samples.push_back(y);
+      for (const auto& l : lanes) f.lanes.push_back(lane::sample_lane_at_rows(l, f.h_samples));
+      double ms = 0;
+      for (const auto& st : out->timings) ms += st.duration * 1e3;
+      f.run_time_ms = ms;
+      tusimple << lane::tusimple_json_line(f) << "\n";
+    }
+    if (types) {
+      types << k << "," << rel << "," << type_at(*out, BoundaryPosition::kLeftOfLeftLane) << ","
+            << type_at(*out, BoundaryPosition::kEgoLeft) << "," << type_at(*out, BoundaryPosition::kEgoRight) << ","
+            << type_at(*out, BoundaryPosition::kRightOfRightLane) << "\n";
+    }
+    if (!o.overlay_out.empty()) {
+      draw_overlay(img, *out);
+      fs::path p = fs::path(o.overlay_out) / rel;
+      p.replace_extension(".png");
+      std::error_code ec;
+      fs::create_directories(p.parent_path(), ec);
+      cv::imwrite(p.string(), img);
+    }
+  }
+  if (frames == 0) return fail("no frame could be read");
+  std::cout << "surround-lanes: " << frames << " frames, " << with_lanes << " with at least one boundary\n";
+  if (o.timing) {
+    std::printf("stage          ms/frame\n");
+    for (const auto& s : stage_order) std::printf("%-14s %8.3f\n", s.c_str(), 1e3 * stage_total[s] / frames);
+    std::printf("%-14s %8.3f\n", "total", 1e3 * total_time / frames);
+  }
+  return 0;
+}
