@@ -92,11 +92,14 @@ ManeuverPlan plan_direction(const DirectionInput& in, bool side_usable) {
   const int n = p.search_cells;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   ManeuverPlan plan;
-  std::array<std::vector<bool>, 2> switched_here;  // for i = 1: came from the ego lane at j
+  plan.target_lane = in.target_lane_index;
+  plan.ego_row = in.map->ego_row();
+  plan.direction = in.direction;
+  std::vector<bool>& switched_here = plan.switched_at;
+  switched_here.assign(n + 1, false);
   for (int i = 0; i < 2; ++i) {
     plan.cells[i].assign(n + 1, CellCost{});
     plan.cumulative[i].assign(n + 1, kInf);
-    switched_here[i].assign(n + 1, false);
   }
   if (!side_usable) return plan;
 
@@ -106,7 +109,7 @@ ManeuverPlan plan_direction(const DirectionInput& in, bool side_usable) {
   plan.cells[1][0] = evaluate_cell(in, true, 0);
   if (plan.cells[1][0].available) {
     plan.cumulative[1][0] = plan.cells[1][0].local;
-    switched_here[1][0] = true;
+    switched_here[0] = true;
   }
   for (int j = 1; j <= n; ++j) {
     const CellCost ego_cell = evaluate_cell(in, false, j);
@@ -117,7 +120,7 @@ ManeuverPlan plan_direction(const DirectionInput& in, bool side_usable) {
     plan.cumulative[0][j] = plan.cumulative[0][j - 1] + ego_cell.local;  // stay in the ego lane
     const double switch_here = plan.cumulative[0][j];                    // B: switch lanes at j
     const double stay = plan.cumulative[1][j - 1];                       // A: continue in the target lane
-    switched_here[1][j] = switch_here <= stay;
+    switched_here[j] = switch_here <= stay;
     plan.cumulative[1][j] = std::min(switch_here, stay) + target_cell.local;
   }
 
@@ -135,16 +138,7 @@ ManeuverPlan plan_direction(const DirectionInput& in, bool side_usable) {
   plan.target_row = in.map->ego_row() + plan.target_offset;
   plan.valid = plan.cost <= p.max_valid_cost;
 
-  // Back-track: along the target lane while the cell was reached by staying, then the ego lane.
-  std::vector<PathCell> reversed;
-  int j = best;
-  while (!switched_here[1][j]) {
-    reversed.push_back({in.target_lane_index, in.map->ego_row() + in.direction * j});
-    --j;
-  }
-  reversed.push_back({in.target_lane_index, in.map->ego_row() + in.direction * j});
-  for (; j >= 0; --j) reversed.push_back({0, in.map->ego_row() + in.direction * j});
-  plan.path.assign(reversed.rbegin(), reversed.rend());
+  plan.path = plan.path_to(best);
   return plan;
 }
 
@@ -161,6 +155,19 @@ Recommendation to_recommendation(const ManeuverPlan& plan, Side side, ManeuverKi
 }
 
 }  // namespace
+
+std::vector<PathCell> ManeuverPlan::path_to(int j) const {
+  if (j < 0 || j >= static_cast<int>(switched_at.size()) || !std::isfinite(cumulative[1][j])) return {};
+  // Back-track: along the target lane while the cell was reached by staying, then the ego lane.
+  std::vector<PathCell> reversed;
+  while (j > 0 && !switched_at[j]) {
+    reversed.push_back({target_lane, ego_row + direction * j});
+    --j;
+  }
+  reversed.push_back({target_lane, ego_row + direction * j});
+  for (; j >= 0; --j) reversed.push_back({0, ego_row + direction * j});
+  return {reversed.rbegin(), reversed.rend()};
+}
 
 std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double ego_speed, const LcmParams& params,
                                        const ManeuverContext& context) {

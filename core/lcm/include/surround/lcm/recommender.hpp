@@ -53,6 +53,13 @@ struct ManeuverPlan {
   // The DP table, [i][j], i = 0 ego lane, 1 target lane; j = 0 .. search_cells.
   std::array<std::vector<CellCost>, 2> cells;
   std::array<std::vector<double>, 2> cumulative;  // cost(i, j)
+  std::vector<bool> switched_at;  // [j]: cost(1, j) came from switching lanes at j (B), not staying (A)
+  int target_lane = 0;            // -1 left, +1 right
+  int ego_row = 0;                // map row of the ego
+  int direction = 1;              // +1 forward, -1 rearward
+
+  // The min-cost path from the ego's cell to target-lane cell j (0 .. search_cells) of the table.
+  std::vector<PathCell> path_to(int j) const;
 };
 
 struct SidePlan {

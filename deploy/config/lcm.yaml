@@ -1,0 +1,16 @@
+# Lane change / merge recommender (core/lcm, the seed's Sec. 7.4). Every key is optional; the
+# values shown are the defaults.
+lcm:
+  spatial_cost_gain: 100.0     # K of Eq. 7.9, [0, 1e4]
+  search_cells: 5              # cells probed ahead and behind: 5 x 5 m = 25 m, [0, 50]
+  preparation_time: 5.0        # [s] t of Eq. 7.10, the 4-6 s lane-change time, [0.5, 20]
+  ttc_threshold: 5.0           # [s] tau of Eq. 7.12: vehicles with a smaller TTC are pertinent, [0, 60]
+  safe_time_gap: 1.0           # [s] t_s of Eq. 7.12: headway kept after matching speeds, [0, 5]
+  min_gap: 2.0                 # [m] bumper-to-bumper gap below which a cell is infeasible, [0, 50]
+  safe_acceleration_gain: 1.5  # the 3/2 of Eq. 7.12, [0.5, 10]
+  max_acceleration: 3.0        # [m/s^2] larger |a| (Eq. 7.10 or 7.12) is infeasible, [0.1, 10]
+  min_closing_speed: 0.1       # [m/s] below this a vehicle is not closing (TTC infinite), [0.001, 5]
+  infeasible_cost: 1000.0      # cost of a cell no bounded acceleration makes safe, [1, 1e9]
+  max_valid_cost: 60.0         # a recommendation costing more is invalid; below infeasible_cost, [0, 1e9]
+  ego_length: 4.8              # [m], [1, 30]
+  ego_centre_z: 1.4            # [m] rear axle (ego frame origin) to the ego's centre, forward, [-10, 10]

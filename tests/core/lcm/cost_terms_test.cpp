@@ -1,0 +1,95 @@
+#include "surround/lcm/cost_terms.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace surround::lcm {
+namespace {
+
+TEST(CostTerms, SpatialAndDistanceCostsFollowEquations79To711) {
+  EXPECT_DOUBLE_EQ(spatial_cost(1.0, 100.0), 0.0);
+  EXPECT_DOUBLE_EQ(spatial_cost(0.0, 100.0), 100.0);
+  EXPECT_DOUBLE_EQ(spatial_cost(0.75, 100.0), 25.0);
+  EXPECT_DOUBLE_EQ(distance_acceleration(25.0, 5.0), 2.0);  // 25 m ahead in 5 s: 2 m/s^2
+  EXPECT_DOUBLE_EQ(distance_acceleration(-10.0, 5.0), -0.8);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-30.0, 30.0);
+  for (int n = 0; n < 100; ++n) {
+    const double d = u(rng);
+    EXPECT_GE(distance_cost(distance_acceleration(d, 4.0 + std::abs(d) / 30.0), d), 0.0);
+  }
+}
+
+TEST(SafeDynamics, AFarVehicleAtTheSameSpeedIsNotPertinent) {
+  const LcmParams p;
+  const SafeDynamics s = safe_dynamics(60.0, 25.0, 4.5, 25.0, p);  // v_ego = v_o: TTC = x_o / 0
+  EXPECT_FALSE(s.pertinent);
+  EXPECT_TRUE(s.feasible);
+  EXPECT_TRUE(std::isinf(s.ttc));
+  EXPECT_EQ(s.cost, 0.0);
+  EXPECT_EQ(s.acceleration, 0.0);
+}
+
+TEST(SafeDynamics, AFasterFollowerAsksForAccelerationAndASlowerLeaderForBraking) {
+  LcmParams p;
+  const double half = 0.5 * (p.ego_length + 4.5);
+  // Follower at 8 m/s, 19 m bumper gap behind the ego at 4 m/s: TTC 4.75 s < 5 s; room 19 - 2 - 8 = 9 m.
+  const SafeDynamics f = safe_dynamics(-(19.0 + half), 8.0, 4.5, 4.0, p);
+  ASSERT_TRUE(f.pertinent);
+  ASSERT_TRUE(f.feasible);
+  EXPECT_NEAR(f.ttc, 19.0 / 4.0, 1e-12);
+  EXPECT_NEAR(f.acceleration, 1.5 * 16.0 / 9.0, 1e-12);  // Eq. 7.12: 3/2 dv^2 / room
+  EXPECT_NEAR(f.time, 4.0 / f.acceleration, 1e-12);      // t_safe = dv / a_safe
+  EXPECT_NEAR(f.distance, 0.5 * f.acceleration * f.time * f.time, 1e-12);
+  EXPECT_NEAR(f.cost, 0.5 * 16.0, 1e-12);  // a_safe D_safe = dv^2 / 2
+  // Mirror image: a leader at 4 m/s, 19 m ahead of the ego at 8 m/s; room 19 - 2 - 4 = 13 m.
+  const SafeDynamics l = safe_dynamics(19.0 + half, 4.0, 4.5, 8.0, p);
+  ASSERT_TRUE(l.pertinent);
+  ASSERT_TRUE(l.feasible);
+  EXPECT_NEAR(l.acceleration, -1.5 * 16.0 / 13.0, 1e-12);
+  EXPECT_GT(l.time, 0.0);
+  EXPECT_NEAR(l.cost, 8.0, 1e-12);
+}
+
+TEST(SafeDynamics, AnOpeningGapIsNotPertinent) {
+  const LcmParams p;
+  EXPECT_FALSE(safe_dynamics(20.0, 30.0, 4.5, 20.0, p).pertinent);   // leader pulling away
+  EXPECT_FALSE(safe_dynamics(-20.0, 10.0, 4.5, 20.0, p).pertinent);  // follower falling back
+  EXPECT_TRUE(safe_dynamics(-20.0, 10.0, 4.5, 20.0, p).feasible);
+}
+
+TEST(SafeDynamics, TheSingularAndIllPosedCasesAreInfeasibleNotInfinite) {
+  LcmParams p;
+  const double half = 0.5 * (p.ego_length + 4.5);
+  // v_o t_s = gap - min_gap exactly: the seed's denominator is zero.
+  const SafeDynamics zero = safe_dynamics(-(2.0 + 8.0 + half), 8.0, 4.5, 4.0, p);
+  EXPECT_TRUE(zero.pertinent);
+  EXPECT_FALSE(zero.feasible);
+  EXPECT_TRUE(std::isfinite(zero.acceleration));
+  // Beyond it (closing, inside the headway): the seed's a_safe would flip sign.
+  EXPECT_FALSE(safe_dynamics(12.0, 20.0, 4.5, 25.0, p).feasible);
+  // Overlapping or touching.
+  EXPECT_FALSE(safe_dynamics(1.0, 25.0, 4.5, 25.0, p).feasible);
+  EXPECT_FALSE(safe_dynamics(-(half + 1.0), 25.0, 4.5, 25.0, p).feasible);
+  // Same speed but inside the safe headway: stays unsafe.
+  EXPECT_FALSE(safe_dynamics(half + 10.0, 25.0, 4.5, 25.0, p).feasible);
+  // Demanding more than max_acceleration.
+  p.max_acceleration = 1.0;
+  EXPECT_FALSE(safe_dynamics(-(19.0 + half), 8.0, 4.5, 4.0, p).feasible);
+}
+
+TEST(KeepsGapWhilePreparing, RejectsPassingThroughAVehicle) {
+  const LcmParams p;
+  // 20 m ahead, 3 m/s slower, ego accelerating 0.8 m/s^2 for 5 s: it would catch up by 25 m.
+  EXPECT_FALSE(keeps_gap_while_preparing(20.0, 22.0, 4.5, 25.0, 0.8, 5.0, p));
+  // The same leader at constant speed for 1 s: still 17 m ahead.
+  EXPECT_TRUE(keeps_gap_while_preparing(20.0, 22.0, 4.5, 25.0, 0.0, 1.0, p));
+  // A follower at the same speed while the ego brakes: it closes in.
+  EXPECT_FALSE(keeps_gap_while_preparing(-12.0, 25.0, 4.5, 25.0, -0.8, 5.0, p));
+  EXPECT_TRUE(keeps_gap_while_preparing(-12.0, 25.0, 4.5, 25.0, 0.8, 5.0, p));
+}
+
+}  // namespace
+}  // namespace surround::lcm

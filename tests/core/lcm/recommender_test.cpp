@@ -1,0 +1,292 @@
+#include "surround/lcm/recommender.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <sstream>
+
+#include "core/dpdm/dpdm_scene.hpp"
+
+namespace surround::lcm {
+namespace {
+
+using dpdm::testing::make_boundary;
+using dpdm::testing::make_car;
+using dpdm::testing::mirrored;
+using dpdm::testing::three_lanes;
+
+constexpr TimestampNs kStep = 100'000'000;  // [ns] 10 Hz
+
+struct Scene {
+  std::vector<LaneBoundary> lanes = three_lanes(MarkingType::kDashed, MarkingType::kDashed);
+  std::vector<TrackedObject> objects;
+  double ego_speed = 25.0;  // [m/s]
+  double ego_yaw_rate = 0.0;
+};
+
+// The map after `frames` identical updates (P(D) settled).
+dpdm::DrivabilityMap settled_map(const Scene& scene, int frames = 30, const dpdm::DpdmParams& params = {}) {
+  auto map = dpdm::DrivabilityMap::create(params);
+  EXPECT_TRUE(map.ok());
+  for (int k = 0; k < frames; ++k) {
+    EXPECT_TRUE(map->update(k * kStep, scene.lanes, scene.objects, scene.ego_speed, scene.ego_yaw_rate).ok());
+  }
+  return std::move(map).value();
+}
+
+std::string describe(const ManeuverPlan& plan) {
+  std::ostringstream os;
+  os << "valid " << plan.valid << " cost " << plan.cost << " a " << plan.acceleration << " t " << plan.timing
+     << " offset " << plan.target_offset << "\n";
+  for (int i = 0; i < 2; ++i) {
+    os << (i == 0 ? "  ego:    " : "  target: ");
+    for (std::size_t j = 0; j < plan.cells[i].size(); ++j) {
+      os << plan.cells[i][j].local << (plan.cells[i][j].feasible ? "" : "!") << " ";
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
+bool path_contains(const std::vector<PathCell>& path, int lane, int row) {
+  for (const PathCell& c : path) {
+    if (c.lane == lane && c.row == row) return true;
+  }
+  return false;
+}
+
+TEST(Recommender, AnEmptyRoadGivesConstantVelocityChangesNowOnBothSides) {
+  const dpdm::DrivabilityMap map = settled_map(Scene{});
+  const std::vector<Recommendation> r = recommend(map, 25.0, LcmParams{});
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(r[0].side, Side::kLeft);
+  EXPECT_EQ(r[1].side, Side::kRight);
+  for (const Recommendation& rec : r) {
+    EXPECT_TRUE(rec.valid);
+    EXPECT_EQ(rec.kind, ManeuverKind::kLaneChange);
+    EXPECT_EQ(rec.acceleration, 0.0);
+    EXPECT_EQ(rec.timing, 0.0);
+    EXPECT_EQ(rec.target_row, map.ego_row());
+    EXPECT_LT(rec.cost, 5.0);
+  }
+}
+
+// The seed's Fig. 7.7: a merge with no vehicles; the left boundary is solid, then dashed.
+TEST(Recommender, ASolidBoundaryBlocksTheMergeUntilItTurnsDashed) {
+  auto map = dpdm::DrivabilityMap::create({});
+  ASSERT_TRUE(map.ok());
+  const LcmParams params;
+  ManeuverContext merge;
+  merge.merge_side = Side::kLeft;
+  merge.ego_lane_end = 150.0;  // [m] far enough not to matter here
+  int first_valid = -1;
+  for (int k = 0; k < 60; ++k) {
+    const bool dashed = k >= 30;
+    const auto lanes = three_lanes(dashed ? MarkingType::kDashed : MarkingType::kSolid, MarkingType::kSolid);
+    ASSERT_TRUE(map->update(k * kStep, lanes, {}, 22.0, 0.0).ok());
+    const auto plans = plan_maneuvers(*map, 22.0, params, merge);
+    const Recommendation& left = plans[0].best;
+    EXPECT_EQ(left.kind, ManeuverKind::kMerge);
+    EXPECT_EQ(plans[1].best.kind, ManeuverKind::kLaneChange);
+    EXPECT_FALSE(plans[1].best.valid) << k;  // the right boundary stays solid
+    if (!dashed) {
+      EXPECT_FALSE(left.valid) << k;
+      EXPECT_FALSE(plans[0].crossing_allowed);
+      // As in Fig. 7.7(a) the cost itself is high once P(D) of the left cells has dropped.
+      if (k >= 3) {
+        EXPECT_GT(left.cost, params.max_valid_cost) << k;
+      }
+    } else if (left.valid && first_valid < 0) {
+      first_valid = k;
+    }
+    if (first_valid >= 0) {
+      EXPECT_TRUE(left.valid) << k;
+      EXPECT_EQ(left.acceleration, 0.0);  // Fig. 7.7(c): a constant-velocity merge
+      EXPECT_EQ(left.timing, 0.0);
+      EXPECT_EQ(left.target_row, map->ego_row());
+      EXPECT_LT(left.cost, 20.0);
+    }
+  }
+  ASSERT_GE(first_valid, 30);
+  EXPECT_LE(first_valid, 32);  // P(D) recovers within a couple of frames
+}
+
+TEST(Recommender, TheDpFindsTheOvertakingPathAroundASlowerCarAheadInTheEgoLane) {
+  Scene scene;
+  scene.objects = {make_car(1, 0.0, 12.0, 22.0)};  // z 9.75 .. 14.25: rows ego + 1, ego + 2
+  const dpdm::DrivabilityMap map = settled_map(scene);
+  const auto plans = plan_maneuvers(map, 25.0, LcmParams{});
+  const int ego = map.ego_row();
+  for (const SidePlan& side : plans) {
+    const ManeuverPlan& fwd = side.forward;
+    SCOPED_TRACE(describe(fwd));
+    EXPECT_TRUE(fwd.valid);
+    EXPECT_EQ(fwd.target_offset, 0);  // change now, then pass it in the adjacent lane
+    // Past the car, the cheapest way into the target lane is to switch before it and drive on in
+    // the target lane, never through its cells.
+    for (int j = 3; j <= 4; ++j) {
+      EXPECT_FALSE(fwd.switched_at[j]) << j;
+      const std::vector<PathCell> path = fwd.path_to(j);
+      ASSERT_FALSE(path.empty());
+      EXPECT_FALSE(path_contains(path, 0, ego + 1));
+      EXPECT_FALSE(path_contains(path, 0, ego + 2));
+      EXPECT_EQ(path.front().lane, 0);
+      EXPECT_EQ(path.front().row, ego);
+      EXPECT_EQ(path.back().lane, side.side == Side::kLeft ? -1 : 1);
+      EXPECT_EQ(path.back().row, ego + j);
+      EXPECT_LT(fwd.cumulative[1][j], LcmParams{}.infeasible_cost);
+    }
+    EXPECT_GE(fwd.cumulative[0][2], LcmParams{}.infeasible_cost);  // through the car: infeasible
+  }
+}
+
+TEST(Recommender, TheDpFindsTheUndertakingPathAroundACarBehindInTheEgoLane) {
+  Scene scene;
+  scene.objects = {make_car(1, 0.0, -9.0, 25.0)};  // z -11.25 .. -6.75: rows ego - 3, ego - 2
+  const dpdm::DrivabilityMap map = settled_map(scene);
+  const auto plans = plan_maneuvers(map, 25.0, LcmParams{});
+  const int ego = map.ego_row();
+  for (const SidePlan& side : plans) {
+    const ManeuverPlan& back = side.rearward;
+    SCOPED_TRACE(describe(back));
+    for (int j = 3; j <= 4; ++j) {
+      EXPECT_FALSE(back.switched_at[j]) << j;
+      const std::vector<PathCell> path = back.path_to(j);
+      ASSERT_FALSE(path.empty());
+      EXPECT_FALSE(path_contains(path, 0, ego - 2));
+      EXPECT_FALSE(path_contains(path, 0, ego - 3));
+      EXPECT_EQ(path.back().row, ego - j);
+      EXPECT_LT(back.cumulative[1][j], LcmParams{}.infeasible_cost);
+    }
+  }
+}
+
+// Where the car sits in the target lane relative to the ego when the lane change starts.
+double offset_when_changing(const TrackedObject& car, const Recommendation& r, double ego_speed, double cell_length) {
+  const LcmParams p;
+  return car.position.y() - p.ego_centre_z + (car.velocity.y() - ego_speed) * r.timing -
+         (r.target_row - dpdm::DpdmParams{}.rows_behind) * cell_length;
+}
+
+TEST(Recommender, OvertakesASlowerCarBesideTheEgo) {
+  Scene scene;
+  const TrackedObject slower = make_car(1, -3.7, 1.4, 22.0);  // beside the ego, 3 m/s slower
+  scene.objects = {slower};
+  const dpdm::DrivabilityMap map = settled_map(scene);
+  const auto plans = plan_maneuvers(map, 25.0, LcmParams{});
+  const SidePlan& left = plans[0];
+  SCOPED_TRACE(describe(left.forward));
+  EXPECT_FALSE(left.forward.cells[1][0].feasible);  // right beside it: no
+  ASSERT_TRUE(left.best.valid);
+  EXPECT_GT(left.best.acceleration, 0.0);
+  EXPECT_GT(left.best.target_row, map.ego_row());
+  EXPECT_LT(offset_when_changing(slower, left.best, 25.0, map.cell_length()), 0.0);  // it ends behind
+  EXPECT_TRUE(plans[1].best.valid);  // the right lane is empty
+  EXPECT_EQ(plans[1].best.acceleration, 0.0);
+}
+
+TEST(Recommender, FallsInBehindAFasterCarBesideTheEgo) {
+  Scene scene;
+  const TrackedObject faster = make_car(1, 3.7, 1.4, 28.0);  // beside the ego, 3 m/s faster
+  scene.objects = {faster};
+  const dpdm::DrivabilityMap map = settled_map(scene);
+  const auto plans = plan_maneuvers(map, 25.0, LcmParams{});
+  const SidePlan& right = plans[1];
+  SCOPED_TRACE(describe(right.rearward));
+  ASSERT_TRUE(right.rearward.valid);
+  EXPECT_LT(right.rearward.acceleration, 0.0);
+  EXPECT_LT(right.rearward.target_row, map.ego_row());
+  ASSERT_TRUE(right.best.valid);
+  EXPECT_GT(offset_when_changing(faster, right.best, 25.0, map.cell_length()), 0.0);  // it ends ahead
+}
+
+TEST(Recommender, AFasterFollowerAtUrbanSpeedAsksForAcceleration) {
+  // The seed's Fig. 7.11: a car approaching from behind in the left lane.
+  Scene scene;
+  const LcmParams p;
+  const double half = 0.5 * (p.ego_length + 4.5);
+  scene.ego_speed = 4.0;
+  scene.objects = {make_car(1, -3.7, p.ego_centre_z - (19.0 + half), 8.0)};  // 19 m gap, closing 4 m/s
+  const dpdm::DrivabilityMap map = settled_map(scene);
+  const auto plans = plan_maneuvers(map, 4.0, p);
+  const Recommendation& left = plans[0].best;
+  SCOPED_TRACE(describe(plans[0].forward));
+  ASSERT_TRUE(left.valid);
+  EXPECT_EQ(left.target_row, map.ego_row());
+  EXPECT_NEAR(left.acceleration, 1.5 * 16.0 / 9.0, 1e-9);  // Eq. 7.12
+  EXPECT_NEAR(left.timing, 4.0 / left.acceleration, 1e-9);
+  EXPECT_GT(left.cost, 8.0 - 1e-9);  // includes the dynamics cost dv^2 / 2
+}
+
+TEST(Recommender, AMirroredSceneGivesMirroredRecommendations) {
+  std::mt19937 rng(10);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int valid = 0, invalid = 0;
+  for (int n = 0; n < 40; ++n) {
+    Scene scene;
+    const MarkingType kinds[] = {MarkingType::kSolid, MarkingType::kDashed, MarkingType::kBottsDots};
+    scene.lanes = three_lanes(kinds[n % 3], kinds[(n / 3) % 3], 3.4 + 0.5 * u(rng), 0.04 * u(rng) - 0.02,
+                              2e-3 * u(rng) - 1e-3, 2e-5 * u(rng) - 1e-5);
+    scene.ego_speed = 5.0 + 25.0 * u(rng);
+    scene.ego_yaw_rate = 0.1 * u(rng) - 0.05;
+    const int count = static_cast<int>(8 * u(rng));
+    for (int i = 0; i < count; ++i) {
+      const double lane = std::floor(5 * u(rng)) - 2;
+      scene.objects.push_back(make_car(i + 1, 3.6 * lane + 0.6 * u(rng) - 0.3, 80 * u(rng) - 40,
+                                       scene.ego_speed + 10 * u(rng) - 5));
+      scene.objects.back().heading = 0.04 * u(rng) - 0.02;
+    }
+    Scene mirror = scene;
+    mirror.lanes = mirrored(scene.lanes);
+    mirror.objects = mirrored(scene.objects);
+    mirror.ego_yaw_rate = -scene.ego_yaw_rate;
+    const dpdm::DrivabilityMap a = settled_map(scene, 10);
+    const dpdm::DrivabilityMap b = settled_map(mirror, 10);
+    const auto ra = plan_maneuvers(a, scene.ego_speed, LcmParams{});
+    const auto rb = plan_maneuvers(b, scene.ego_speed, LcmParams{});
+    for (int s = 0; s < 2; ++s) {
+      const Recommendation& x = ra[s].best;
+      const Recommendation& y = rb[1 - s].best;
+      SCOPED_TRACE("scene " + std::to_string(n) + " side " + std::to_string(s));
+      EXPECT_NE(x.side, y.side);
+      EXPECT_EQ(x.valid, y.valid);
+      EXPECT_NEAR(x.cost, y.cost, 1e-9 * std::max(1.0, std::abs(x.cost)));
+      EXPECT_NEAR(x.acceleration, y.acceleration, 1e-9);
+      EXPECT_NEAR(x.timing, y.timing, 1e-9);
+      EXPECT_EQ(x.target_row, y.target_row);
+      (x.valid ? valid : invalid)++;
+    }
+  }
+  EXPECT_GT(valid, 10);  // the scenes exercise both outcomes
+  EXPECT_GT(invalid, 10);
+}
+
+TEST(Recommender, TheEgoLaneEndingForcesTheMergeBeforeIt) {
+  Scene scene;
+  scene.objects = {make_car(1, -3.7, 1.4, 25.0)};  // beside the ego, same speed: no change now
+  ManeuverContext merge;
+  merge.merge_side = Side::kLeft;
+  const dpdm::DrivabilityMap map = settled_map(scene);
+  const auto open_road = plan_maneuvers(map, 25.0, LcmParams{}, merge);
+  merge.ego_lane_end = 5.0;  // [m] the on-ramp ends 5 m ahead of the rear axle
+  const auto ending = plan_maneuvers(map, 25.0, LcmParams{}, merge);
+  EXPECT_EQ(ending[0].kind, ManeuverKind::kMerge);
+  // Cells of the ego lane past its end cost the full spatial cost K.
+  EXPECT_GE(ending[0].forward.cells[0][1].spatial, 100.0 - 1e-9);
+  EXPECT_LT(open_road[0].forward.cells[0][1].spatial, 10.0);
+  EXPECT_GE(ending[0].forward.cost, open_road[0].forward.cost);
+}
+
+TEST(Recommender, WithoutAnAdjacentLaneOrASaneSpeedNothingIsValid) {
+  dpdm::DpdmParams one_lane;
+  one_lane.lanes = 1;
+  const dpdm::DrivabilityMap narrow = settled_map(Scene{}, 5, one_lane);
+  for (const Recommendation& r : recommend(narrow, 25.0, LcmParams{})) EXPECT_FALSE(r.valid);
+  const dpdm::DrivabilityMap map = settled_map(Scene{}, 5);
+  for (const Recommendation& r : recommend(map, std::nan(""), LcmParams{})) EXPECT_FALSE(r.valid);
+  auto fresh = dpdm::DrivabilityMap::create({});
+  for (const Recommendation& r : recommend(*fresh, 25.0, LcmParams{})) EXPECT_FALSE(r.valid);  // never updated
+}
+
+}  // namespace
+}  // namespace surround::lcm
