@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <deque>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <random>
@@ -77,6 +78,7 @@ class LaneTrackerImpl final : public LaneTracker {
   void check_lane_change(LaneFrameOutput& out);
   void classify_markings();
   void refine_vanishing_point();
+  void add_vanishing_point(const Eigen::Vector2d& vp);
   void output(LaneFrameOutput& out) const;
 
   double slot_x(int slot, double z) const;
@@ -93,6 +95,7 @@ class LaneTrackerImpl final : public LaneTracker {
   std::mt19937 rng_;
 
   std::optional<Eigen::Vector2d> vp_;      // estimated vanishing point [px]
+  std::deque<Eigen::Vector2d> vp_history_;  // recent estimates [px]
   Eigen::Vector2d vp_used_{0, 0};          // the one the current camera was built with
   int vp_frames_ = 0;
   int frame_ = 0;
@@ -139,6 +142,7 @@ Status LaneTrackerImpl::update_camera(const cv::Mat& bgr) {
     camera_.reset();  // a new image size: start the estimate again
     mapper_.reset();
     vp_.reset();
+    vp_history_.clear();
     vp_frames_ = 0;
   }
   const bool estimate = !given_ || p_.calibration.refine_with_calibration;
@@ -155,8 +159,7 @@ Status LaneTrackerImpl::update_camera(const cv::Mat& bgr) {
   // Image-based vanishing point for the first frames, and whenever no ego lane is tracked.
   if (estimate && !given_ && (vp_frames_ < kVanishingPointFrames || !kf_.initialised())) {
     if (auto vp = estimate_vanishing_point(bgr)) {
-      const double a = vp_ ? std::max(p_.calibration.horizon_smoothing, 1.0 / (vp_frames_ + 1)) : 1.0;
-      vp_ = vp_ ? Eigen::Vector2d((1 - a) * *vp_ + a * vp->point_px) : vp->point_px;
+      add_vanishing_point(vp->point_px);
       ++vp_frames_;
     }
   }
@@ -548,8 +551,24 @@ void LaneTrackerImpl::refine_vanishing_point() {
   const Eigen::Vector2d vp = x.hnormalized();
   const auto& in = camera_->intrinsics();
   if (!(vp.allFinite()) || vp.x() < 0 || vp.x() > in.width_px || vp.y() < 0 || vp.y() > in.height_px) return;
-  const double a = 0.5 * p_.calibration.horizon_smoothing;
-  vp_ = vp_ ? Eigen::Vector2d((1 - a) * *vp_ + a * vp) : vp;
+  add_vanishing_point(vp);
+}
+
+// The coordinate-wise median of the last estimates: single frames with a wrong vanishing point
+// (a truck's edges, a curve) do not move the camera.
+void LaneTrackerImpl::add_vanishing_point(const Eigen::Vector2d& vp) {
+  vp_history_.push_back(vp);
+  const std::size_t keep = static_cast<std::size_t>(std::max(1.0, 2.0 / p_.calibration.horizon_smoothing)) | 1u;
+  while (vp_history_.size() > keep) vp_history_.pop_front();
+  std::vector<double> us, vs;
+  for (const auto& p : vp_history_) {
+    us.push_back(p.x());
+    vs.push_back(p.y());
+  }
+  const std::size_t mid = us.size() / 2;
+  std::nth_element(us.begin(), us.begin() + static_cast<std::ptrdiff_t>(mid), us.end());
+  std::nth_element(vs.begin(), vs.begin() + static_cast<std::ptrdiff_t>(mid), vs.end());
+  vp_ = Eigen::Vector2d(us[mid], vs[mid]);
 }
 
 void LaneTrackerImpl::output(LaneFrameOutput& out) const {

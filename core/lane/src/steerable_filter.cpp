@@ -31,9 +31,9 @@ void SteerableFilterBank::apply(const cv::Mat& image, SteerableResponses& out) c
   cv::Mat g1_conv = -g1_;
   cv::sepFilter2D(image, out.gxx, CV_32F, g2_, g0_, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
   cv::sepFilter2D(image, out.gyy, CV_32F, g0_, g2_, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+  // Gxy in (column, row) coordinates: Eq. 5.4's -2 Gxy cos sin term is the directional derivative
+  // along (cos theta, -sin theta), i.e. theta counter-clockwise as seen in the image.
   cv::sepFilter2D(image, out.gxy, CV_32F, g1_conv, g1_conv, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
-  // Rows grow downward; Eq. 5.4's y axis points up, so d/dy = -d/drow flips the sign of Gxy.
-  out.gxy *= -1.0f;
 }
 
 double SteerableFilterBank::response(double gxx, double gyy, double gxy, double theta) {

@@ -71,7 +71,11 @@ std::optional<VanishingPoint> estimate_vanishing_point(const cv::Mat& image) {
     const Eigen::Vector3d x = a.line.cross(b.line);
     if (std::abs(x.z()) < 1e-9) continue;
     const Eigen::Vector2d vp = x.hnormalized();
-    if (vp.x() < 0 || vp.x() >= small.cols || vp.y() < 0 || vp.y() >= small.rows) continue;
+    // A forward camera sees the road's vanishing point near the middle columns, below the top fifth.
+    if (std::abs(vp.x() - 0.5 * small.cols) > 0.25 * small.cols || vp.y() < 0.2 * small.rows ||
+        vp.y() > 0.8 * small.rows) {
+      continue;
+    }
     const double s = support_of(vp, nullptr);
     if (s > best_support) {
       best_support = s;

@@ -4,7 +4,7 @@
 //   G2(theta_min/max) = Gyy - 2 Gxy^2 / (Gxx - Gyy -/+ B),
 //   B = sqrt(Gxx^2 - 2 Gxx Gyy + Gyy^2 + 4 Gxy^2)
 // theta is counter-clockwise from the image x axis with image rows growing downward, i.e. the
-// direction (cos theta, -sin theta) in (column, row). The responses are scale-normalised (times
+// direction (cos theta, -sin theta) in (column, row); Gxx, Gxy, Gyy are derivatives in (column, row). The responses are scale-normalised (times
 // sigma^2), so they read in grey levels. A bright stripe has its most negative response across it,
 // at theta_min; the stripe runs along theta_max = theta_min + pi/2.
 #pragma once

@@ -1,0 +1,60 @@
+# Lane tracker (core/lane). Every key is optional; the values shown are the defaults.
+lane:
+  # Road region of the inverse perspective mapped (IPM) image, in the ego frame (origin at the
+  # rear axle on the ground, x right, z forward) [m]
+  ipm:
+    x_min: -8.0          # [m] left edge, range [-30, 0]
+    x_max: 8.0           # [m] right edge, range [0, 30]
+    z_min: 6.0           # [m] near edge, range [1, 50]; keep it beyond the bonnet
+    z_max: 40.0          # [m] far edge, range [5, 150]; must exceed z_min
+    resolution_x: 0.05   # [m/px] across the road, range [0.01, 0.5]
+    resolution_z: 0.10   # [m/px] along the road, range [0.01, 1]
+  # Steerable filters (Eq. 5.4) and marking candidates
+  filter:
+    sigma_px: 1.5              # [px] Gaussian scale in IPM columns, range [0.5, 10]; ~ marking width / 2
+    min_ridge_response: 5.0    # grey levels of -G2(theta_min) a candidate needs, range [0.1, 255]
+    max_marking_slope: 0.45    # largest |dx/dz| of a candidate's direction, range [0.05, 2]
+  # RANSAC fit of the parabolic road model (Eq. 5.5)
+  fit:
+    ransac_iterations: 100     # Section 5.3.1 uses 100, range [1, 10000]
+    inlier_tolerance: 0.15     # [m] lateral residual of an inlier, range [0.01, 1]
+    min_inliers: 12            # candidates a boundary needs, range [3, 10000]
+    min_length: 3.0            # [m] z extent of a boundary's inliers, range [0, 100]
+    search_gate: 0.7           # [m] lateral gate around a predicted boundary, range [0.1, 3]
+    seed: 1                    # RANSAC random seed (runs are deterministic), range [0, 2^31-1]
+  # Kalman tracking of the lane state (Eq. 5.6); process noise per sqrt(second)
+  track:
+    sigma_phi: 0.25            # [m/sqrt(s)] lateral position in the lane, range [1e-4, 10]
+    sigma_phi_rate: 0.01       # [1/sqrt(s)] d(phi)/d(distance), range [1e-6, 1]
+    sigma_slope: 0.03          # [1/sqrt(s)] boundary slopes b_l, b_r, range [1e-6, 1]
+    sigma_curvature: 0.0005    # [1/(m sqrt(s))] C of Eq. 5.5, range [1e-8, 0.1]
+    sigma_width: 0.05          # [m/sqrt(s)] lane width, range [1e-5, 5]
+    meas_sigma_offset: 0.10    # [m] measured X_l(0), X_r(0), range [1e-3, 5]
+    meas_sigma_slope: 0.01     # [-] measured b_l, b_r, range [1e-5, 1]
+    meas_sigma_curvature: 0.0003  # [1/m] measured C, range [1e-7, 0.1]
+    default_speed: 0.0         # [m/s] ego speed when none is given, range [0, 100]
+    max_coast: 1.5             # [s] a boundary unseen for longer is dropped, range [0, 60]
+    min_lane_width: 2.4        # [m] range [1, 10]
+    max_lane_width: 5.0        # [m] range [1, 10]; must exceed min_lane_width
+    prior_lane_width: 3.6      # [m] assumed when only one ego boundary is seen; within [min, max]
+    lane_change_margin: 0.15   # [m] a boundary this far past the camera re-indexes the lanes, range [0, 2]
+  # Marking type from the response profile along each boundary
+  marking:
+    z_max: 30.0                # [m] the profile runs from ipm.z_min to here, range [5, 150]
+    relative_threshold: 0.4    # a sample is painted above this share of the profile's 90th percentile, range [0.05, 1]
+    solid_coverage: 0.70       # painted share from which a boundary is solid, range [0.1, 1]
+    min_coverage: 0.06         # painted share below which it is not detected, range [0, 1]; < solid_coverage
+    max_dot_length: 0.6        # [m] mean painted run below which it is Botts' dots, range [0.05, 5]
+    smoothing: 0.2             # weight of one frame in the temporal vote, range [0.01, 1]
+  # Without a calibration file: a default camera pitched/yawed to the estimated vanishing point
+  calibration:
+    default_height: 1.3        # [m] camera height, range [0.2, 10]
+    default_focal_ratio: 0.9   # fx = fy = this * image width [px], range [0.1, 10]
+    horizon_smoothing: 0.1     # weight of one frame's vanishing point, range [0.001, 1]
+    rebuild_threshold_px: 1.0  # [px] vanishing point motion that rebuilds the IPM maps, range [0, 100]
+    refine_with_calibration: false  # also refine a given calibration's pitch and yaw from the lanes
+  # What process() reports
+  output:
+    min_confidence: 0.3        # boundaries below this confidence are not reported, range [0, 1]
+    polyline_z_max: 80.0       # [m] the image polyline runs up to this distance, range [5, 500]
+    polyline_step: 1.0         # [m] largest spacing of polyline points on the ground, range [0.05, 20]

@@ -1,0 +1,48 @@
+#include "surround/lane/lane_params.hpp"
+
+#include <gtest/gtest.h>
+
+namespace surround::lane {
+namespace {
+
+TEST(LaneParams, DeployConfigLoadsWithTheDefaults) {
+  auto cfg = ConfigReader::from_file(std::string(SURROUND_SOURCE_DIR) + "/deploy/config/lane.yaml");
+  ASSERT_TRUE(cfg.ok()) << cfg.status().to_string();
+  auto p = load_lane_params(cfg->section("lane"));
+  ASSERT_TRUE(p.ok()) << p.status().to_string();
+  EXPECT_TRUE(cfg->finish().ok()) << cfg->finish().to_string();
+  const LaneParams d;
+  EXPECT_EQ(p->fit.ransac_iterations, d.fit.ransac_iterations);
+  EXPECT_DOUBLE_EQ(p->ipm.resolution_x, d.ipm.resolution_x);
+  EXPECT_DOUBLE_EQ(p->filter.min_ridge_response, d.filter.min_ridge_response);
+  EXPECT_DOUBLE_EQ(p->output.polyline_z_max, d.output.polyline_z_max);
+  EXPECT_DOUBLE_EQ(p->track.max_coast, d.track.max_coast);
+}
+
+TEST(LaneParams, ARangeErrorNamesTheKey) {
+  auto cfg = ConfigReader::from_string("lane:\n  fit:\n    ransac_iterations: 0\n");
+  ASSERT_TRUE(cfg.ok());
+  auto p = load_lane_params(cfg->section("lane"));
+  ASSERT_FALSE(p.ok());
+  EXPECT_NE(p.status().message().find("lane.fit.ransac_iterations"), std::string::npos) << p.status().message();
+}
+
+TEST(LaneParams, CrossKeyConstraintsAreChecked) {
+  auto cfg = ConfigReader::from_string("lane:\n  track:\n    min_lane_width: 4.0\n    max_lane_width: 3.0\n");
+  ASSERT_TRUE(cfg.ok());
+  auto p = load_lane_params(cfg->section("lane"));
+  ASSERT_FALSE(p.ok());
+  EXPECT_NE(p.status().message().find("max_lane_width"), std::string::npos) << p.status().message();
+}
+
+TEST(LaneParams, AnUnknownKeyIsAnError) {
+  auto cfg = ConfigReader::from_string("lane:\n  filter:\n    sigma: 2.0\n");
+  ASSERT_TRUE(cfg.ok());
+  ASSERT_TRUE(load_lane_params(cfg->section("lane")).ok());
+  const Status s = cfg->finish();
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("sigma"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace surround::lane

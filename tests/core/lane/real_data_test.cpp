@@ -1,0 +1,85 @@
+// Real data: CULane sample frames and the solidWhiteRight clip (SURROUND_DATA, default ../shared/data).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "surround/lane/lane_metrics.hpp"
+#include "surround/lane/lane_tracker.hpp"
+
+namespace surround::lane {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path data_dir() {
+  if (const char* env = std::getenv("SURROUND_DATA")) return env;
+  return fs::path(SURROUND_SOURCE_DIR) / ".." / "shared" / "data";
+}
+
+TEST(LaneRealData, CulaneSampleDetectsLanes) {
+  const fs::path dir = data_dir() / "culane-sample";
+  if (!fs::is_directory(dir)) GTEST_SKIP() << "no CULane sample at " << dir << " (set SURROUND_DATA)";
+  std::vector<fs::path> images;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.path().extension() == ".jpg") images.push_back(e.path());
+  }
+  std::sort(images.begin(), images.end());
+  ASSERT_FALSE(images.empty());
+  auto tracker = LaneTracker::create(LaneParams{}, std::nullopt);
+  ASSERT_TRUE(tracker.ok());
+  DetectionCounts ego;
+  int k = 0;
+  for (const auto& img_path : images) {
+    const cv::Mat img = cv::imread(img_path.string());
+    ASSERT_FALSE(img.empty()) << img_path;
+    (*tracker)->reset_tracks();
+    auto out = (*tracker)->process(img, seconds_to_ns(10.0 * k++), std::nullopt, std::nullopt);
+    ASSERT_TRUE(out.ok()) << out.status().to_string();
+    std::vector<ImageLane> pred;
+    for (const auto& e : out->lanes) {
+      pred.push_back(e.image_polyline);
+      for (const auto& p : e.image_polyline) {
+        ASSERT_TRUE(p.x() >= 0 && p.x() < img.cols && p.y() >= 0 && p.y() < img.rows);
+      }
+    }
+    std::string gt = img_path.string();
+    gt = gt.substr(0, gt.size() - 4) + ".lines.txt";
+    auto truth = read_culane_lines(gt);
+    ASSERT_TRUE(truth.ok()) << truth.status().to_string();
+    ego += culane_match(ego_lanes(pred, img.cols, img.rows), ego_lanes(*truth, img.cols, img.rows), img.cols,
+                        img.rows);
+  }
+  // A regression floor, well below the 0.70 target (see docs/lanes.md for the measured figure).
+  EXPECT_GT(ego.f1(), 0.2) << "TP " << ego.true_positives << " FP " << ego.false_positives << " FN "
+                           << ego.false_negatives;
+}
+
+TEST(LaneRealData, SolidWhiteRightIsDashedLeftSolidRight) {
+  const fs::path video = data_dir() / "lane-videos" / "solidWhiteRight.mp4";
+  if (!fs::is_regular_file(video)) GTEST_SKIP() << "no " << video << " (set SURROUND_DATA)";
+  cv::VideoCapture cap(video.string());
+  ASSERT_TRUE(cap.isOpened());
+  auto tracker = LaneTracker::create(LaneParams{}, std::nullopt);
+  ASSERT_TRUE(tracker.ok());
+  cv::Mat frame;
+  int frames = 0, right = 0;
+  for (int k = 0; cap.read(frame); ++k) {
+    auto out = (*tracker)->process(frame, seconds_to_ns(k / 25.0), std::nullopt, std::nullopt);
+    ASSERT_TRUE(out.ok());
+    ++frames;
+    MarkingType l = MarkingType::kNotDetected, r = MarkingType::kNotDetected;
+    for (const auto& e : out->lanes) {
+      if (e.boundary.position == BoundaryPosition::kEgoLeft) l = e.boundary.marking;
+      if (e.boundary.position == BoundaryPosition::kEgoRight) r = e.boundary.marking;
+    }
+    right += l == MarkingType::kDashed && r == MarkingType::kSolid;
+  }
+  ASSERT_GT(frames, 200);
+  EXPECT_GE(static_cast<double>(right) / frames, 0.9);
+}
+
+}  // namespace
+}  // namespace surround::lane

@@ -1,0 +1,70 @@
+// Test double: renders a flat grey road with white markings through a PinholeCamera.
+#pragma once
+
+#include <cmath>
+#include <functional>
+#include <opencv2/core.hpp>
+#include <random>
+
+#include "surround/camera/pinhole_camera.hpp"
+#include "surround/common/types.hpp"
+
+namespace surround::lane::testing {
+
+// One painted boundary at lateral x_offset [m] (straight, parallel to the ego axis).
+struct PaintedBoundary {
+  double x = 0;                        // [m]
+  MarkingType type = MarkingType::kSolid;
+  double width = 0.15;                 // [m] line width (dot diameter for Botts' dots)
+  double dash_length = 3.0, gap_length = 9.0;  // [m] dashed pattern
+  double dot_spacing = 1.2;            // [m] Botts' dots
+};
+
+inline bool painted(const PaintedBoundary& b, double x, double z, double travelled) {
+  const double s = z + travelled;  // the pattern is fixed to the road
+  switch (b.type) {
+    case MarkingType::kSolid: return std::abs(x - b.x) < 0.5 * b.width;
+    case MarkingType::kDashed: {
+      const double period = b.dash_length + b.gap_length;
+      const double m = s - period * std::floor(s / period);
+      return std::abs(x - b.x) < 0.5 * b.width && m < b.dash_length;
+    }
+    case MarkingType::kBottsDots: {
+      const double m = s - b.dot_spacing * std::floor(s / b.dot_spacing) - 0.5 * b.dot_spacing;
+      return m * m + (x - b.x) * (x - b.x) < 0.25 * b.width * b.width;
+    }
+    default: return false;
+  }
+}
+
+// Grey road (100) with white paint (220), sky (170) above the horizon, seeded noise (sigma 4).
+// Each pixel is supersampled 2x2 so thin marks far away keep their average brightness.
+inline cv::Mat render_road(const camera::PinholeCamera& cam, const std::vector<PaintedBoundary>& boundaries,
+                           double travelled, std::uint32_t seed) {
+  const auto& in = cam.intrinsics();
+  cv::Mat img(in.height_px, in.width_px, CV_8UC3);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, 4.0);
+  for (int v = 0; v < in.height_px; ++v) {
+    for (int u = 0; u < in.width_px; ++u) {
+      double sum = 0;
+      for (int s = 0; s < 4; ++s) {
+        const double du = (s % 2) * 0.5 - 0.25, dv = (s / 2) * 0.5 - 0.25;
+        auto g = cam.ground_point(u + du, v + dv);
+        if (!g || g->y() > 300.0) {
+          sum += 170;
+          continue;
+        }
+        bool paint = false;
+        for (const auto& b : boundaries) paint = paint || painted(b, g->x(), g->y(), travelled);
+        sum += paint ? 220 : 100;
+      }
+      const int value = static_cast<int>(std::lround(sum / 4 + noise(rng)));
+      const auto c = static_cast<std::uint8_t>(std::clamp(value, 0, 255));
+      img.at<cv::Vec3b>(v, u) = cv::Vec3b(c, c, c);
+    }
+  }
+  return img;
+}
+
+}  // namespace surround::lane::testing
