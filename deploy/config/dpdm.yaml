@@ -16,7 +16,9 @@ dpdm:
   # Objects (Eq. 7.3, Algorithm 1)
   prediction_horizon: 0.1         # [s] delta-t; the footprint now and this far ahead both occupy, [0, 2]
   prediction_accel_sigma: 1.0     # [m/s^2] process noise of the predicted covariance, [0, 20]
-  occupancy_sample_spacing: 2.5   # [m] points along each side besides the corners, [0.1, 20]
+  # [m] points along each side longer than this besides the corners; at most cell_length so that a
+  # long vehicle marks every row it spans, [0.1, 20]
+  occupancy_sample_spacing: 5.0
 
   # Two-state Markov chain per cell (Eq. 7.8), for one step of transition_period [s], [0.001, 10]
   transition_period: 0.1

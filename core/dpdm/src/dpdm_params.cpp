@@ -1,11 +1,18 @@
 #include "surround/dpdm/dpdm_params.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <string>
 
 namespace surround::dpdm {
 
 namespace {
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
 
 // One place for every range, used both by the loader and by validate().
 struct Check {
@@ -15,8 +22,8 @@ struct Check {
     if (reader) {
       reader->read(key, v, lo, hi);
     } else if (first.ok() && !(std::isfinite(v) && v >= lo && v <= hi)) {
-      first = invalid_argument(std::string("dpdm.") + key + " = " + std::to_string(v) + " is out of range: allowed [" +
-                               std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      first = invalid_argument(std::string("dpdm.") + key + " = " + fmt(v) + " is out of range: allowed [" + fmt(lo) +
+                               ", " + fmt(hi) + "]");
     }
   }
   void whole(const char* key, int& v, int lo, int hi) {

@@ -16,6 +16,13 @@ constexpr double kMaxBoundaryHeading = 1.5;   // [rad] tan(psi) of Eq. 7.1 explo
 constexpr double kMaxObjectExtent = 50.0;     // [m] width or length
 
 bool finite(double v) { return std::isfinite(v); }
+
+// floor() for the hash, without the libm call that std::floor compiles to without SSE 4.1; v is
+// finite and well inside the int range here.
+int floor_to_int(double v) {
+  const int i = static_cast<int>(v);
+  return v < i ? i - 1 : i;
+}
 bool finite(const Eigen::Vector2d& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
 Status check_inputs(const std::vector<LaneBoundary>& boundaries, const std::vector<TrackedObject>& objects,
@@ -29,60 +36,71 @@ Status check_inputs(const std::vector<LaneBoundary>& boundaries, const std::vect
   bool seen[4] = {false, false, false, false};
   for (std::size_t i = 0; i < boundaries.size(); ++i) {
     const LaneBoundary& b = boundaries[i];
-    const std::string name = "boundaries[" + std::to_string(i) + "]";
+    auto name = [i] { return "boundaries[" + std::to_string(i) + "]"; };
     if (!finite(b.lateral_offset) || !finite(b.heading) || !finite(b.curvature) || !finite(b.curvature_rate)) {
-      return invalid_argument(name + " has a non-finite coefficient");
+      return invalid_argument(name() + " has a non-finite coefficient");
     }
     if (std::abs(b.heading) >= kMaxBoundaryHeading) {
-      return invalid_argument(name + ".heading = " + std::to_string(b.heading) + " rad must be below 1.5 in size");
+      return invalid_argument(name() + ".heading = " + std::to_string(b.heading) + " rad must be below 1.5 in size");
     }
     const int slot = boundary_index(b.position) + 1;
-    if (slot < 0 || slot > 3) return invalid_argument(name + ".position is not a known BoundaryPosition");
-    if (seen[slot]) return invalid_argument(name + ".position repeats an earlier boundary's position");
+    if (slot < 0 || slot > 3) return invalid_argument(name() + ".position is not a known BoundaryPosition");
+    if (seen[slot]) return invalid_argument(name() + ".position repeats an earlier boundary's position");
     seen[slot] = true;
   }
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const TrackedObject& o = objects[i];
-    const std::string name = "objects[" + std::to_string(i) + "]";
-    if (!finite(o.position)) return invalid_argument(name + ".position is not finite");
-    if (!finite(o.velocity)) return invalid_argument(name + ".velocity is not finite");
-    if (!finite(o.heading) || !finite(o.yaw_rate)) return invalid_argument(name + ".heading/yaw_rate is not finite");
+    auto name = [i] { return "objects[" + std::to_string(i) + "]"; };
+    if (!finite(o.position)) return invalid_argument(name() + ".position is not finite");
+    if (!finite(o.velocity)) return invalid_argument(name() + ".velocity is not finite");
+    if (!finite(o.heading) || !finite(o.yaw_rate)) return invalid_argument(name() + ".heading/yaw_rate is not finite");
     if (!(o.width > 0.0 && o.width <= kMaxObjectExtent) || !(o.length > 0.0 && o.length <= kMaxObjectExtent)) {
-      return invalid_argument(name + " width/length must lie in (0, 50] m");
+      return invalid_argument(name() + " width/length must lie in (0, 50] m");
     }
-    if (!o.covariance.allFinite()) return invalid_argument(name + ".covariance is not finite");
+    if (!o.covariance.allFinite()) return invalid_argument(name() + ".covariance is not finite");
   }
   return Status::ok_status();
 }
 
 // Eq. 7.3 with the linearized constant-velocity model over (X, dX, Z, dZ, W, L, psi, dpsi), then
-// the ego's own motion over the same dt (Eq. 7.4) into the ego frame at t + dt.
-TrackedObject predict_object(const TrackedObject& o, double dt, double accel_sigma, const ego::EgoDelta& ego) {
+// the ego's own motion over the same dt (Eq. 7.4) into the ego frame at t + dt:
+// p' = R (p + v dt - t_ego), v' = R v, R = R(-rotation) (as ego::transform_point / transform_vector,
+// with R computed once per update).
+TrackedObject predict_object(const TrackedObject& o, double dt, double accel_sigma, const ego::EgoDelta& ego,
+                             const Eigen::Matrix2d& R) {
   TrackedObject p = o;
   if (dt <= 0.0) return p;
-  const Eigen::Vector2d ahead = o.position + o.velocity * dt;
-  p.position = ego::transform_point(ego, ahead);
-  p.velocity = ego::transform_vector(ego, o.velocity);
+  p.position = R * (o.position + o.velocity * dt - ego.translation);
+  p.velocity = R * o.velocity;
   p.heading = o.heading + o.yaw_rate * dt - ego.rotation;
-  // Sigma' = J (A Sigma A^T + Q) J^T over (x, vx, z, vz); J rotates positions and velocities.
-  Eigen::Matrix4d A = Eigen::Matrix4d::Identity();
-  A(0, 1) = dt;
-  A(2, 3) = dt;
+  // Sigma' = J (A Sigma A^T + Q) J^T over (x, vx, z, vz), A = I + dt (e0 e1^T + e2 e3^T), Q from
+  // white acceleration; J applies R to the (x, z) and (vx, vz) pairs. Done by rows and columns.
+  Eigen::Matrix4d M = o.covariance;
+  M.row(0) += dt * M.row(1);
+  M.row(2) += dt * M.row(3);
+  M.col(0) += dt * M.col(1);
+  M.col(2) += dt * M.col(3);
   const double q = accel_sigma * accel_sigma;
-  Eigen::Matrix2d q_axis;
-  q_axis << dt * dt * dt * dt / 4.0, dt * dt * dt / 2.0, dt * dt * dt / 2.0, dt * dt;
-  Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
-  Q.block<2, 2>(0, 0) = q * q_axis;
-  Q.block<2, 2>(2, 2) = q * q_axis;
-  const Eigen::Matrix2d R = ego::rotation_matrix(-ego.rotation);
-  Eigen::Matrix4d J = Eigen::Matrix4d::Zero();
-  for (int v = 0; v < 2; ++v) {  // v = 0 positions, 1 velocities
-    J(0 + v, 0 + v) = R(0, 0);
-    J(0 + v, 2 + v) = R(0, 1);
-    J(2 + v, 0 + v) = R(1, 0);
-    J(2 + v, 2 + v) = R(1, 1);
+  const double q_pp = q * dt * dt * dt * dt / 4.0, q_pv = q * dt * dt * dt / 2.0, q_vv = q * dt * dt;
+  for (int axis = 0; axis < 4; axis += 2) {
+    M(axis, axis) += q_pp;
+    M(axis, axis + 1) += q_pv;
+    M(axis + 1, axis) += q_pv;
+    M(axis + 1, axis + 1) += q_vv;
   }
-  p.covariance = J * (A * o.covariance * A.transpose() + Q) * J.transpose();
+  if (ego.rotation != 0.0) {
+    for (int v = 0; v < 2; ++v) {  // rows: (v, v + 2) is the (x, z) pair of positions or velocities
+      const Eigen::RowVector4d a = M.row(v), b = M.row(v + 2);
+      M.row(v) = R(0, 0) * a + R(0, 1) * b;
+      M.row(v + 2) = R(1, 0) * a + R(1, 1) * b;
+    }
+    for (int v = 0; v < 2; ++v) {  // columns likewise
+      const Eigen::Vector4d a = M.col(v), b = M.col(v + 2);
+      M.col(v) = R(0, 0) * a + R(0, 1) * b;
+      M.col(v + 2) = R(1, 0) * a + R(1, 1) * b;
+    }
+  }
+  p.covariance = M;
   p.time_since_update = o.time_since_update + dt;
   return p;
 }
@@ -108,6 +126,8 @@ DrivabilityMap::DrivabilityMap(const DpdmParams& params)
   exported_.resize(n);
   last_marked_by_.assign(n, -1);
   row_edge_x_.resize(static_cast<std::size_t>(params_.rows + 1) * (params_.lanes + 1));
+  row_hash_.resize(params_.rows);
+  inverse_cell_length_ = 1.0 / params_.cell_length;
   for (int r = 0; r < params_.rows; ++r) {
     for (int l = -lanes_per_side(); l <= lanes_per_side(); ++l) {
       MapCell& c = cells_[cell_index(r, l)];
@@ -139,15 +159,24 @@ void DrivabilityMap::rebuild_geometry() {
     geometry_.boundaries_x(row_start_z(e), &row_edge_x_[static_cast<std::size_t>(e) * slots]);
   }
   const int m = lanes_per_side();
+  std::array<EdgeLine, kMaxBoundaries> lateral;  // per slot, rear to front: inside toward -x
   for (int r = 0; r < params_.rows; ++r) {
     const double z0 = row_start_z(r), z1 = row_start_z(r + 1);
     const double* rear = &row_edge_x_[static_cast<std::size_t>(r) * slots];
     const double* front = rear + slots;
+    for (int s = 0; s < slots; ++s) lateral[s] = edge_line_through({rear[s], z0}, {front[s], z1});
+    RowHash& hash = row_hash_[r];
+    hash.left_x = rear[0];
+    hash.left_slope = (front[0] - rear[0]) * inverse_cell_length_;
+    hash.inverse_width = 2.0 * params_.lanes / ((rear[slots - 1] - rear[0]) + (front[slots - 1] - front[0]));
     for (int l = -m; l <= m; ++l) {
       const int s = l + m;  // slot of the lane's left boundary
       MapCell& c = cells_[cell_index(r, l)];
-      c.quad = ConvexQuad::from_corners({Eigen::Vector2d(rear[s], z0), Eigen::Vector2d(rear[s + 1], z0),
-                                         Eigen::Vector2d(front[s + 1], z1), Eigen::Vector2d(front[s], z1)});
+      // Corners counter-clockwise from rear-left; each line from its corner to the next. The
+      // lateral lines are shared with the neighbours (flipped), the rear and front ones exact.
+      c.quad.corners = {Eigen::Vector2d(rear[s], z0), Eigen::Vector2d(rear[s + 1], z0),
+                        Eigen::Vector2d(front[s + 1], z1), Eigen::Vector2d(front[s], z1)};
+      c.quad.lines = {EdgeLine{0.0, 1.0, -z0}, lateral[s + 1], EdgeLine{0.0, -1.0, z1}, lateral[s].flipped()};
       // Eq. 7.6 over every boundary between the ego lane and this one.
       bool passable = true;
       for (int k = 1; k <= l; ++k) passable = passable && geometry_.passable(k);
@@ -157,25 +186,16 @@ void DrivabilityMap::rebuild_geometry() {
   }
 }
 
-double DrivabilityMap::edge_x(int row, int slot, double z) const {
-  const int slots = params_.lanes + 1;
-  const double x0 = row_edge_x_[static_cast<std::size_t>(row) * slots + slot];
-  const double x1 = row_edge_x_[static_cast<std::size_t>(row + 1) * slots + slot];
-  const double s = (z - row_start_z(row)) / params_.cell_length;
-  return x0 + s * (x1 - x0);
-}
-
 std::optional<int> DrivabilityMap::locate(const Eigen::Vector2d& p) const {
   const double z_min = row_start_z(0), z_max = row_start_z(params_.rows);
   if (!(p.y() >= z_min - kEdgeTolerance && p.y() <= z_max + kEdgeTolerance)) return std::nullopt;
   // Hash: the row from z (rows are slabs of constant z), the lane from x across the row's width.
-  int row = std::clamp(static_cast<int>(std::floor((p.y() - z_min) / params_.cell_length)), 0, params_.rows - 1);
-  const double left = edge_x(row, 0, p.y());
-  const double right = edge_x(row, params_.lanes, p.y());
-  if (!(p.x() >= left - 1.0 && p.x() <= right + 1.0)) return std::nullopt;  // clearly outside every lane
-  const double mean_width = (right - left) / params_.lanes;
+  int row = std::clamp(floor_to_int((p.y() - z_min) * inverse_cell_length_), 0, params_.rows - 1);
+  const RowHash& hash = row_hash_[row];
+  const double across = (p.x() - (hash.left_x + hash.left_slope * (p.y() - row_start_z(row)))) * hash.inverse_width;
+  if (!(across >= -1.0 && across <= params_.lanes + 1.0)) return std::nullopt;  // clearly outside every lane
   const int m = lanes_per_side();
-  int lane = std::clamp(static_cast<int>(std::floor((p.x() - left) / mean_width)), 0, params_.lanes - 1) - m;
+  int lane = std::clamp(floor_to_int(across), 0, params_.lanes - 1) - m;
   // Algorithm 1 on the guess; when it fails, step across the violated edge (lanes differ in width).
   for (int step = 0; step <= params_.lanes + 2; ++step) {
     const int edge = cells_[cell_index(row, lane)].quad.first_violated_edge(p);
@@ -204,14 +224,53 @@ int DrivabilityMap::lane_at(double x, double z) const {
   return kLaneUnknown;
 }
 
-void DrivabilityMap::mark_point(const Eigen::Vector2d& p, std::size_t object_index, const TrackedObject& o) {
+void DrivabilityMap::mark_point(const Eigen::Vector2d& p, int object_index, const TrackedObject& o) {
   const std::optional<int> idx = locate(p);
   if (!idx) return;
   MapCell& c = cells_[*idx];
   c.occupied = true;
-  if (last_marked_by_[*idx] != static_cast<int>(object_index)) {
-    last_marked_by_[*idx] = static_cast<int>(object_index);
+  if (last_marked_by_[*idx] != object_index) {
+    last_marked_by_[*idx] = object_index;
     c.occupants.push_back(to_occupant(o));
+  }
+}
+
+void DrivabilityMap::mark_object(int object_index) {
+  const MapObject& mo = objects_[object_index];
+  const TrackedObject& now = mo.object;
+  // Algorithm 1 on the corners of the footprint now and delta-t ahead (Eq. 7.3, 7.7), plus points
+  // along sides longer than occupancy_sample_spacing, so that a truck also marks the cells between
+  // its corners.
+  const Eigen::Vector2d forward(-std::sin(now.heading), std::cos(now.heading));
+  const int footprints = params_.prediction_horizon > 0.0 ? 2 : 1;
+  for (int fp = 0; fp < footprints; ++fp) {
+    const TrackedObject& o = fp == 0 ? now : mo.predicted;
+    Eigen::Vector2d f = forward;
+    if (fp == 1) {
+      // Its axes then: the current ones turned by yaw_rate dt - ego rotation (no sincos per object
+      // for the common yaw_rate = 0, the turn then being -ego rotation).
+      double c = ego_heading_change_cos_, sn = -ego_heading_change_sin_;
+      if (now.yaw_rate != 0.0) {
+        const double turn = o.heading - now.heading;
+        c = std::cos(turn);
+        sn = std::sin(turn);
+      }
+      f = Eigen::Vector2d(c * forward.x() - sn * forward.y(), sn * forward.x() + c * forward.y());
+    }
+    const Eigen::Vector2d half_length = 0.5 * o.length * f;
+    const Eigen::Vector2d half_width = 0.5 * o.width * Eigen::Vector2d(f.y(), -f.x());
+    // Counter-clockwise seen from above: rear-left, rear-right, front-right, front-left.
+    const Eigen::Vector2d corners[4] = {o.position - half_length - half_width, o.position - half_length + half_width,
+                                        o.position + half_length + half_width, o.position + half_length - half_width};
+    const double spacing = params_.occupancy_sample_spacing;
+    const int along = std::max(1, static_cast<int>(std::ceil(o.length / spacing)));
+    const int across = std::max(1, static_cast<int>(std::ceil(o.width / spacing)));
+    for (int k = 0; k < 4; ++k) {
+      const int pieces = k % 2 == 0 ? across : along;  // rear, right, front, left sides
+      const Eigen::Vector2d& a = corners[k];
+      const Eigen::Vector2d step = (corners[(k + 1) % 4] - a) / pieces;
+      for (int s = 0; s < pieces; ++s) mark_point(a + s * step, object_index, now);
+    }
   }
 }
 
@@ -240,32 +299,23 @@ Status DrivabilityMap::update(TimestampNs t, const std::vector<LaneBoundary>& bo
   std::fill(last_marked_by_.begin(), last_marked_by_.end(), -1);
   const double horizon = params_.prediction_horizon;
   const ego::EgoDelta ego_ahead = ego::ego_motion_arc(ego_speed, ego_yaw_rate, horizon);
+  const Eigen::Matrix2d to_ahead_frame = ego::rotation_matrix(-ego_ahead.rotation);
+  ego_heading_change_ = ego_ahead.rotation;
+  ego_heading_change_cos_ = to_ahead_frame(0, 0);
+  ego_heading_change_sin_ = to_ahead_frame(0, 1);  // R(-a) = [[cos a, sin a], [-sin a, cos a]]
   objects_.resize(objects.size());
   for (std::size_t i = 0; i < objects.size(); ++i) {
     MapObject& mo = objects_[i];
     mo.object = objects[i];
-    mo.predicted = predict_object(objects[i], horizon, params_.prediction_accel_sigma, ego_ahead);
+    mo.predicted = predict_object(objects[i], horizon, params_.prediction_accel_sigma, ego_ahead, to_ahead_frame);
     mo.lane = lane_at(objects[i].position.x(), objects[i].position.y());
-    const int footprints = horizon > 0.0 ? 2 : 1;
-    for (int f = 0; f < footprints; ++f) {
-      const TrackedObject& o = f == 0 ? mo.object : mo.predicted;
-      const Eigen::Vector2d forward(-std::sin(o.heading), std::cos(o.heading));
-      const Eigen::Vector2d right(std::cos(o.heading), std::sin(o.heading));
-      const Eigen::Vector2d hl = 0.5 * o.length * forward, hw = 0.5 * o.width * right;
-      const Eigen::Vector2d corners[4] = {o.position - hl - hw, o.position - hl + hw, o.position + hl + hw,
-                                          o.position + hl - hw};
-      for (int k = 0; k < 4; ++k) {
-        const Eigen::Vector2d& a = corners[k];
-        const Eigen::Vector2d& b = corners[(k + 1) % 4];
-        const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / params_.occupancy_sample_spacing)));
-        for (int s = 0; s < pieces; ++s) mark_point(a + (b - a) * (static_cast<double>(s) / pieces), i, mo.object);
-      }
-    }
+    mark_object(static_cast<int>(i));
   }
 
   // P(D) per cell: Markov prediction (Eq. 7.8), then Bayes on each observation (Eq. 7.5-7.7), min.
+  const double decay = chain_.decay(dt);
   for (MapCell& c : cells_) {
-    const double prior = chain_.predict(c.probability_drivable, dt);
+    const double prior = chain_.predict_with_decay(c.probability_drivable, decay);
     c.probability_given_vehicles = bayes_update(prior, vehicle_model_, !c.occupied);
     c.probability_given_lanes = bayes_update(prior, lane_model_, c.lane_passable);
     c.probability_drivable = std::min(c.probability_given_vehicles, c.probability_given_lanes);

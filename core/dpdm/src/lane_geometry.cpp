@@ -43,7 +43,7 @@ LaneGeometry LaneGeometry::build(const std::vector<LaneBoundary>& measured, cons
   g.min_lane_width_ = params.min_lane_width;
   g.undetected_blocks_ = params.undetected_marking_blocks;
   const int n = 2 * m + 2;
-  std::vector<std::optional<LaneBoundary>> known(n);
+  std::array<std::optional<LaneBoundary>, kMaxBoundaries> known{};
   for (const LaneBoundary& b : measured) {
     const int k = boundary_index(b.position);
     if (k < -m || k > m + 1) continue;  // outside the lanes this map covers
@@ -93,8 +93,7 @@ LaneGeometry LaneGeometry::build(const std::vector<LaneBoundary>& measured, cons
     }
   }
 
-  g.boundaries_.resize(n);
-  g.measured_.assign(n, false);
+  g.measured_.fill(false);
   for (int k = -m; k <= m + 1; ++k) {
     LaneBoundary& out = g.boundaries_[k + m];
     if (at(k)) {
@@ -136,7 +135,6 @@ LaneGeometry LaneGeometry::build(const std::vector<LaneBoundary>& measured, cons
       out.position = kByIndex[k + 1];
     }
   }
-  g.tan_heading_.resize(n);
   for (int i = 0; i < n; ++i) g.tan_heading_[i] = std::tan(g.boundaries_[i].heading);
   return g;
 }

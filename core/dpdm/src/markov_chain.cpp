@@ -11,17 +11,9 @@ DrivabilityMarkovChain::DrivabilityMarkovChain(double p_drivable_given_drivable,
       stationary_(p_drivable_given_blocked / (1.0 - (p_drivable_given_drivable - p_drivable_given_blocked))),
       period_(period) {}
 
-double DrivabilityMarkovChain::predict(double p, double dt) const {
-  if (dt <= 0.0) return p;
-  const double decay = std::pow(lambda_, dt / period_);  // lambda^(dt/period); 0^x = 0 for x > 0
-  return std::clamp(stationary_ + decay * (p - stationary_), 0.0, 1.0);
-}
-
-double bayes_update(double prior, const BinaryObservationModel& model, bool y) {
-  const double joint_drivable = model.likelihood_drivable(y) * prior;
-  const double evidence = joint_drivable + model.likelihood_blocked(y) * (1.0 - prior);
-  if (evidence <= 0.0) return prior;  // unreachable with likelihoods in (0, 1)
-  return std::clamp(joint_drivable / evidence, 0.0, 1.0);
+double DrivabilityMarkovChain::decay(double dt) const {
+  if (dt <= 0.0) return 1.0;
+  return std::pow(lambda_, dt / period_);  // 0^x = 0 for x > 0
 }
 
 double stationary_probability(const DrivabilityMarkovChain& chain, double dt, const BinaryObservationModel& model,

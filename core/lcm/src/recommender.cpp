@@ -18,6 +18,7 @@ struct LaneVehicle {
 
 struct DirectionInput {
   const dpdm::DrivabilityMap* map = nullptr;
+  const std::vector<CellCost>* ego_lane_costs = nullptr;  // precomputed, or null
   const LcmParams* params = nullptr;
   const ManeuverContext* context = nullptr;
   const std::vector<LaneVehicle>* ego_lane = nullptr;
@@ -112,7 +113,7 @@ ManeuverPlan plan_direction(const DirectionInput& in, bool side_usable) {
     switched_here[0] = true;
   }
   for (int j = 1; j <= n; ++j) {
-    const CellCost ego_cell = evaluate_cell(in, false, j);
+    const CellCost ego_cell = in.ego_lane_costs ? (*in.ego_lane_costs)[j] : evaluate_cell(in, false, j);
     const CellCost target_cell = evaluate_cell(in, true, j);
     if (!ego_cell.available || !target_cell.available) break;
     plan.cells[0][j] = ego_cell;
@@ -185,6 +186,23 @@ std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double e
   }
   static const std::vector<LaneVehicle> kNone;
 
+  // The ego lane's cells cost the same for either side: evaluate them once per direction.
+  std::array<std::vector<CellCost>, 2> ego_lane_costs;  // [0] forward, [1] rearward
+  {
+    DirectionInput in;
+    in.map = &map;
+    in.params = &params;
+    in.context = &context;
+    in.ego_lane = m >= 0 ? &by_lane[m] : &kNone;
+    in.target_lane = &kNone;
+    in.ego_speed = ego_speed;
+    for (int d = 0; d < 2; ++d) {
+      in.direction = d == 0 ? 1 : -1;
+      ego_lane_costs[d].resize(params.search_cells + 1);
+      for (int j = 0; j <= params.search_cells; ++j) ego_lane_costs[d][j] = evaluate_cell(in, false, j);
+    }
+  }
+
   for (SidePlan& sp : plans) {
     const int target_lane = sp.side == Side::kLeft ? -1 : 1;
     sp.kind = context.merge_side && *context.merge_side == sp.side ? ManeuverKind::kMerge : ManeuverKind::kLaneChange;
@@ -200,8 +218,10 @@ std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double e
     in.target_lane_index = target_lane;
     in.ego_speed = ego_speed;
     in.direction = 1;
+    in.ego_lane_costs = &ego_lane_costs[0];
     sp.forward = plan_direction(in, usable);
     in.direction = -1;
+    in.ego_lane_costs = &ego_lane_costs[1];
     sp.rearward = plan_direction(in, usable);
     // Eq. 7.6: no recommendation across a solid or undetected boundary, whatever the cost says.
     if (!sp.crossing_allowed) {

@@ -177,6 +177,46 @@ TEST(DrivabilityMap, ObjectsArePredictedAheadWithEgoMotion) {
   EXPECT_GT(map.objects()[0].predicted.position.x(), 0.5);
 }
 
+// Algorithm 1 over both footprints: every corner of the object now and delta-t ahead lies in an
+// occupied cell, also when the ego turns hard and the objects yaw.
+TEST(DrivabilityMap, EveryCornerOfBothFootprintsLiesInAnOccupiedCell) {
+  DpdmParams params;
+  params.prediction_horizon = 0.8;
+  DrivabilityMap map = make_map(params);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  TimestampNs t = 0;
+  for (int k = 0; k < 50; ++k) {
+    std::vector<TrackedObject> objects;
+    for (int i = 0; i < 20; ++i) {
+      TrackedObject o = make_car(i, 16.0 * u(rng) - 8.0, 90.0 * u(rng) - 45.0, 30.0 * u(rng), 3.0 + 10.0 * u(rng));
+      o.velocity.x() = 4.0 * u(rng) - 2.0;
+      o.heading = 1.0 * u(rng) - 0.5;
+      o.yaw_rate = k % 2 == 0 ? 0.0 : 1.0 * u(rng) - 0.5;
+      objects.push_back(o);
+    }
+    t += kStep;
+    ASSERT_TRUE(map.update(t, curved_lanes(), objects, 20.0 * u(rng), 1.0 * u(rng) - 0.5).ok());
+    for (const MapObject& mo : map.objects()) {
+      for (const TrackedObject* o : {&mo.object, &mo.predicted}) {
+        const Eigen::Vector2d f(-std::sin(o->heading), std::cos(o->heading));
+        const Eigen::Vector2d r(std::cos(o->heading), std::sin(o->heading));
+        for (const double sl : {-0.5, 0.5}) {
+          for (const double sw : {-0.5, 0.5}) {
+            const Eigen::Vector2d corner = o->position + sl * o->length * f + sw * o->width * r;
+            for (const MapCell& c : map.map_cells()) {
+              // Skip corners within 1 mm of an edge (the hash may give either neighbour).
+              if (c.quad.contains(corner) && c.quad.depth(corner) > 1e-3) {
+                EXPECT_TRUE(c.occupied) << "object " << o->track_id << " corner " << corner.transpose();
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST(DrivabilityMap, SolidAndUndetectedBoundariesBlockTheCellsBeyondThem) {
   DrivabilityMap map = make_map();
   // Ego left solid, ego right dashed, outer ones solid.

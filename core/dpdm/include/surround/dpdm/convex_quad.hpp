@@ -14,6 +14,8 @@ struct EdgeLine {
   double b = 0.0;  // unit normal, z part
   double c = 0.0;  // [m]
   double signed_distance(const Eigen::Vector2d& p) const { return a * p.x() + b * p.y() + c; }
+  // The same line with the other side inside (a neighbour's shared edge).
+  EdgeLine flipped() const { return {-a, -b, -c}; }
 };
 
 // The line through `from` and `to` with the inside on its left, i.e. for a counter-clockwise

@@ -22,7 +22,7 @@ struct DpdmParams {
   // Objects (Eq. 7.3, 7.7, Algorithm 1).
   double prediction_horizon = 0.1;        // [s] delta-t objects are predicted ahead; both footprints occupy
   double prediction_accel_sigma = 1.0;    // [m/s^2] white acceleration noise of the Eq. 7.3 covariance prediction
-  double occupancy_sample_spacing = 2.5;  // [m] points along an object's sides besides its corners
+  double occupancy_sample_spacing = 5.0;  // [m] points along an object's sides besides its corners
 
   // Two-state Markov chain over each cell (Eq. 7.8), given for one step of transition_period.
   double transition_period = 0.1;           // [s]

@@ -109,10 +109,17 @@ class DrivabilityMap {
  private:
   explicit DrivabilityMap(const DpdmParams& params);
   void rebuild_geometry();
-  // x of boundary slot i (0 .. lanes) at z inside row r, on the row's straight edges.
-  double edge_x(int row, int slot, double z) const;
-  void mark_point(const Eigen::Vector2d& p, std::size_t object_index, const TrackedObject& as_occupant);
+  void mark_point(const Eigen::Vector2d& p, int object_index, const TrackedObject& as_occupant);
+  void mark_object(int object_index);
   void export_cells();
+
+  // Per row, for the O(1) lane guess of locate(): x of the leftmost boundary at the row's rear
+  // edge, its slope dx/dz in the row, and 1 / the row's mean lane width.
+  struct RowHash {
+    double left_x = 0.0;          // [m]
+    double left_slope = 0.0;      // [m/m]
+    double inverse_width = 0.0;   // [1/m]
+  };
 
   DpdmParams params_;
   DrivabilityMarkovChain chain_;
@@ -120,6 +127,11 @@ class DrivabilityMap {
   BinaryObservationModel lane_model_;
   LaneGeometry geometry_;
   std::vector<double> row_edge_x_;  // [m] (rows + 1) x (lanes + 1): boundary slot x at each row edge z
+  std::vector<RowHash> row_hash_;
+  double inverse_cell_length_ = 0.2;  // [1/m]
+  double ego_heading_change_ = 0.0;      // [rad] of the ego over prediction_horizon, this update
+  double ego_heading_change_cos_ = 1.0;  // cos of it
+  double ego_heading_change_sin_ = 0.0;  // sin of it
   std::vector<MapCell> cells_;
   std::vector<int> last_marked_by_;  // per cell: the object that last added itself as occupant
   std::vector<MapObject> objects_;

@@ -6,6 +6,7 @@
 // -1 kLeftOfLeftLane, 2 kRightOfRightLane.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "surround/common/types.hpp"
@@ -15,6 +16,9 @@ namespace surround::dpdm {
 
 // The boundary index k of a reported position (see above).
 int boundary_index(BoundaryPosition position);
+
+// Boundaries of at most 9 lanes.
+constexpr int kMaxBoundaries = 10;
 
 class LaneGeometry {
  public:
@@ -53,9 +57,9 @@ class LaneGeometry {
   double lane_width_ = 3.7;     // [m]
   double min_lane_width_ = 2.5; // [m]
   bool undetected_blocks_ = true;
-  std::vector<LaneBoundary> boundaries_;  // index k + lanes_per_side_
-  std::vector<double> tan_heading_;       // tan(psi) of each, cached for Eq. 7.1
-  std::vector<bool> measured_;
+  std::array<LaneBoundary, kMaxBoundaries> boundaries_{};  // index k + lanes_per_side_
+  std::array<double, kMaxBoundaries> tan_heading_{};       // tan(psi) of each, cached for Eq. 7.1
+  std::array<bool, kMaxBoundaries> measured_{};
 };
 
 }  // namespace surround::dpdm

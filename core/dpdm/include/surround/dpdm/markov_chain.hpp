@@ -22,7 +22,13 @@ class DrivabilityMarkovChain {
   DrivabilityMarkovChain(double p_drivable_given_drivable, double p_drivable_given_blocked, double period);
 
   // P(D) after dt [s] without observation: pi + lambda^(dt / period) (p - pi). dt = 0 keeps p.
-  double predict(double p, double dt) const;
+  double predict(double p, double dt) const { return predict_with_decay(p, decay(dt)); }
+  // lambda^(dt / period): 1 for dt <= 0. One pow for all cells of an update.
+  double decay(double dt) const;
+  double predict_with_decay(double p, double decay) const {
+    const double q = stationary_ + decay * (p - stationary_);
+    return q < 0.0 ? 0.0 : (q > 1.0 ? 1.0 : q);
+  }
   // The stationary P(D) of the chain alone (no observations).
   double stationary() const { return stationary_; }
   double eigenvalue() const { return lambda_; }  // lambda = a - b, per period
@@ -34,7 +40,13 @@ class DrivabilityMarkovChain {
 };
 
 // Eq. 7.5: P(D | y) = P(y | D) P(D) / P(y), P(y) = P(y | D) P(D) + P(y | not D) (1 - P(D)).
-double bayes_update(double prior, const BinaryObservationModel& model, bool y);
+inline double bayes_update(double prior, const BinaryObservationModel& model, bool y) {
+  const double joint_drivable = model.likelihood_drivable(y) * prior;
+  const double evidence = joint_drivable + model.likelihood_blocked(y) * (1.0 - prior);
+  if (!(evidence > 0.0)) return prior;  // unreachable with likelihoods in (0, 1)
+  const double posterior = joint_drivable / evidence;
+  return posterior < 0.0 ? 0.0 : (posterior > 1.0 ? 1.0 : posterior);
+}
 
 // The value P(D) converges to when the same observation y arrives every dt [s] (dt > 0): the fixed
 // point p = bayes_update(chain.predict(p, dt), model, y), in closed form (a quadratic in p).
