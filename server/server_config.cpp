@@ -34,18 +34,30 @@ Result<ServerConfig> from_reader(ConfigReader& cfg, const std::string& path) {
   if (!pipeline.ok()) return pipeline.status();
   out.pipeline = *pipeline;
   SURROUND_RETURN_IF_ERROR(cfg.finish());
-  // pipeline.tracker_config names a second file (relative to this one) with a `tracker` section.
-  std::string tracker_file;
+  // pipeline.tracker_config and pipeline.lane_config name further files (relative to this one)
+  // holding the `tracker` and `lane` sections.
+  auto resolve = [&](const std::string& file) {
+    std::filesystem::path fp(file);
+    return (fp.is_relative() ? std::filesystem::path(path).parent_path() / fp : fp).string();
+  };
+  std::string tracker_file, lane_file;
   cfg.section("pipeline").read("tracker_config", tracker_file);
+  cfg.section("pipeline").read("lane_config", lane_file);
   if (!tracker_file.empty()) {
-    std::filesystem::path tp(tracker_file);
-    if (tp.is_relative()) tp = std::filesystem::path(path).parent_path() / tp;
-    auto tcfg = ConfigReader::from_file(tp.string());
+    auto tcfg = ConfigReader::from_file(resolve(tracker_file));
     if (!tcfg.ok()) return tcfg.status().with_context(path + ": pipeline.tracker_config");
     auto tracker = tracking::load_tracker_params(tcfg->section("tracker"));
     if (!tracker.ok()) return tracker.status();
     SURROUND_RETURN_IF_ERROR(tcfg->finish());
     out.pipeline.tracker = *tracker;
+  }
+  if (!lane_file.empty()) {
+    auto lcfg = ConfigReader::from_file(resolve(lane_file));
+    if (!lcfg.ok()) return lcfg.status().with_context(path + ": pipeline.lane_config");
+    auto lanes = lane::load_lane_params(lcfg->section("lane"));
+    if (!lanes.ok()) return lanes.status();
+    SURROUND_RETURN_IF_ERROR(lcfg->finish());
+    out.pipeline.lanes = *lanes;
   }
   if (p.listen.find(':') == std::string::npos) {
     return invalid_argument(path + ": server.listen = '" + p.listen + "' must be HOST:PORT");

@@ -1,1 +1,1 @@
-surround_core_module(pipeline DEPS surround::common surround::camera surround::ego surround::tracking ${OpenCV_LIBS})
+surround_core_module(pipeline DEPS surround::common surround::camera surround::ego surround::tracking surround::lane ${OpenCV_LIBS})

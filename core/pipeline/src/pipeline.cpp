@@ -16,11 +16,16 @@ Result<PipelineParams> load_pipeline_params(const ConfigReader& root) {
   ConfigReader p = root.section("pipeline");
   p.read("nominal_lane_width", params.nominal_lane_width, 2.0, 6.0);
   p.read("decode_camera", params.decode_camera);
-  std::string tracker_config;
-  p.read("tracker_config", tracker_config);  // resolved by the caller that knows the file's folder
+  p.read("enable_lanes", params.enable_lanes);
+  std::string other_file;
+  p.read("tracker_config", other_file);  // resolved by the caller that knows the file's folder
+  p.read("lane_config", other_file);
   auto tracker = tracking::load_tracker_params(root.section("tracker"));
   if (!tracker.ok()) return tracker.status();
   params.tracker = *tracker;
+  auto lanes = lane::load_lane_params(root.section("lane"));
+  if (!lanes.ok()) return lanes.status();
+  params.lanes = *lanes;
   SURROUND_RETURN_IF_ERROR(root.status());
   return params;
 }
@@ -125,6 +130,7 @@ class PipelineImpl final : public Pipeline {
       : shared_(std::make_shared<SharedState>(params, cam)) {
     if (params.decode_camera) stages_.push_back(make_camera_decode_stage());
     stages_.push_back(make_ego_motion_stage(shared_));
+    if (params.decode_camera && params.enable_lanes) stages_.push_back(make_lane_stage(shared_));
     stages_.push_back(make_tracking_stage(shared_));
   }
 
@@ -150,6 +156,7 @@ class PipelineImpl final : public Pipeline {
   }
 
   const cv::Mat& last_image() const override { return last_image_; }
+  void set_lane_tracker(std::unique_ptr<lane::LaneTracker> t) { shared_->lanes = std::move(t); }
 
  private:
   std::shared_ptr<SharedState> shared_;
@@ -161,7 +168,13 @@ class PipelineImpl final : public Pipeline {
 
 Result<std::unique_ptr<Pipeline>> Pipeline::create(const PipelineParams& params,
                                                    const std::optional<camera::PinholeCamera>& camera) {
-  return std::unique_ptr<Pipeline>(new PipelineImpl(params, camera));
+  std::unique_ptr<PipelineImpl> p(new PipelineImpl(params, camera));
+  if (params.decode_camera && params.enable_lanes) {
+    auto lanes = lane::LaneTracker::create(params.lanes, camera);
+    if (!lanes.ok()) return lanes.status().with_context("lane tracker");
+    p->set_lane_tracker(std::move(lanes).value());
+  }
+  return std::unique_ptr<Pipeline>(std::move(p));
 }
 
 }  // namespace surround::pipeline

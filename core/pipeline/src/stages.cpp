@@ -67,7 +67,32 @@ class TrackingStage final : public Stage {
   std::shared_ptr<SharedState> shared_;
 };
 
+// The camera lane tracker (chapter 5): boundaries as Eq. 7.1 clothoids with marking types.
+class LaneStage final : public Stage {
+ public:
+  explicit LaneStage(std::shared_ptr<SharedState> shared) : shared_(std::move(shared)) {}
+  const char* name() const override { return "lanes"; }
+  Status process(FrameContext& context) override {
+    if (!shared_->lanes || context.image.empty()) return Status::ok_status();
+    std::optional<double> speed, yaw_rate;
+    if (context.result.ego_motion_valid) {
+      speed = context.result.ego_speed;
+      yaw_rate = context.result.ego_yaw_rate;
+    }
+    auto out = shared_->lanes->process(context.image, context.input->timestamp_ns, speed, yaw_rate);
+    if (!out.ok()) return out.status();
+    context.result.lanes = out->lanes;
+    context.result.lanes_valid = out->valid;
+    return Status::ok_status();
+  }
+
+ private:
+  std::shared_ptr<SharedState> shared_;
+};
+
 }  // namespace
+
+std::unique_ptr<Stage> make_lane_stage(std::shared_ptr<SharedState> s) { return std::make_unique<LaneStage>(std::move(s)); }
 
 std::unique_ptr<Stage> make_camera_decode_stage() { return std::make_unique<CameraDecodeStage>(); }
 std::unique_ptr<Stage> make_ego_motion_stage(std::shared_ptr<SharedState> s) {

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "surround/ego/ego_motion_estimator.hpp"
+#include "surround/lane/lane_tracker.hpp"
 #include "surround/pipeline/pipeline.hpp"
 #include "surround/tracking/multi_object_tracker.hpp"
 
@@ -17,11 +18,13 @@ struct SharedState {
   std::optional<camera::PinholeCamera> camera;
   ego::EgoMotionEstimator ego;
   tracking::MultiObjectTracker tracker;
+  std::unique_ptr<lane::LaneTracker> lanes;  // null when lanes are disabled
 };
 
 std::unique_ptr<Stage> make_camera_decode_stage();
 std::unique_ptr<Stage> make_ego_motion_stage(std::shared_ptr<SharedState> shared);
 std::unique_ptr<Stage> make_tracking_stage(std::shared_ptr<SharedState> shared);
+std::unique_ptr<Stage> make_lane_stage(std::shared_ptr<SharedState> shared);
 
 // Lane index of a point from lane boundaries when known, else from a nominal lane width
 // centred on the ego vehicle: 0 ego lane, -1 left, +1 right, ...

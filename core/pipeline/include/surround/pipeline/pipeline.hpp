@@ -1,7 +1,8 @@
 // The per-session perception pipeline: a fixed sequence of stages run on every input frame.
 //
 // Stages in this version: camera_decode (decodes the frame's image, if any), ego_motion (CAN,
-// Eq. 7.4) and tracking (radar/lidar multi-object tracker, Eq. 7.3, plus each track's lane index).
+// Eq. 7.4), lanes (camera lane tracker, chapter 5) and tracking (radar/lidar multi-object tracker,
+// Eq. 7.3, plus each track's lane index from the lanes, or from a nominal lane width).
 // Later stages (lanes, camera detection, drivability map, recommendations) plug in as Stage
 // implementations without changing callers.
 #pragma once
@@ -18,6 +19,7 @@
 #include "surround/common/perception_result.hpp"
 #include "surround/common/status.hpp"
 #include "surround/common/types.hpp"
+#include "surround/lane/lane_params.hpp"
 #include "surround/tracking/multi_object_tracker.hpp"
 
 namespace surround::pipeline {
@@ -40,11 +42,13 @@ struct FrameInput {
 
 struct PipelineParams {
   tracking::TrackerParams tracker;
+  lane::LaneParams lanes;
+  bool enable_lanes = true;         // run the camera lane tracker on frames with an image
   double nominal_lane_width = 3.7;  // [m] lane width assumed for lane indices when no lanes are known
   bool decode_camera = true;        // decode images (needed by camera stages and HUD watchers)
 };
 
-// Reads `pipeline` (nominal_lane_width, decode_camera) and `tracker` sections.
+// Reads the `pipeline` (nominal_lane_width, decode_camera, enable_lanes), `tracker` and `lane` sections.
 Result<PipelineParams> load_pipeline_params(const ConfigReader& root);
 
 // Sanity gate on one frame before it enters the pipeline: finite values, sensible ranges, and
