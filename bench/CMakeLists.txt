@@ -1,3 +1,12 @@
 # Benchmark programs (never timed unit tests): build/bin/surround-bench-*.
 add_executable(surround-bench-stream stream_bench.cpp)
 target_link_libraries(surround-bench-stream PRIVATE surround_server_lib surround_client_common ${OpenCV_LIBS})
+
+# Lane tracker per-stage timing over a real or synthetic video (plain CLI, prints ms/frame).
+add_executable(surround-bench-lanes lane_bench.cpp)
+target_link_libraries(surround-bench-lanes PRIVATE surround::lane ${OpenCV_LIBS})
+
+# One full drivability-map + recommender update (Google Benchmark: BM_DpdmLcmUpdate).
+find_package(benchmark REQUIRED)
+add_executable(surround-bench-dpdm-lcm dpdm_lcm_bench.cpp)
+target_link_libraries(surround-bench-dpdm-lcm PRIVATE surround::dpdm surround::lcm benchmark::benchmark)

@@ -51,6 +51,25 @@ Result<ServerConfig> from_reader(ConfigReader& cfg, const std::string& path) {
     SURROUND_RETURN_IF_ERROR(tcfg->finish());
     out.pipeline.tracker = *tracker;
   }
+  std::string dpdm_file, lcm_file;
+  cfg.section("pipeline").read("dpdm_config", dpdm_file);
+  cfg.section("pipeline").read("lcm_config", lcm_file);
+  if (!dpdm_file.empty()) {
+    auto dcfg = ConfigReader::from_file(resolve(dpdm_file));
+    if (!dcfg.ok()) return dcfg.status().with_context(path + ": pipeline.dpdm_config");
+    auto map = dpdm::load_dpdm_params(dcfg->section("dpdm"));
+    if (!map.ok()) return map.status();
+    SURROUND_RETURN_IF_ERROR(dcfg->finish());
+    out.pipeline.map = *map;
+  }
+  if (!lcm_file.empty()) {
+    auto rcfg = ConfigReader::from_file(resolve(lcm_file));
+    if (!rcfg.ok()) return rcfg.status().with_context(path + ": pipeline.lcm_config");
+    auto rec = lcm::load_lcm_params(rcfg->section("lcm"));
+    if (!rec.ok()) return rec.status();
+    SURROUND_RETURN_IF_ERROR(rcfg->finish());
+    out.pipeline.recommender = *rec;
+  }
   if (!lane_file.empty()) {
     auto lcfg = ConfigReader::from_file(resolve(lane_file));
     if (!lcfg.ok()) return lcfg.status().with_context(path + ": pipeline.lane_config");

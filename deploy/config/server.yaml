@@ -18,3 +18,6 @@ pipeline:
   enable_lanes: true            # run the camera lane tracker (core/lane) on frames with an image
   tracker_config: tracker.yaml  # tracker parameters, relative to this file (section `tracker`)
   lane_config: lane.yaml        # lane tracker parameters, relative to this file (section `lane`)
+  enable_map: true              # the drivability map (core/dpdm) and recommender (core/lcm)
+  dpdm_config: dpdm.yaml        # map parameters, relative to this file (section `dpdm`)
+  lcm_config: lcm.yaml          # recommender parameters, relative to this file (section `lcm`)

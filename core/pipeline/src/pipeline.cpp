@@ -17,15 +17,24 @@ Result<PipelineParams> load_pipeline_params(const ConfigReader& root) {
   p.read("nominal_lane_width", params.nominal_lane_width, 2.0, 6.0);
   p.read("decode_camera", params.decode_camera);
   p.read("enable_lanes", params.enable_lanes);
+  p.read("enable_map", params.enable_map);
   std::string other_file;
   p.read("tracker_config", other_file);  // resolved by the caller that knows the file's folder
   p.read("lane_config", other_file);
+  p.read("dpdm_config", other_file);
+  p.read("lcm_config", other_file);
   auto tracker = tracking::load_tracker_params(root.section("tracker"));
   if (!tracker.ok()) return tracker.status();
   params.tracker = *tracker;
   auto lanes = lane::load_lane_params(root.section("lane"));
   if (!lanes.ok()) return lanes.status();
   params.lanes = *lanes;
+  auto map = dpdm::load_dpdm_params(root.section("dpdm"));
+  if (!map.ok()) return map.status();
+  params.map = *map;
+  auto recommender = lcm::load_lcm_params(root.section("lcm"));
+  if (!recommender.ok()) return recommender.status();
+  params.recommender = *recommender;
   SURROUND_RETURN_IF_ERROR(root.status());
   return params;
 }
@@ -132,6 +141,10 @@ class PipelineImpl final : public Pipeline {
     stages_.push_back(make_ego_motion_stage(shared_));
     if (params.decode_camera && params.enable_lanes) stages_.push_back(make_lane_stage(shared_));
     stages_.push_back(make_tracking_stage(shared_));
+    if (params.enable_map) {
+      stages_.push_back(make_map_stage(shared_));
+      stages_.push_back(make_recommender_stage(shared_));
+    }
   }
 
   Result<PerceptionResult> process(const FrameInput& frame) override {
@@ -157,6 +170,7 @@ class PipelineImpl final : public Pipeline {
 
   const cv::Mat& last_image() const override { return last_image_; }
   void set_lane_tracker(std::unique_ptr<lane::LaneTracker> t) { shared_->lanes = std::move(t); }
+  void set_map(dpdm::DrivabilityMap map) { shared_->map = std::move(map); }
 
  private:
   std::shared_ptr<SharedState> shared_;
@@ -173,6 +187,11 @@ Result<std::unique_ptr<Pipeline>> Pipeline::create(const PipelineParams& params,
     auto lanes = lane::LaneTracker::create(params.lanes, camera);
     if (!lanes.ok()) return lanes.status().with_context("lane tracker");
     p->set_lane_tracker(std::move(lanes).value());
+  }
+  if (params.enable_map) {
+    auto map = dpdm::DrivabilityMap::create(params.map);
+    if (!map.ok()) return map.status().with_context("drivability map");
+    p->set_map(std::move(map).value());
   }
   return std::unique_ptr<Pipeline>(std::move(p));
 }

@@ -90,7 +90,49 @@ class LaneStage final : public Stage {
   std::shared_ptr<SharedState> shared_;
 };
 
+// The Dynamic Probabilistic Drivability Map (Sec. 7.3) from this frame's lanes and tracks.
+class MapStage final : public Stage {
+ public:
+  explicit MapStage(std::shared_ptr<SharedState> shared) : shared_(std::move(shared)) {}
+  const char* name() const override { return "drivability_map"; }
+  Status process(FrameContext& context) override {
+    if (!shared_->map) return Status::ok_status();
+    std::vector<LaneBoundary> boundaries;
+    for (const LaneEstimate& l : context.result.lanes) boundaries.push_back(l.boundary);
+    SURROUND_RETURN_IF_ERROR(shared_->map->update(context.input->timestamp_ns, boundaries, context.result.tracks,
+                                                 context.result.ego_speed, context.result.ego_yaw_rate));
+    context.result.cells = shared_->map->cells();
+    context.result.map_valid = true;
+    return Status::ok_status();
+  }
+
+ private:
+  std::shared_ptr<SharedState> shared_;
+};
+
+// The lane change / merge recommender (Algorithm 2) over the map.
+class RecommenderStage final : public Stage {
+ public:
+  explicit RecommenderStage(std::shared_ptr<SharedState> shared) : shared_(std::move(shared)) {}
+  const char* name() const override { return "recommender"; }
+  Status process(FrameContext& context) override {
+    if (!shared_->map || !context.result.map_valid) return Status::ok_status();
+    context.result.recommendations =
+        lcm::recommend(*shared_->map, context.result.ego_speed, shared_->params.recommender);
+    context.result.recommendations_valid = true;
+    return Status::ok_status();
+  }
+
+ private:
+  std::shared_ptr<SharedState> shared_;
+};
+
 }  // namespace
+
+std::unique_ptr<Stage> make_map_stage(std::shared_ptr<SharedState> s) { return std::make_unique<MapStage>(std::move(s)); }
+std::unique_ptr<Stage> make_recommender_stage(std::shared_ptr<SharedState> s) {
+  return std::make_unique<RecommenderStage>(std::move(s));
+}
 
 std::unique_ptr<Stage> make_lane_stage(std::shared_ptr<SharedState> s) { return std::make_unique<LaneStage>(std::move(s)); }
 

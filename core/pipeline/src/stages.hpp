@@ -4,7 +4,9 @@
 #include <memory>
 
 #include "surround/ego/ego_motion_estimator.hpp"
+#include "surround/dpdm/drivability_map.hpp"
 #include "surround/lane/lane_tracker.hpp"
+#include "surround/lcm/recommender.hpp"
 #include "surround/pipeline/pipeline.hpp"
 #include "surround/tracking/multi_object_tracker.hpp"
 
@@ -19,12 +21,15 @@ struct SharedState {
   ego::EgoMotionEstimator ego;
   tracking::MultiObjectTracker tracker;
   std::unique_ptr<lane::LaneTracker> lanes;  // null when lanes are disabled
+  std::optional<dpdm::DrivabilityMap> map;   // empty when the map is disabled
 };
 
 std::unique_ptr<Stage> make_camera_decode_stage();
 std::unique_ptr<Stage> make_ego_motion_stage(std::shared_ptr<SharedState> shared);
 std::unique_ptr<Stage> make_tracking_stage(std::shared_ptr<SharedState> shared);
 std::unique_ptr<Stage> make_lane_stage(std::shared_ptr<SharedState> shared);
+std::unique_ptr<Stage> make_map_stage(std::shared_ptr<SharedState> shared);
+std::unique_ptr<Stage> make_recommender_stage(std::shared_ptr<SharedState> shared);
 
 // Lane index of a point from lane boundaries when known, else from a nominal lane width
 // centred on the ego vehicle: 0 ego lane, -1 left, +1 right, ...

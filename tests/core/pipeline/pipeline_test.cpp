@@ -73,7 +73,7 @@ TEST(Pipeline, RunsEveryStageAndReportsItsTiming) {
     names.push_back(t.stage);
     EXPECT_GE(t.duration, 0.0);
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"camera_decode", "ego_motion", "lanes", "tracking"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"camera_decode", "ego_motion", "lanes", "tracking", "drivability_map", "recommender"}));
   EXPECT_TRUE(r->ego_motion_valid);
   EXPECT_DOUBLE_EQ(r->ego_speed, 20.0);
 }

@@ -2,7 +2,8 @@
 //
 // Stages in this version: camera_decode (decodes the frame's image, if any), ego_motion (CAN,
 // Eq. 7.4), lanes (camera lane tracker, chapter 5) and tracking (radar/lidar multi-object tracker,
-// Eq. 7.3, plus each track's lane index from the lanes, or from a nominal lane width).
+// Eq. 7.3, plus each track's lane index from the lanes, or from a nominal lane width),
+// drivability_map (Eq. 7.5-7.8) and recommender (Algorithm 2).
 // Later stages (lanes, camera detection, drivability map, recommendations) plug in as Stage
 // implementations without changing callers.
 #pragma once
@@ -19,7 +20,9 @@
 #include "surround/common/perception_result.hpp"
 #include "surround/common/status.hpp"
 #include "surround/common/types.hpp"
+#include "surround/dpdm/dpdm_params.hpp"
 #include "surround/lane/lane_params.hpp"
+#include "surround/lcm/lcm_params.hpp"
 #include "surround/tracking/multi_object_tracker.hpp"
 
 namespace surround::pipeline {
@@ -44,11 +47,15 @@ struct PipelineParams {
   tracking::TrackerParams tracker;
   lane::LaneParams lanes;
   bool enable_lanes = true;         // run the camera lane tracker on frames with an image
+  dpdm::DpdmParams map;
+  lcm::LcmParams recommender;
+  bool enable_map = true;           // the drivability map and the lane-change/merge recommender
   double nominal_lane_width = 3.7;  // [m] lane width assumed for lane indices when no lanes are known
   bool decode_camera = true;        // decode images (needed by camera stages and HUD watchers)
 };
 
-// Reads the `pipeline` (nominal_lane_width, decode_camera, enable_lanes), `tracker` and `lane` sections.
+// Reads the `pipeline` (nominal_lane_width, decode_camera, enable_lanes, enable_map), `tracker`,
+// `lane`, `dpdm` and `lcm` sections.
 Result<PipelineParams> load_pipeline_params(const ConfigReader& root);
 
 // Sanity gate on one frame before it enters the pipeline: finite values, sensible ranges, and
