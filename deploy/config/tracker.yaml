@@ -16,6 +16,15 @@ tracker:
   max_position_sigma: 5.0
   # Tracks kept at most; births beyond are dropped, range [1, 10000]
   max_tracks: 256
+  # Duplicate merging after every scan: two tracks of one object (e.g. one fed by a lidar, one by a
+  # radar, or a birth from a split detection) become one, keeping the confirmed, else the older,
+  # track, when the squared Mahalanobis distance of their (X, vX, Z, vZ) difference over P_a + P_b
+  # is at most merge_chi2 (4 dof: 13.28 = 99 %; 40 allows for the over-confident constant-velocity
+  # covariance in manoeuvring traffic), range [0, 100], 0 disables merging ...
+  merge_chi2: 40.0
+  # ... and their positions are at most this far apart [m], range [0, 10]; keep it below the
+  # spacing of real neighbours (adjacent lanes 3.5 m, a car length)
+  merge_max_distance: 1.0
   # Velocity std. dev. of a new track when the measurement has no velocity [m/s], range [0.1, 100]
   initial_velocity_sigma: 10.0
   # Weight of a new measurement in the low-pass of width, length, heading, yaw rate, range [0.01, 1]

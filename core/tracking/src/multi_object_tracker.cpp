@@ -1,5 +1,6 @@
 #include "surround/tracking/multi_object_tracker.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
@@ -95,6 +96,8 @@ struct MultiObjectTracker::Impl {
   void update_track(Track& t, const PreparedMeasurement& m, TimestampNs now) const;
   Track new_track(const PreparedMeasurement& m, TimestampNs now);
   void update_attributes(Track& t, const ObjectMeasurement& m, TimestampNs now) const;
+  bool are_duplicates(const Track& a, const Track& b) const;
+  void merge_duplicates();
 };
 
 Status MultiObjectTracker::Impl::validate(const ObjectScan& scan) const {
@@ -217,6 +220,43 @@ Track MultiObjectTracker::Impl::new_track(const PreparedMeasurement& m, Timestam
   return t;
 }
 
+// Track-to-track test: |p_a - p_b| <= merge_max_distance and d^2 = (x_a - x_b)^T (P_a + P_b)^-1 (x_a - x_b)
+// <= merge_chi2. P_a + P_b ignores the cross-covariance of two tracks fed by the same measurements,
+// which makes the gate wider for true duplicates; the distance bound keeps uncertain (coasting or
+// newborn) tracks of real neighbours apart, where d^2 alone would pass.
+bool MultiObjectTracker::Impl::are_duplicates(const Track& a, const Track& b) const {
+  const Eigen::Vector2d dp(a.x(kX) - b.x(kX), a.x(kZ) - b.x(kZ));
+  if (dp.squaredNorm() > params.merge_max_distance * params.merge_max_distance) return false;
+  const StateVector dx = a.x - b.x;
+  const Eigen::LLT<StateCovariance> S(a.P + b.P);
+  if (S.info() != Eigen::Success) return false;
+  return dx.dot(S.solve(dx)) <= params.merge_chi2;
+}
+
+// Keeps, of every group of duplicates, the confirmed track, else the older one (smaller id).
+void MultiObjectTracker::Impl::merge_duplicates() {
+  if (params.merge_chi2 <= 0.0 || tracks.size() < 2) return;
+  std::vector<std::size_t> order(tracks.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
+    if (tracks[i].confirmed != tracks[j].confirmed) return tracks[i].confirmed;
+    return tracks[i].id < tracks[j].id;
+  });
+  std::vector<char> dropped(tracks.size(), false);
+  for (std::size_t a = 0; a < order.size(); ++a) {
+    if (dropped[order[a]]) continue;
+    for (std::size_t b = a + 1; b < order.size(); ++b) {
+      if (!dropped[order[b]] && are_duplicates(tracks[order[a]], tracks[order[b]])) dropped[order[b]] = true;
+    }
+  }
+  std::vector<Track> kept;
+  kept.reserve(tracks.size());
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    if (!dropped[i]) kept.push_back(std::move(tracks[i]));
+  }
+  tracks = std::move(kept);
+}
+
 MultiObjectTracker::MultiObjectTracker(const TrackerParams& params) : impl_(std::make_unique<Impl>(params)) {}
 MultiObjectTracker::~MultiObjectTracker() = default;
 MultiObjectTracker::MultiObjectTracker(const MultiObjectTracker& other)
@@ -333,6 +373,10 @@ Status MultiObjectTracker::process_scan(const ObjectScan& scan, const ego::EgoMo
     t.confirmed = s.params.confirm_hits <= 1;
     s.tracks.push_back(std::move(t));
   }
+
+  // 7. Duplicates: two tracks of one object (e.g. one that a radar keeps updating, one a lidar) or
+  // a birth inside an existing track's gate (a split or ghost detection) become one track.
+  s.merge_duplicates();
   return Status::ok_status();
 }
 

@@ -19,6 +19,8 @@ Result<TrackerParams> load_tracker_params(ConfigReader section) {
   section.read("max_coast", p.max_coast, 0.0, 10.0);
   section.read("max_position_sigma", p.max_position_sigma, 0.1, 100.0);
   section.read("max_tracks", p.max_tracks, 1, 10000);
+  section.read("merge_chi2", p.merge_chi2, 0.0, 100.0);
+  section.read("merge_max_distance", p.merge_max_distance, 0.0, 10.0);
   section.read("initial_velocity_sigma", p.initial_velocity_sigma, 0.1, 100.0);
   section.read("attribute_smoothing", p.attribute_smoothing, 0.01, 1.0);
   section.read("min_speed_for_heading", p.min_speed_for_heading, 0.0, 50.0);

@@ -254,6 +254,128 @@ TEST(MultiObjectTracker, OneObjectSeenByTwoSensorsGivesOneTrack) {
   EXPECT_NEAR((tracks[0].velocity - scenario.truth_at(1.94)[0].velocity).norm(), 0.0, 0.5);
 }
 
+// Lidar (10 Hz) and radar (20 Hz) scans of the scenario at steps first_step..last_step of 0.05 s,
+// with the CAN fed first. `after_scan(t)` runs after every scan.
+template <typename AfterScan>
+void run_lidar_and_radar(SyntheticScenario& scenario, Runner& run, MultiObjectTracker& tracker, int first_step,
+                         int last_step, AfterScan after_scan) {
+  for (int k = first_step; k <= last_step; ++k) {  // steps of 0.05 s
+    const double t = 0.05 * k;
+    run.can_until(t);
+    if (k % 2 == 0) {
+      ASSERT_TRUE(tracker.process_scan(scenario.scan_at(t, SensorKind::kLidar, "lidar_rear", 0.1), run.ego).ok());
+      after_scan(t);
+    }
+    ObjectScan radar = scenario.scan_at(t, SensorKind::kRadar, "radar_rear_left", 0.25, 0.2);
+    ASSERT_TRUE(tracker.process_scan(radar, run.ego).ok());
+    after_scan(t);
+  }
+}
+
+TEST(MultiObjectTracker, DuplicateTrackOfOneVehicleIsMergedIntoTheOlderTrack) {
+  // A car 50 m behind at the ego's speed. After 1 s the radar reports it twice (a split
+  // detection 0.5 m aside): the second report is unassigned and births a track inside the first
+  // track's gate. Without merging the split leaves two tracks; with it, the older track keeps the car
+  // and stays the only confirmed one.
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    for (const bool merging : {false, true}) {
+      TrackerParams params;
+      if (!merging) params.merge_chi2 = 0.0;
+      SyntheticScenario scenario(25.0, 0.0, seed);
+      scenario.add({.truth_id = 1, .position = {0.2, -50.0}, .velocity = {0.0, 25.0}});
+      Runner run{scenario, ego::EgoMotionEstimator(), 0.0};
+      MultiObjectTracker tracker(params);
+      run_lidar_and_radar(scenario, run, tracker, 0, 20, [](double) {});
+      const auto before = tracker.tracks_at(seconds_to_ns(1.0), run.ego, true);
+      ASSERT_EQ(before.size(), 1u) << "seed " << seed;
+      ASSERT_TRUE(before[0].confirmed);
+      const std::uint32_t original_id = before[0].track_id;
+
+      const double t_split = 1.05;  // [s]
+      run.can_until(t_split);
+      ObjectScan split = scenario.scan_at(t_split, SensorKind::kRadar, "radar_rear_left", 0.0, 0.0);
+      split.objects.push_back(split.objects[0]);
+      split.objects[1].position.x() += 0.5;
+      ASSERT_TRUE(tracker.process_scan(split, run.ego).ok());
+      if (!merging) {
+        EXPECT_EQ(tracker.track_count(), 2u) << "seed " << seed << ": the split must birth a second track";
+        continue;
+      }
+      EXPECT_EQ(tracker.track_count(), 1u) << "seed " << seed;
+      run_lidar_and_radar(scenario, run, tracker, 22, 60, [&](double t) {
+        // Confirmed tracks only: a radar outlier outside the gate may still birth a tentative one.
+        const auto tracks = tracker.tracks_at(seconds_to_ns(t), run.ego);
+        ASSERT_EQ(tracks.size(), 1u) << "seed " << seed << " t=" << t;
+        EXPECT_EQ(tracks[0].track_id, original_id) << "seed " << seed << " t=" << t;
+        EXPECT_LT((tracks[0].position - scenario.truth_at(t)[0].position).norm(), 0.5) << "seed " << seed;
+      });
+    }
+  }
+}
+
+// Two vehicles `offset` [m] apart at the same speed, appearing in the same scan: from 0.5 s on,
+// each must be covered by its own confirmed track, and by the same one throughout.
+void expect_one_track_each_throughout(const Eigen::Vector2d& first, const Eigen::Vector2d& offset, unsigned seed) {
+  SyntheticScenario scenario(25.0, 0.0, seed);
+  scenario.add({.truth_id = 1, .position = first, .velocity = {0.0, 24.0}});
+  scenario.add({.truth_id = 2, .position = first + offset, .velocity = {0.0, 24.0}});
+  Runner run{scenario, ego::EgoMotionEstimator(), 0.0};
+  MultiObjectTracker tracker(TrackerParams{});
+  std::map<int, std::set<std::uint32_t>> ids_of_truth;
+  run_lidar_and_radar(scenario, run, tracker, 0, 100, [&](double t) {
+    if (t < 0.5) return;
+    const auto tracks = tracker.tracks_at(seconds_to_ns(t), run.ego);
+    for (const auto& truth : scenario.truth_at(t)) {
+      int covering = 0;
+      for (const auto& track : tracks) {
+        if ((track.position - truth.position).norm() < 1.0) {
+          ++covering;
+          ids_of_truth[truth.truth_id].insert(track.track_id);
+        }
+      }
+      ASSERT_GE(covering, 1) << "seed " << seed << " t=" << t << ": vehicle " << truth.truth_id << " lost its track";
+    }
+  });
+  ASSERT_EQ(ids_of_truth[1].size(), 1u) << "seed " << seed;
+  ASSERT_EQ(ids_of_truth[2].size(), 1u) << "seed " << seed;
+  EXPECT_NE(*ids_of_truth[1].begin(), *ids_of_truth[2].begin()) << "seed " << seed;
+}
+
+TEST(MultiObjectTracker, VehiclesSideBySideInAdjacentLanesAreNotMerged) {
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    expect_one_track_each_throughout({-1.75, -40.0}, {3.5, 0.0}, seed);
+  }
+}
+
+TEST(MultiObjectTracker, CloselyFollowingVehiclesAreNotMerged) {
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    expect_one_track_each_throughout({0.0, -30.0}, {0.0, -8.0}, seed);
+  }
+}
+
+TEST(MultiObjectTracker, CoarseRadarReportsOfNeighboursAreNotMerged) {
+  // Far-range radar reports of two cars in adjacent lanes (3.5 m apart, same speed) with a 2 m
+  // lateral std. dev.: the tracks' state difference passes the chi-square gate (d^2 ~ 2), so only
+  // the distance bound keeps the two cars apart.
+  ego::EgoMotionEstimator ego;  // at rest; the cars are parked
+  MultiObjectTracker tracker(TrackerParams{});
+  Eigen::Matrix2d coarse;
+  coarse << 4.0, 0.0, 0.0, 1.0;  // [m^2]
+  for (int k = 0; k < 20; ++k) {
+    ObjectScan radar = scan_of(0.05 * k, {at(-1.75, 80.0), at(1.75, 80.0)}, "radar_front");
+    radar.kind = SensorKind::kRadar;
+    for (ObjectMeasurement& m : radar.objects) {
+      m.position_covariance = coarse;
+      m.relative_velocity = Eigen::Vector2d::Zero();
+    }
+    ASSERT_TRUE(tracker.process_scan(radar, ego).ok());
+    ASSERT_EQ(tracker.track_count(), 2u) << "t=" << 0.05 * k;
+  }
+  const auto tracks = tracker.tracks_at(seconds_to_ns(0.95), ego);
+  ASSERT_EQ(tracks.size(), 2u);
+  EXPECT_NEAR(std::abs(tracks[0].position.x() - tracks[1].position.x()), 3.5, 1e-6);
+}
+
 TEST(MultiObjectTracker, HeadingIsCompensatedForEgoRotationAndYawRateIsOverGround) {
   // A parked car pointing along the initial forward axis, seen while the ego turns left at
   // 0.2 rad/s: in the ego frame its heading is -omega t, over ground it does not turn.

@@ -19,6 +19,8 @@ TEST(TrackerParams, DeployedConfigHoldsEveryKeyWithTheDefaults) {
   EXPECT_EQ(params->max_coast, defaults.max_coast);
   EXPECT_EQ(params->max_position_sigma, defaults.max_position_sigma);
   EXPECT_EQ(params->max_tracks, defaults.max_tracks);
+  EXPECT_EQ(params->merge_chi2, defaults.merge_chi2);
+  EXPECT_EQ(params->merge_max_distance, defaults.merge_max_distance);
   EXPECT_EQ(params->initial_velocity_sigma, defaults.initial_velocity_sigma);
   EXPECT_EQ(params->attribute_smoothing, defaults.attribute_smoothing);
   EXPECT_EQ(params->min_speed_for_heading, defaults.min_speed_for_heading);
@@ -38,6 +40,17 @@ TEST(TrackerParams, OutOfRangeValueIsRejectedNamingTheKey) {
   ASSERT_FALSE(params.ok());
   EXPECT_NE(params.status().message().find("tracker.radar.velocity_sigma"), std::string::npos)
       << params.status().message();
+}
+
+TEST(TrackerParams, MergeGateOutOfRangeIsRejectedNamingTheKey) {
+  for (const std::string key : {"merge_chi2: -1", "merge_max_distance: 11"}) {
+    auto cfg = ConfigReader::from_string("tracker:\n  " + key + "\n");
+    ASSERT_TRUE(cfg.ok());
+    auto params = load_tracker_params(cfg->section("tracker"));
+    ASSERT_FALSE(params.ok()) << key;
+    EXPECT_NE(params.status().message().find("tracker." + key.substr(0, key.find(':'))), std::string::npos)
+        << params.status().message();
+  }
 }
 
 TEST(TrackerParams, ConfirmHitsMustNotExceedTheWindow) {

@@ -27,6 +27,14 @@ struct TrackerParams {
   double max_position_sigma = 5.0;      // [m] a track whose largest position std. dev. exceeds this is deleted
   int max_tracks = 256;                 // tracks kept at most; extra births are dropped
 
+  // Duplicate merging, after every scan: two tracks whose positions are at most merge_max_distance
+  // apart and whose state difference x_a - x_b passes merge_chi2 on P_a + P_b are one object; the
+  // confirmed, else the older, one is kept. merge_chi2 is the 4-dof 99 % point (13.28) times 3: in
+  // manoeuvring traffic the constant-velocity P is over-confident, and two tracks of one car (one
+  // fed by a lidar, one by a radar) sit at d^2 = 20-30 on the synthetic drives.
+  double merge_chi2 = 40.0;             // squared Mahalanobis gate on (X, vX, Z, vZ); 0 disables merging
+  double merge_max_distance = 1.0;      // [m] below the spacing of real neighbours (adjacent lanes: 3.5 m)
+
   // Initialisation.
   double initial_velocity_sigma = 10.0; // [m/s] per-axis std. dev. of a new track's velocity without a measured one
 
