@@ -3,6 +3,7 @@
 //   surround-eval-lanes --culane-pred /tmp/pred --culane-gt ../shared/data/culane-sample
 //   surround-eval-lanes --tusimple-pred pred.json --tusimple-gt gt.json
 //   surround-eval-lanes --types /tmp/types.csv --expect-left dashed --expect-right solid
+//   surround-eval-lanes --synthetic-drive /tmp/lanes-free-flow --out /tmp/free-flow.json
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -13,7 +14,11 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "surround/drive/drive.hpp"
 #include "surround/lane/lane_metrics.hpp"
+#include "surround/lane/synthetic_evaluation.hpp"
 
 namespace fs = std::filesystem;
 using namespace surround;
@@ -36,6 +41,12 @@ constexpr const char* kUsage =
     "  --tusimple-pred FILE --tusimple-gt FILE   JSON lines with raw_file, h_samples, lanes\n"
     "Marking types (a CSV from surround-lanes --types-out):\n"
     "  --types FILE --expect-left TYPE --expect-right TYPE   TYPE: solid|dashed|botts_dots|not_detected\n"
+    "Synthetic drive (surround-sim output with ground truth; Table 5.2 of the seed):\n"
+    "  --synthetic-drive DIR   runs the lane tracker over the drive's frames with its CAN speed\n"
+    "  --camera FILE           calibration YAML overriding the drive's calibration.yaml\n"
+    "  --warm-up S             seconds from the first frame processed but not scored, default 0\n"
+    "  --out FILE.json         also write the figures as JSON\n"
+    "  Prints MAE and std of |x_est - x_true| at 10, 20, 40 m [cm], detected and typed-right shares.\n"
     "  --help\n";
 
 int fail(const std::string& m) {
@@ -143,11 +154,103 @@ int eval_types(const std::string& path, const std::string& left, const std::stri
   return 0;
 }
 
+const char* boundary_name(BoundaryPosition p) {
+  switch (p) {
+    case BoundaryPosition::kLeftOfLeftLane: return "left of left lane";
+    case BoundaryPosition::kEgoLeft: return "ego left";
+    case BoundaryPosition::kEgoRight: return "ego right";
+    case BoundaryPosition::kRightOfRightLane: return "right of right lane";
+  }
+  return "?";
+}
+
+int eval_synthetic(const std::string& dir, const std::string& camera_path, double warm_up, const std::string& out) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return fail("--synthetic-drive '" + dir + "' is not a readable directory");
+  auto drive = drive::read_drive(dir);
+  if (!drive.ok()) return fail(drive.status().message());
+  if (drive->ground_truth.empty()) {
+    return fail("drive '" + dir + "' has no ground truth; generate one with surround-sim --preset P --out DIR");
+  }
+  std::optional<camera::PinholeCamera> cam;
+  if (!camera_path.empty()) {
+    auto c = camera::PinholeCamera::load(camera_path);
+    if (!c.ok()) return fail(c.status().message());
+    cam = *c;
+  }
+  lane::SyntheticEvaluationOptions options;
+  options.warm_up = warm_up;
+  auto eval = lane::evaluate_synthetic_drive(*drive, lane::LaneParams{}, cam, options);
+  if (!eval.ok()) return fail(eval.status().message());
+
+  const bool calibrated = cam || drive->camera;
+  std::printf("Synthetic drive '%s' (%s, seed %llu, %.1f s): %d frames, %d scored, %d without CAN; camera %s\n\n",
+              dir.c_str(), drive->info.preset.c_str(), static_cast<unsigned long long>(drive->info.seed),
+              drive->info.duration, eval->frames, eval->frames_scored, eval->frames_without_can,
+              calibrated ? "calibrated" : "estimated");
+  std::printf("| boundary | MAE 10 m [cm] | std 10 m | MAE 20 m [cm] | std 20 m | MAE 40 m [cm] | std 40 m "
+              "| MAE 40 m, Eq. 7.1 only [cm] | detected | type right |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  nlohmann::json j;
+  j["drive"] = dir;
+  j["preset"] = drive->info.preset;
+  j["seed"] = drive->info.seed;
+  j["frames"] = eval->frames;
+  j["frames_scored"] = eval->frames_scored;
+  j["frames_without_can"] = eval->frames_without_can;
+  j["warm_up_s"] = warm_up;
+  j["calibrated"] = calibrated;
+  j["boundaries"] = nlohmann::json::array();
+  auto cm = [](double m) { return 100.0 * m; };
+  for (const auto& b : eval->boundaries) {
+    std::printf("| %s |", boundary_name(b.position));
+    nlohmann::json jb;
+    jb["position"] = static_cast<int>(b.position);
+    jb["name"] = boundary_name(b.position);
+    for (std::size_t i = 0; i < lane::kEvaluationDistances.size(); ++i) {
+      const auto& s = b.at[i];
+      if (s.samples) {
+        std::printf(" %.1f | %.1f |", cm(s.mean_abs_error), cm(s.std_abs_error));
+      } else {
+        std::printf(" - | - |");
+      }
+      nlohmann::json js;
+      js["z_m"] = lane::kEvaluationDistances[i];
+      js["samples"] = s.samples;
+      js["mae_cm"] = cm(s.mean_abs_error);
+      js["std_cm"] = cm(s.std_abs_error);
+      jb["at"].push_back(js);
+    }
+    const auto& p = b.at_40m_polynomial;
+    if (p.samples) {
+      std::printf(" %.1f |", cm(p.mean_abs_error));
+    } else {
+      std::printf(" - |");
+    }
+    jb["at_40m_polynomial"] = {{"samples", p.samples}, {"mae_cm", cm(p.mean_abs_error)}, {"std_cm", cm(p.std_abs_error)}};
+    std::printf(" %.1f%% | %.1f%% |\n", 100.0 * b.detected_share(), 100.0 * b.type_right_share());
+    jb["frames_with_truth"] = b.frames_with_truth;
+    jb["frames_detected"] = b.frames_detected;
+    jb["frames_type_right"] = b.frames_type_right;
+    jb["detected_share"] = b.detected_share();
+    jb["type_right_share"] = b.type_right_share();
+    j["boundaries"].push_back(jb);
+  }
+  if (!out.empty()) {
+    std::ofstream f(out);
+    if (!f) return fail("cannot write --out '" + out + "'");
+    f << j.dump(2) << "\n";
+    if (!f) return fail("writing --out '" + out + "' failed");
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  std::string culane_pred, culane_gt, ts_pred, ts_gt, types, exp_left, exp_right;
+  std::string culane_pred, culane_gt, ts_pred, ts_gt, types, exp_left, exp_right, synthetic, camera_path, out;
+  double warm_up = 0.0;
   int w = 1640, h = 590, width_px = 30;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -174,6 +277,16 @@ int main(int argc, char** argv) {
       if (!value(exp_left)) return fail("--expect-left needs a type (see --help)");
     } else if (a == "--expect-right") {
       if (!value(exp_right)) return fail("--expect-right needs a type (see --help)");
+    } else if (a == "--synthetic-drive") {
+      if (!value(synthetic)) return fail("--synthetic-drive needs a directory (see --help)");
+    } else if (a == "--camera") {
+      if (!value(camera_path)) return fail("--camera needs a calibration YAML file (see --help)");
+    } else if (a == "--out") {
+      if (!value(out)) return fail("--out needs a file (see --help)");
+    } else if (a == "--warm-up") {
+      if (!value(v) || std::sscanf(v.c_str(), "%lf", &warm_up) != 1 || !(warm_up >= 0.0) || warm_up > 3600.0) {
+        return fail("--warm-up needs seconds in [0, 3600]");
+      }
     } else if (a == "--size") {
       if (!value(v) || std::sscanf(v.c_str(), "%dx%d", &w, &h) != 2 || w <= 0 || h <= 0 || w > 100000 || h > 100000) {
         return fail("--size needs WxH, e.g. 1640x590");
@@ -186,8 +299,16 @@ int main(int argc, char** argv) {
       return fail("unknown flag '" + a + "' (see --help)");
     }
   }
-  const int modes = (!culane_pred.empty() || !culane_gt.empty()) + (!ts_pred.empty() || !ts_gt.empty()) + !types.empty();
-  if (modes != 1) return fail("choose one mode: --culane-pred/--culane-gt, --tusimple-pred/--tusimple-gt or --types");
+  const int modes = (!culane_pred.empty() || !culane_gt.empty()) + (!ts_pred.empty() || !ts_gt.empty()) +
+                    !types.empty() + !synthetic.empty();
+  if (modes != 1) {
+    return fail(
+        "choose one mode: --culane-pred/--culane-gt, --tusimple-pred/--tusimple-gt, --types or --synthetic-drive");
+  }
+  if (synthetic.empty() && (!camera_path.empty() || !out.empty())) {
+    return fail("--camera and --out belong to --synthetic-drive");
+  }
+  if (!synthetic.empty()) return eval_synthetic(synthetic, camera_path, warm_up, out);
   if (!culane_pred.empty() || !culane_gt.empty()) {
     if (culane_pred.empty() || culane_gt.empty()) return fail("CULane needs both --culane-pred and --culane-gt");
     return eval_culane(culane_pred, culane_gt, w, h, width_px);

@@ -1,0 +1,74 @@
+// Scores the lane tracker on a drive with ground truth (a rendered synthetic drive from
+// surround-sim): the seed's Table 5.2 figures — mean absolute error and its standard deviation of
+// each boundary's lateral position at 10, 20 and 40 m — plus the share of frames in which each
+// boundary was detected and typed right.
+//
+//   auto drive = surround::drive::read_drive("/tmp/lanes-free-flow");
+//   auto eval = surround::lane::evaluate_synthetic_drive(*drive, LaneParams{}, std::nullopt);
+//   for (const BoundaryEvaluation& b : eval->boundaries) ... b.at[1].mean_abs_error  // 20 m, [m]
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "surround/camera/pinhole_camera.hpp"
+#include "surround/common/status.hpp"
+#include "surround/common/types.hpp"
+#include "surround/drive/drive.hpp"
+#include "surround/lane/lane_params.hpp"
+
+namespace surround::lane {
+
+// The look-ahead distances of the seed's Table 5.2.
+constexpr std::array<double, 3> kEvaluationDistances = {10.0, 20.0, 40.0};  // [m]
+
+struct ErrorStats {
+  int samples = 0;               // frames in which both the estimate and the truth exist
+  double mean_abs_error = 0.0;   // [m] mean of |x_est(z) - x_true(z)|
+  double std_abs_error = 0.0;    // [m] population standard deviation of |x_est(z) - x_true(z)|
+};
+
+struct BoundaryEvaluation {
+  BoundaryPosition position = BoundaryPosition::kEgoLeft;
+  int frames_with_truth = 0;  // camera frames whose ground truth holds this boundary
+  int frames_detected = 0;    // ... of which the tracker reported it
+  int frames_type_right = 0;  // ... of which the tracker's marking type equals the truth's
+                              // (an undetected boundary is typed "not detected")
+  // At kEvaluationDistances, both sides evaluated with lane_boundary_x (Eq. 7.1 to 25 m, Eq. 7.2's
+  // linear extension beyond): what the drivability map receives.
+  std::array<ErrorStats, kEvaluationDistances.size()> at{};
+  // At 40 m with Eq. 7.1 itself on both sides (no extension): the tracker fits z in [6, 40] m of
+  // its IPM image and the truth is fitted over z in [0, 40] m, so both polynomials hold there.
+  ErrorStats at_40m_polynomial;
+
+  double detected_share() const { return frames_with_truth ? double(frames_detected) / frames_with_truth : 0.0; }
+  double type_right_share() const { return frames_with_truth ? double(frames_type_right) / frames_with_truth : 0.0; }
+};
+
+struct SyntheticEvaluation {
+  int frames = 0;              // camera frames processed
+  int frames_scored = 0;       // ... with ground truth within max_truth_skew, after the warm-up
+  int frames_without_can = 0;  // processed without a CAN speed (none within max_can_skew)
+  // Left to right: left of the left lane, ego left, ego right, right of the right lane; a
+  // boundary absent from every ground-truth frame is left out.
+  std::vector<BoundaryEvaluation> boundaries;
+
+  const BoundaryEvaluation* find(BoundaryPosition p) const;
+};
+
+struct SyntheticEvaluationOptions {
+  double warm_up = 0.0;           // [s] from the first frame, processed but not scored
+  double max_truth_skew = 0.02;   // [s] a frame's ground truth must be this close in time
+  double max_can_skew = 0.1;      // [s] the nearest CAN sample must be this close, else no speed is passed
+};
+
+// Runs a fresh LaneTracker over every camera frame of the drive, in order, passing the speed and
+// yaw rate of the CAN sample nearest each frame. `camera` overrides drive.camera; with neither the
+// tracker estimates its camera. Errors: a drive without camera frames or ground truth, an
+// unreadable image, a tracker error (each names the frame).
+Result<SyntheticEvaluation> evaluate_synthetic_drive(const drive::Drive& drive, const LaneParams& params,
+                                                     const std::optional<camera::PinholeCamera>& camera,
+                                                     const SyntheticEvaluationOptions& options = {});
+
+}  // namespace surround::lane

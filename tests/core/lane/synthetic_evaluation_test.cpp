@@ -1,0 +1,122 @@
+#include "surround/lane/synthetic_evaluation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <unistd.h>
+
+#include "surround/drive/drive.hpp"
+#include "surround/sim/drive_export.hpp"
+#include "surround/sim/scenario.hpp"
+
+namespace surround::lane {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh directory under the system temp dir, removed at the end of the test.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name)
+      : path_(fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  std::string drive_dir() const { return (path_ / "drive").string(); }
+
+ private:
+  fs::path path_;
+};
+
+// One seeded 5 s free-flow drive, rendered once for every test of the suite.
+class SyntheticFreeFlow : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir("surround-lane-synthetic");
+    auto config = sim::preset("free-flow", 1);
+    ASSERT_TRUE(config.ok()) << config.status().to_string();
+    sim::DriveOptions options;
+    options.duration = 5.0;  // [s]
+    auto summary = sim::write_drive(*config, options, dir_->drive_dir());
+    ASSERT_TRUE(summary.ok()) << summary.status().to_string();
+    auto drive = drive::read_drive(dir_->drive_dir());
+    ASSERT_TRUE(drive.ok()) << drive.status().to_string();
+    drive_ = new drive::Drive(std::move(*drive));
+  }
+  static void TearDownTestSuite() {
+    delete drive_;
+    delete dir_;
+    drive_ = nullptr;
+    dir_ = nullptr;
+  }
+  static TempDir* dir_;
+  static drive::Drive* drive_;
+};
+
+TempDir* SyntheticFreeFlow::dir_ = nullptr;
+drive::Drive* SyntheticFreeFlow::drive_ = nullptr;
+
+TEST_F(SyntheticFreeFlow, EgoBoundariesWithinTenCentimetresAtTwentyMetres) {
+  ASSERT_NE(drive_, nullptr);
+  auto eval = evaluate_synthetic_drive(*drive_, LaneParams{}, std::nullopt);
+  ASSERT_TRUE(eval.ok()) << eval.status().to_string();
+  EXPECT_EQ(eval->frames, static_cast<int>(drive_->camera_frames.size()));
+  EXPECT_EQ(eval->frames_without_can, 0);
+  for (BoundaryPosition p : {BoundaryPosition::kEgoLeft, BoundaryPosition::kEgoRight}) {
+    const BoundaryEvaluation* b = eval->find(p);
+    ASSERT_NE(b, nullptr) << static_cast<int>(p);
+    EXPECT_EQ(b->frames_with_truth, eval->frames_scored);
+    EXPECT_GE(b->detected_share(), 0.9) << static_cast<int>(p);
+    EXPECT_LT(b->at[1].mean_abs_error, 0.10) << static_cast<int>(p);  // [m] issue 4's target at 20 m
+    EXPECT_EQ(b->at[1].samples, b->frames_detected);
+  }
+}
+
+TEST_F(SyntheticFreeFlow, EgoMarkingTypesRightInNinetyFivePercentOfFrames) {
+  ASSERT_NE(drive_, nullptr);
+  auto eval = evaluate_synthetic_drive(*drive_, LaneParams{}, std::nullopt);
+  ASSERT_TRUE(eval.ok()) << eval.status().to_string();
+  for (BoundaryPosition p : {BoundaryPosition::kEgoLeft, BoundaryPosition::kEgoRight}) {
+    const BoundaryEvaluation* b = eval->find(p);
+    ASSERT_NE(b, nullptr);
+    EXPECT_GE(b->type_right_share(), 0.95) << static_cast<int>(p);
+  }
+}
+
+TEST_F(SyntheticFreeFlow, SameDriveGivesSameFigures) {
+  ASSERT_NE(drive_, nullptr);
+  auto a = evaluate_synthetic_drive(*drive_, LaneParams{}, std::nullopt);
+  auto b = evaluate_synthetic_drive(*drive_, LaneParams{}, std::nullopt);
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a->boundaries.size(), b->boundaries.size());
+  for (std::size_t i = 0; i < a->boundaries.size(); ++i) {
+    EXPECT_EQ(a->boundaries[i].frames_type_right, b->boundaries[i].frames_type_right);
+    EXPECT_DOUBLE_EQ(a->boundaries[i].at[1].mean_abs_error, b->boundaries[i].at[1].mean_abs_error);
+  }
+}
+
+TEST(SyntheticEvaluation, RejectsDriveWithoutGroundTruth) {
+  drive::Drive d;
+  d.directory = "/nowhere";
+  d.camera_frames.push_back({});
+  auto eval = evaluate_synthetic_drive(d, LaneParams{}, std::nullopt);
+  ASSERT_FALSE(eval.ok());
+  EXPECT_EQ(eval.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(eval.status().message().find("ground truth"), std::string::npos);
+}
+
+TEST(SyntheticEvaluation, RejectsDriveWithoutCameraFrames) {
+  drive::Drive d;
+  d.ground_truth.push_back({});
+  auto eval = evaluate_synthetic_drive(d, LaneParams{}, std::nullopt);
+  ASSERT_FALSE(eval.ok());
+  EXPECT_NE(eval.status().message().find("camera frames"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace surround::lane
