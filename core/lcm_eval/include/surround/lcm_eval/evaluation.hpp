@@ -1,0 +1,82 @@
+// surround-eval-lcm's evaluation: seeded scenarios per traffic class run through the object-level
+// path (sensor models -> tracker -> drivability map -> recommender); every valid recommendation is
+// executed in a fork of the simulator and judged on ground truth; an oracle tries a grid of
+// manoeuvres to count the opportunities the system missed. The same for two baselines.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "surround/common/status.hpp"
+#include "surround/lcm/lcm_params.hpp"
+#include "surround/lcm_eval/baselines.hpp"
+#include "surround/lcm_eval/manoeuvre.hpp"
+
+namespace surround::lcm_eval {
+
+struct EvalParams {
+  double duration = 60.0;          // [s] per scenario, (0, 3600]
+  double warmup = 2.0;             // [s] before the first decision (tracks confirm, P(D) settles)
+  double decision_period = 0.1;    // [s] recommender and baselines, 10 Hz
+  double oracle_period = 1.0;      // [s] the oracle's grid search
+  std::vector<double> oracle_accelerations{0.0, -1.0, 1.0, -2.0, 2.0};  // [m/s^2] |a| <= 2
+  std::vector<double> oracle_timings{0.0, 1.0, 2.0, 3.5, 5.0};          // [s] <= 5
+  double constant_band = 0.1;      // [m/s^2] |a| below this counts as constant speed
+  int threads = 2;                 // scenarios run in parallel
+  SafetyParams safety;
+  lcm::LcmParams lcm;
+  MobilBaselineParams mobil;
+  TimeGapBaselineParams time_gap;
+};
+
+Status validate(const EvalParams& params);
+
+// Counts for one decision maker (the recommender or a baseline) over some scenarios.
+struct SystemStats {
+  std::int64_t decisions = 0;        // side x decision step
+  std::int64_t recommendations = 0;  // valid ones
+  std::int64_t unsafe = 0;           // collision or RSS violation
+  std::int64_t collisions = 0;
+  std::int64_t rss_violations = 0;
+  std::int64_t illegal = 0;          // the change started across a solid boundary (not counted unsafe)
+  std::int64_t not_executed = 0;     // the target lane did not exist when the change was commanded
+  std::int64_t opportunities = 0;    // oracle steps x side with a safe manoeuvre
+  std::int64_t missed = 0;           // of those, the system said invalid
+  std::vector<double> accelerations; // [m/s^2] of every recommendation
+  void add(const SystemStats& other);
+};
+
+// The seed's Tables 7.2-7.5: the ego's drive over the segments (ground truth, decision steps).
+struct DriveStats {
+  int segments = 0;
+  double length_total = 0.0;   // [m]
+  double speed_sum = 0.0, speed_sq = 0.0;  // [m/s], [m^2/s^2]
+  double accel_sum = 0.0, accel_sq = 0.0;  // [m/s^2], [m^2/s^4]
+  std::int64_t samples = 0;
+  std::int64_t skipped_steps = 0;      // decision steps with the ego mid lane change (not judged)
+  std::int64_t map_errors = 0;         // map updates rejected (the step is skipped)
+  void add(const DriveStats& other);
+};
+
+struct ClassResult {
+  std::string name;  // preset: merge, free-flow, dense, urban
+  DriveStats drive;
+  SystemStats lcm, mobil, time_gap;
+  void add(const ClassResult& other);
+};
+
+// One scenario of `preset` with `seed`.
+Result<ClassResult> run_scenario(const std::string& preset, std::uint64_t seed, const EvalParams& params);
+// `count` scenarios per preset with seeds seed, seed + 1, ..., all run in parallel on
+// params.threads threads; the result does not depend on the thread count.
+Result<std::vector<ClassResult>> run_classes(const std::vector<std::string>& presets, int count, std::uint64_t seed,
+                                             const EvalParams& params);
+
+// The JSON report (see docs/lcm_eval.md for the keys).
+std::string to_json(const std::vector<ClassResult>& classes, int scenarios, std::uint64_t seed,
+                    const EvalParams& params);
+// Fig. 7.6-style histogram of recommended accelerations, one panel per class.
+Status write_histogram(const std::vector<ClassResult>& classes, const std::string& path);
+
+}  // namespace surround::lcm_eval

@@ -1,0 +1,63 @@
+// Ground-truth checks of one lane change in a forked simulator, and the RSS distance they use.
+//
+//   sim::Simulator fork = sim;  // value semantics
+//   ManoeuvreOutcome o = execute_manoeuvre(fork, {Side::kLeft, 1.0, 2.0}, SafetyParams{});
+//   if (o.unsafe()) ...
+#pragma once
+
+#include "surround/common/perception_result.hpp"
+#include "surround/sim/simulator.hpp"
+
+namespace surround::lcm_eval {
+
+// Responsibility-Sensitive Safety (Shalev-Shwartz et al. 2017), longitudinal part.
+struct RssParams {
+  double response_time = 1.0;     // rho [s]
+  double max_acceleration = 3.5;  // a_max,accel [m/s^2] of the rear vehicle during rho
+  double min_braking = 4.0;       // a_min,brake [m/s^2] the rear vehicle is sure to manage
+  double max_braking = 8.0;       // a_max,brake [m/s^2] the front vehicle might brake with
+};
+
+// RSS Definition 1: d_min = [v_r rho + a_max rho^2 / 2 + (v_r + rho a_max)^2 / (2 b_min)
+//                            - v_f^2 / (2 b_max)]_+   with speeds [m/s] >= 0, result [m].
+double rss_min_safe_distance(double rear_speed, double front_speed, const RssParams& params);
+
+struct SafetyParams {
+  RssParams rss;
+  double max_change_time = 8.0;  // [s] the lane change is followed at most this long after it starts
+};
+
+// Accelerate at `acceleration` for `timing`, then command the lane change (the simulator runs its
+// 4-6 s quintic profile under the ego's IDM).
+struct Manoeuvre {
+  Side side = Side::kLeft;
+  double acceleration = 0.0;  // [m/s^2]
+  double timing = 0.0;        // [s]
+};
+
+struct ManoeuvreOutcome {
+  bool executed = false;       // the lane change started (the target lane existed)
+  bool legal = false;          // the boundary was crossable (Eq. 7.6) where the change started
+  bool collision = false;      // the ego's box overlapped another vehicle's at some step
+  bool rss_violation = false;  // a target-lane gap fell below rss_min_safe_distance during the change
+  double min_rss_margin = 1e9; // [m] min over the change of gap - d_min (negative = violation)
+  bool unsafe() const { return collision || rss_violation; }
+  bool safe() const { return executed && !unsafe(); }
+};
+
+// Runs the manoeuvre on `sim` (modified; pass a copy) and judges it on ground truth. Requires the
+// ego not to be mid lane change.
+ManoeuvreOutcome execute_manoeuvre(sim::Simulator& sim, const Manoeuvre& manoeuvre, const SafetyParams& params);
+
+// The second half only: command the lane change now and follow it. `collision_so_far` carries the
+// preparation's result.
+ManoeuvreOutcome execute_lane_change(sim::Simulator& sim, Side side, const SafetyParams& params,
+                                     bool collision_so_far = false);
+
+// Whether the ego's box overlaps any other vehicle's (road coordinates).
+bool ego_collides(const sim::World& world);
+
+// Bumper-to-bumper longitudinal gap [m] between two vehicles (negative = overlapping along the road).
+double longitudinal_gap(const sim::Vehicle& a, const sim::Vehicle& b);
+
+}  // namespace surround::lcm_eval

@@ -1,0 +1,270 @@
+#include "surround/lcm_eval/evaluation.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "surround/dpdm/drivability_map.hpp"
+#include "surround/ego/ego_motion_estimator.hpp"
+#include "surround/lcm/recommender.hpp"
+#include "surround/sim/ground_truth.hpp"
+#include "surround/sim/random.hpp"
+#include "surround/sim/sensors.hpp"
+#include "surround/tracking/multi_object_tracker.hpp"
+
+namespace surround::lcm_eval {
+
+Status validate(const EvalParams& p) {
+  auto range = [](const char* name, double v, double lo, double hi) -> Status {
+    if (!(v >= lo && v <= hi)) {
+      return invalid_argument(std::string(name) + " = " + std::to_string(v) + " is outside [" + std::to_string(lo) +
+                              ", " + std::to_string(hi) + "]");
+    }
+    return Status::ok_status();
+  };
+  SURROUND_RETURN_IF_ERROR(range("duration", p.duration, 1.0, 3600.0));
+  SURROUND_RETURN_IF_ERROR(range("warmup", p.warmup, 0.0, p.duration));
+  SURROUND_RETURN_IF_ERROR(range("decision_period", p.decision_period, 0.01, 10.0));
+  SURROUND_RETURN_IF_ERROR(range("oracle_period", p.oracle_period, p.decision_period, 60.0));
+  SURROUND_RETURN_IF_ERROR(range("threads", p.threads, 1, 256));
+  SURROUND_RETURN_IF_ERROR(range("safety.rss.response_time", p.safety.rss.response_time, 0.0, 5.0));
+  SURROUND_RETURN_IF_ERROR(range("safety.rss.max_acceleration", p.safety.rss.max_acceleration, 0.0, 10.0));
+  SURROUND_RETURN_IF_ERROR(range("safety.rss.min_braking", p.safety.rss.min_braking, 0.1, 15.0));
+  SURROUND_RETURN_IF_ERROR(range("safety.rss.max_braking", p.safety.rss.max_braking, p.safety.rss.min_braking, 15.0));
+  for (double a : p.oracle_accelerations) SURROUND_RETURN_IF_ERROR(range("oracle_accelerations[]", a, -2.0, 2.0));
+  for (double t : p.oracle_timings) SURROUND_RETURN_IF_ERROR(range("oracle_timings[]", t, 0.0, 5.0));
+  return lcm::validate(p.lcm);
+}
+
+void SystemStats::add(const SystemStats& o) {
+  decisions += o.decisions;
+  recommendations += o.recommendations;
+  unsafe += o.unsafe;
+  collisions += o.collisions;
+  rss_violations += o.rss_violations;
+  illegal += o.illegal;
+  not_executed += o.not_executed;
+  opportunities += o.opportunities;
+  missed += o.missed;
+  accelerations.insert(accelerations.end(), o.accelerations.begin(), o.accelerations.end());
+}
+
+void DriveStats::add(const DriveStats& o) {
+  segments += o.segments;
+  length_total += o.length_total;
+  speed_sum += o.speed_sum;
+  speed_sq += o.speed_sq;
+  accel_sum += o.accel_sum;
+  accel_sq += o.accel_sq;
+  samples += o.samples;
+  skipped_steps += o.skipped_steps;
+  map_errors += o.map_errors;
+}
+
+void ClassResult::add(const ClassResult& o) {
+  drive.add(o.drive);
+  lcm.add(o.lcm);
+  mobil.add(o.mobil);
+  time_gap.add(o.time_gap);
+}
+
+namespace {
+
+struct CachedOutcome {
+  Manoeuvre manoeuvre;
+  ManoeuvreOutcome outcome;
+};
+
+// Executes each distinct manoeuvre of one decision step once (the baselines and a constant-speed
+// recommendation often ask for the same one).
+class OutcomeCache {
+ public:
+  OutcomeCache(const sim::Simulator& sim, const SafetyParams& params) : sim_(sim), params_(params) {}
+  const ManoeuvreOutcome& get(const Manoeuvre& m) {
+    for (const auto& c : cache_) {
+      if (c.manoeuvre.side == m.side && c.manoeuvre.acceleration == m.acceleration && c.manoeuvre.timing == m.timing) {
+        return c.outcome;
+      }
+    }
+    sim::Simulator fork = sim_;
+    cache_.push_back({m, execute_manoeuvre(fork, m, params_)});
+    return cache_.back().outcome;
+  }
+
+ private:
+  const sim::Simulator& sim_;
+  const SafetyParams& params_;
+  std::vector<CachedOutcome> cache_;
+};
+
+void count(SystemStats& s, const Manoeuvre& m, const ManoeuvreOutcome& o) {
+  ++s.recommendations;
+  s.accelerations.push_back(m.acceleration);
+  if (!o.executed) ++s.not_executed;
+  if (o.executed && !o.legal) ++s.illegal;
+  if (o.unsafe()) ++s.unsafe;
+  if (o.collision) ++s.collisions;
+  if (o.rss_violation) ++s.rss_violations;
+}
+
+// Oracle: some grid manoeuvre, legal and safe on ground truth. Forks share the preparation of
+// each acceleration across the timings.
+bool oracle_finds_safe(const sim::Simulator& sim, Side side, const EvalParams& params) {
+  const sim::World& w = sim.world();
+  const int target = w.ego().lane + (side == Side::kLeft ? -1 : +1);
+  if (!w.road->lane_exists(target, w.ego().station) || w.road->lane_end(target)) return false;
+  std::vector<double> timings = params.oracle_timings;
+  std::sort(timings.begin(), timings.end());
+  for (double a : params.oracle_accelerations) {
+    sim::Simulator prep = sim;
+    prep.set_ego_override(sim::EgoCommand{a, sim::LaneChangeRequest::kNone});
+    double t_done = 0.0;
+    bool collision = false;
+    for (double t : timings) {
+      const int steps = static_cast<int>(std::lround((t - t_done) / sim.config().step));
+      for (int k = 0; k < steps && !collision; ++k) {
+        prep.step();
+        collision = ego_collides(prep.world());
+      }
+      t_done = t;
+      if (collision) break;
+      sim::Simulator change = prep;
+      const ManoeuvreOutcome o = execute_lane_change(change, side, params.safety);
+      if (o.safe() && o.legal) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t seed, const EvalParams& params) {
+  SURROUND_RETURN_IF_ERROR(validate(params));
+  auto config = sim::preset(preset_name, seed);
+  if (!config.ok()) return config.status();
+  auto created = sim::Simulator::create(*config);
+  if (!created.ok()) return created.status();
+  sim::Simulator sim = std::move(created).value();
+  auto suite = sim::SensorSuite::create(config->sensors, sim::derive_seed(seed, 0x5E45), sim.now());
+  if (!suite.ok()) return suite.status();
+  tracking::MultiObjectTracker tracker{tracking::TrackerParams{}};
+  ego::EgoMotionEstimator ego;
+  auto map = dpdm::DrivabilityMap::create(dpdm::DpdmParams{});
+  if (!map.ok()) return map.status();
+
+  ClassResult result;
+  result.name = preset_name;
+  result.drive.segments = 1;
+  const double step = config->step;
+  const auto total_steps = static_cast<std::int64_t>(std::lround(params.duration / step));
+  const auto decision_every = std::max<std::int64_t>(1, std::lround(params.decision_period / step));
+  const auto oracle_every = std::max<std::int64_t>(decision_every, std::lround(params.oracle_period / step));
+  const auto warmup_steps = static_cast<std::int64_t>(std::lround(params.warmup / step));
+  const double start_station = sim.world().ego().station;
+
+  std::vector<CanSample> can;
+  std::vector<ObjectScan> scans;
+  for (std::int64_t k = 1; k <= total_steps; ++k) {
+    sim.step();
+    can.clear();
+    scans.clear();
+    suite->sample(sim.world(), can, scans);
+    for (const CanSample& c : can) SURROUND_RETURN_IF_ERROR(ego.add(c));
+    for (const ObjectScan& s : scans) SURROUND_RETURN_IF_ERROR(tracker.process_scan(s, ego));
+    if (k % decision_every != 0 || k < warmup_steps) continue;
+
+    const sim::World& w = sim.world();
+    const TimestampNs now = sim.now();
+    const auto state = ego.state_at(now);
+    const double speed = state ? state->speed : 0.0;
+    const double yaw_rate = state ? state->yaw_rate : 0.0;
+    const std::vector<TrackedObject> tracks = tracker.tracks_at(now, ego);
+    if (!map->update(now, sim::lane_boundaries(w), tracks, speed, yaw_rate).ok()) {
+      ++result.drive.map_errors;
+      continue;
+    }
+    lcm::ManeuverContext context;
+    const sim::Vehicle& ego_vehicle = w.ego();
+    if (const auto end = w.road->lane_end(ego_vehicle.lane)) {
+      context.merge_side = Side::kLeft;  // the on-ramp joins the main road on its left
+      context.ego_lane_end = *end - ego_vehicle.station + w.ego_rear_axle_to_center;
+    }
+    const std::vector<Recommendation> recs = lcm::recommend(*map, speed, params.lcm, context);
+
+    result.drive.speed_sum += ego_vehicle.speed;
+    result.drive.speed_sq += ego_vehicle.speed * ego_vehicle.speed;
+    result.drive.accel_sum += ego_vehicle.acceleration;
+    result.drive.accel_sq += ego_vehicle.acceleration * ego_vehicle.acceleration;
+    ++result.drive.samples;
+    if (ego_vehicle.lane_change) {  // the ego's own driver is changing lanes: nothing to judge
+      ++result.drive.skipped_steps;
+      continue;
+    }
+
+    OutcomeCache cache(sim, params.safety);
+    const bool oracle_step = k % oracle_every == 0;
+    for (const Side side : {Side::kLeft, Side::kRight}) {
+      Recommendation rec;
+      for (const Recommendation& r : recs) {
+        if (r.side == side) rec = r;
+      }
+      const bool lcm_valid = rec.valid;
+      const bool mobil_valid = mobil_accepts(w, side, params.mobil);
+      const bool gap_valid = time_gap_accepts(w, side, params.time_gap);
+      ++result.lcm.decisions;
+      ++result.mobil.decisions;
+      ++result.time_gap.decisions;
+      if (lcm_valid) {
+        const Manoeuvre m{side, rec.acceleration, rec.timing};
+        count(result.lcm, m, cache.get(m));
+      }
+      const Manoeuvre now_change{side, 0.0, 0.0};
+      if (mobil_valid) count(result.mobil, now_change, cache.get(now_change));
+      if (gap_valid) count(result.time_gap, now_change, cache.get(now_change));
+      if (oracle_step && oracle_finds_safe(sim, side, params)) {
+        ++result.lcm.opportunities;
+        ++result.mobil.opportunities;
+        ++result.time_gap.opportunities;
+        if (!lcm_valid) ++result.lcm.missed;
+        if (!mobil_valid) ++result.mobil.missed;
+        if (!gap_valid) ++result.time_gap.missed;
+      }
+    }
+  }
+  result.drive.length_total = sim.world().ego().station - start_station;
+  return result;
+}
+
+Result<std::vector<ClassResult>> run_classes(const std::vector<std::string>& presets, int count, std::uint64_t seed,
+                                             const EvalParams& params) {
+  SURROUND_RETURN_IF_ERROR(validate(params));
+  if (count < 1) return invalid_argument("scenarios must be at least 1");
+  const std::size_t jobs = presets.size() * static_cast<std::size_t>(count);
+  std::vector<std::optional<Result<ClassResult>>> out(jobs);
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t j = next++; j < jobs; j = next++) {
+      out[j] = run_scenario(presets[j / count], seed + j % count, params);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < std::min<int>(params.threads, static_cast<int>(jobs)); ++t) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  std::vector<ClassResult> classes;
+  for (std::size_t c = 0; c < presets.size(); ++c) {
+    ClassResult total;
+    total.name = presets[c];
+    for (int i = 0; i < count; ++i) {
+      auto& r = *out[c * count + i];
+      if (!r.ok()) return r.status().with_context(presets[c] + " seed " + std::to_string(seed + i));
+      total.add(*r);
+    }
+    classes.push_back(std::move(total));
+  }
+  return classes;
+}
+
+}  // namespace surround::lcm_eval

@@ -1,0 +1,92 @@
+#include "surround/lcm_eval/manoeuvre.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace surround::lcm_eval {
+
+double rss_min_safe_distance(double rear_speed, double front_speed, const RssParams& p) {
+  const double vr = std::max(rear_speed, 0.0);
+  const double vf = std::max(front_speed, 0.0);
+  const double rho = p.response_time;
+  const double v_after = vr + rho * p.max_acceleration;
+  const double d = vr * rho + 0.5 * p.max_acceleration * rho * rho + v_after * v_after / (2.0 * p.min_braking) -
+                   vf * vf / (2.0 * p.max_braking);
+  return std::max(d, 0.0);
+}
+
+double longitudinal_gap(const sim::Vehicle& a, const sim::Vehicle& b) {
+  return std::abs(a.station - b.station) - 0.5 * (a.length + b.length);
+}
+
+bool ego_collides(const sim::World& world) {
+  const sim::Vehicle& ego = world.ego();
+  for (std::size_t i = 1; i < world.vehicles.size(); ++i) {
+    const sim::Vehicle& v = world.vehicles[i];
+    if (longitudinal_gap(ego, v) < 0.0 && std::abs(ego.lateral - v.lateral) < 0.5 * (ego.width + v.width)) return true;
+  }
+  return false;
+}
+
+namespace {
+
+// gap - d_min to the nearest-in-RSS-terms vehicle in `lane`; +inf with none.
+double rss_margin(const sim::World& world, int lane, const RssParams& rss) {
+  const sim::Vehicle& ego = world.ego();
+  double margin = 1e9;
+  for (std::size_t i = 1; i < world.vehicles.size(); ++i) {
+    const sim::Vehicle& v = world.vehicles[i];
+    if (!v.occupies(lane)) continue;
+    const bool ahead = v.station >= ego.station;
+    const double d_min = ahead ? rss_min_safe_distance(ego.speed, v.speed, rss) : rss_min_safe_distance(v.speed, ego.speed, rss);
+    margin = std::min(margin, longitudinal_gap(ego, v) - d_min);
+  }
+  return margin;
+}
+
+}  // namespace
+
+ManoeuvreOutcome execute_lane_change(sim::Simulator& sim, Side side, const SafetyParams& params, bool collision_so_far) {
+  ManoeuvreOutcome out;
+  out.collision = collision_so_far;
+  const int direction = side == Side::kLeft ? -1 : +1;
+  const sim::Vehicle& ego_now = sim.world().ego();
+  const int target = ego_now.lane + direction;
+  const int boundary = direction < 0 ? ego_now.lane : ego_now.lane + 1;
+  out.legal = sim.world().road->crossable(boundary, ego_now.station);
+  sim.set_ego_override(sim::EgoCommand{std::nullopt, direction < 0 ? sim::LaneChangeRequest::kLeft
+                                                                   : sim::LaneChangeRequest::kRight});
+  sim.step();
+  if (!sim.world().ego().lane_change || sim.world().ego().lane != target) return out;  // refused: no such lane
+  out.executed = true;
+  const int max_steps = static_cast<int>(std::ceil(params.max_change_time / sim.config().step));
+  for (int k = 0; k <= max_steps; ++k) {
+    const sim::World& w = sim.world();
+    if (ego_collides(w)) out.collision = true;
+    const double margin = rss_margin(w, target, params.rss);
+    out.min_rss_margin = std::min(out.min_rss_margin, margin);
+    if (margin < 0.0) out.rss_violation = true;
+    if (out.unsafe() || !w.ego().lane_change) break;  // verdict reached, or the change is complete
+    sim.step();
+  }
+  return out;
+}
+
+ManoeuvreOutcome execute_manoeuvre(sim::Simulator& sim, const Manoeuvre& m, const SafetyParams& params) {
+  sim.set_ego_override(sim::EgoCommand{m.acceleration, sim::LaneChangeRequest::kNone});
+  const int steps = static_cast<int>(std::lround(m.timing / sim.config().step));
+  bool collision = false;
+  for (int k = 0; k < steps && !collision; ++k) {
+    sim.step();
+    collision = ego_collides(sim.world());
+  }
+  if (collision) {
+    ManoeuvreOutcome out;
+    out.collision = true;
+    out.executed = true;
+    return out;
+  }
+  return execute_lane_change(sim, m.side, params);
+}
+
+}  // namespace surround::lcm_eval
