@@ -64,10 +64,10 @@ int main(int argc, char** argv) {
       return true;
     };
     if (flag == "--scenarios") {
-      if (!number(1, 100000) || v != std::floor(v)) return fail("--scenarios must be a whole number >= 1");
+      if (!parse_double(value, v) || v < 1 || v > 100000 || v != std::floor(v)) return fail("--scenarios must be a whole number >= 1");
       scenarios = static_cast<int>(v);
     } else if (flag == "--seed") {
-      if (!number(0, 9e15) || v != std::floor(v)) return fail("--seed must be a whole number >= 0");
+      if (!parse_double(value, v) || v < 0 || v > 9e15 || v != std::floor(v)) return fail("--seed must be a whole number >= 0");
       seed = static_cast<long long>(v);
     } else if (flag == "--out") {
       out = value;
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
       if (!number(1, 3600)) return 2;
       params.duration = v;
     } else if (flag == "--threads") {
-      if (!number(1, 256) || v != std::floor(v)) return fail("--threads must be a whole number in [1, 256]");
+      if (!parse_double(value, v) || v < 1 || v > 256 || v != std::floor(v)) return fail("--threads must be a whole number in [1, 256]");
       params.threads = static_cast<int>(v);
     } else if (flag == "--classes") {
       classes.clear();
