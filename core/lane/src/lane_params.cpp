@@ -43,6 +43,7 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   marking.read("solid_coverage", p.marking.solid_coverage, 0.1, 1.0);
   marking.read("min_coverage", p.marking.min_coverage, 0.0, 1.0);
   marking.read("max_dot_length", p.marking.max_dot_length, 0.05, 5.0);
+  marking.read("max_dot_gap", p.marking.max_dot_gap, 0.1, 20.0);
   marking.read("smoothing", p.marking.smoothing, 0.01, 1.0);
   ConfigReader cal = section.section("calibration");
   cal.read("default_height", p.calibration.default_height, 0.2, 10.0);

@@ -13,15 +13,20 @@ MarkingProfileFeatures marking_features(const std::vector<float>& responses, dou
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k), sorted.end());
   f.peak_response = sorted[k];
   const double threshold = std::max(min_response, p.relative_threshold * f.peak_response);
-  int painted = 0, run = 0, total_run = 0;
+  int painted = 0, run = 0, total_run = 0, gap = 0, total_gap = 0;
   for (float r : responses) {
     if (r > threshold) {
+      if (run == 0 && f.runs > 0) total_gap += gap;  // a gap between two runs, not before the first
+      gap = 0;
       ++painted;
       ++run;
-    } else if (run > 0) {
-      ++f.runs;
-      total_run += run;
-      run = 0;
+    } else {
+      if (run > 0) {
+        ++f.runs;
+        total_run += run;
+        run = 0;
+      }
+      ++gap;
     }
   }
   if (run > 0) {
@@ -30,13 +35,16 @@ MarkingProfileFeatures marking_features(const std::vector<float>& responses, dou
   }
   f.coverage = static_cast<double>(painted) / static_cast<double>(responses.size());
   f.mean_run_length = f.runs > 0 ? step * total_run / f.runs : 0.0;
+  f.mean_gap_length = f.runs > 1 ? step * total_gap / (f.runs - 1) : 0.0;
   return f;
 }
 
 MarkingType classify_marking(const MarkingProfileFeatures& f, const MarkingParams& p, double min_response) {
   if (f.peak_response < min_response || f.coverage < p.min_coverage) return MarkingType::kNotDetected;
   if (f.coverage >= p.solid_coverage) return MarkingType::kSolid;
-  if (f.mean_run_length < p.max_dot_length && f.runs >= 3) return MarkingType::kBottsDots;
+  if (f.runs >= 3 && (f.mean_run_length < p.max_dot_length || f.mean_gap_length < p.max_dot_gap)) {
+    return MarkingType::kBottsDots;
+  }
   return MarkingType::kDashed;
 }
 

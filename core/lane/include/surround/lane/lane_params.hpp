@@ -56,6 +56,8 @@ struct MarkingParams {
   double solid_coverage = 0.70;     // painted share of rows above which a boundary is solid
   double min_coverage = 0.06;       // painted share below which it is not detected
   double max_dot_length = 0.6;      // [m] painted runs shorter than this (on average) are Botts' dots
+  double max_dot_gap = 2.5;         // [m] gaps shorter than this (on average, >= 3 runs) are Botts' dots too:
+                                    // far dots smear to ~1 m runs in the IPM, but dashes leave ~9 m gaps
   double smoothing = 0.2;           // weight of one frame's vote in the temporal filter, (0, 1]
 };
 

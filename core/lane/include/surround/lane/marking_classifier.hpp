@@ -14,13 +14,15 @@ struct MarkingProfileFeatures {
   double coverage = 0;         // painted share of the samples
   double mean_run_length = 0;  // [m] mean length of painted runs
   int runs = 0;                // painted runs
+  double mean_gap_length = 0;  // [m] mean length of the unpainted gaps between painted runs (0 with < 2 runs)
   double peak_response = 0;    // 90th percentile of the responses (grey levels)
 };
 
 MarkingProfileFeatures marking_features(const std::vector<float>& responses, double step, const MarkingParams& p,
                                         double min_response);
 
-// One frame's decision: solid (mostly painted), dashed (long runs and gaps), Botts' dots (short runs),
+// One frame's decision: solid (mostly painted), dashed (long runs and gaps), Botts' dots (short runs
+// or short gaps),
 // not detected (too little paint or too weak).
 MarkingType classify_marking(const MarkingProfileFeatures& f, const MarkingParams& p, double min_response);
 
