@@ -1,5 +1,7 @@
 #include "surround/dpdm/dpdm_params.hpp"
 
+#include "surround/common/param_check.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -8,46 +10,7 @@ namespace surround::dpdm {
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
-// One place for every range, used both by the loader and by validate().
-struct Check {
-  ConfigReader* reader;  // null: validate a struct
-  Status first;
-  void real(const char* key, double& v, double lo, double hi) {
-    if (reader) {
-      reader->read(key, v, lo, hi);
-    } else if (first.ok() && !(std::isfinite(v) && v >= lo && v <= hi)) {
-      first = invalid_argument(std::string("dpdm.") + key + " = " + fmt(v) + " is out of range: allowed [" + fmt(lo) +
-                               ", " + fmt(hi) + "]");
-    }
-  }
-  void whole(const char* key, int& v, int lo, int hi) {
-    if (reader) {
-      reader->read(key, v, lo, hi);
-    } else if (first.ok() && (v < lo || v > hi)) {
-      first = invalid_argument(std::string("dpdm.") + key + " = " + std::to_string(v) + " is out of range: allowed [" +
-                               std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    }
-  }
-  void flag(const char* key, bool& v) {
-    if (reader) reader->read(key, v);
-  }
-  void fail(const char* key, const std::string& message) {
-    if (reader) {
-      reader->fail(key, message);
-    } else if (first.ok()) {
-      first = invalid_argument(std::string("dpdm.") + key + " " + message);
-    }
-  }
-  Status status() const { return reader ? reader->status() : first; }
-};
-
-void visit(DpdmParams& p, Check& c) {
+void visit(DpdmParams& p, ParamCheck& c) {
   c.whole("rows", p.rows, 1, 200);
   c.whole("rows_behind", p.rows_behind, 0, 199);
   c.whole("lanes", p.lanes, 1, 9);
@@ -97,14 +60,14 @@ void visit(DpdmParams& p, Check& c) {
 
 Status validate(const DpdmParams& params) {
   DpdmParams copy = params;
-  Check c{nullptr, {}};
+  ParamCheck c = ParamCheck::validating("dpdm");
   visit(copy, c);
   return c.status();
 }
 
 Result<DpdmParams> load_dpdm_params(ConfigReader section) {
   DpdmParams p;
-  Check c{&section, {}};
+  ParamCheck c = ParamCheck::reading(section);
   visit(p, c);
   SURROUND_RETURN_IF_ERROR(section.status());
   return p;

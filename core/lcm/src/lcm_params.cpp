@@ -1,5 +1,7 @@
 #include "surround/lcm/lcm_params.hpp"
 
+#include "surround/common/param_check.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -14,37 +16,7 @@ std::string fmt(double v) {
   return os.str();
 }
 
-// One place for every range, used both by the loader and by validate().
-struct Check {
-  ConfigReader* reader;  // null: validate a struct
-  Status first;
-  void real(const char* key, double& v, double lo, double hi) {
-    if (reader) {
-      reader->read(key, v, lo, hi);
-    } else if (first.ok() && !(std::isfinite(v) && v >= lo && v <= hi)) {
-      first = invalid_argument(std::string("lcm.") + key + " = " + fmt(v) + " is out of range: allowed [" + fmt(lo) +
-                               ", " + fmt(hi) + "]");
-    }
-  }
-  void whole(const char* key, int& v, int lo, int hi) {
-    if (reader) {
-      reader->read(key, v, lo, hi);
-    } else if (first.ok() && (v < lo || v > hi)) {
-      first = invalid_argument(std::string("lcm.") + key + " = " + std::to_string(v) + " is out of range: allowed [" +
-                               std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    }
-  }
-  void fail(const char* key, const std::string& message) {
-    if (reader) {
-      reader->fail(key, message);
-    } else if (first.ok()) {
-      first = invalid_argument(std::string("lcm.") + key + " " + message);
-    }
-  }
-  Status status() const { return reader ? reader->status() : first; }
-};
-
-void visit(LcmParams& p, Check& c) {
+void visit(LcmParams& p, ParamCheck& c) {
   c.real("spatial_cost_gain", p.spatial_cost_gain, 0.0, 1e4);
   c.whole("search_cells", p.search_cells, 0, 50);
   c.real("preparation_time", p.preparation_time, 0.5, 20.0);
@@ -69,14 +41,14 @@ void visit(LcmParams& p, Check& c) {
 
 Status validate(const LcmParams& params) {
   LcmParams copy = params;
-  Check c{nullptr, {}};
+  ParamCheck c = ParamCheck::validating("lcm");
   visit(copy, c);
   return c.status();
 }
 
 Result<LcmParams> load_lcm_params(ConfigReader section) {
   LcmParams p;
-  Check c{&section, {}};
+  ParamCheck c = ParamCheck::reading(section);
   visit(p, c);
   SURROUND_RETURN_IF_ERROR(section.status());
   return p;

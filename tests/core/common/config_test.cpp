@@ -71,3 +71,39 @@ TEST(ConfigReader, StringChoicesAreValidated) {
 
 }  // namespace
 }  // namespace surround
+
+#include "surround/common/param_check.hpp"
+
+namespace surround {
+namespace {
+
+struct ToyParams {
+  double gain = 1.0;  // [1]
+  int rows = 5;
+};
+void visit(ToyParams& p, ParamCheck& c) {
+  c.real("gain", p.gain, 0.0, 10.0);
+  c.whole("rows", p.rows, 1, 20);
+}
+
+TEST(ParamCheck, LoaderAndValidatorShareOneListOfRanges) {
+  ToyParams bad;
+  bad.rows = 0;
+  ParamCheck validator = ParamCheck::validating("toy");
+  visit(bad, validator);
+  ASSERT_FALSE(validator.status().ok());
+  EXPECT_NE(validator.status().message().find("toy.rows = 0 is out of range: allowed [1, 20]"), std::string::npos)
+      << validator.status().message();
+
+  auto cfg = ConfigReader::from_string("toy:\n  gain: 11\n");
+  ASSERT_TRUE(cfg.ok());
+  ConfigReader section = cfg->section("toy");
+  ToyParams loaded;
+  ParamCheck loader = ParamCheck::reading(section);
+  visit(loaded, loader);
+  ASSERT_FALSE(loader.status().ok());
+  EXPECT_NE(loader.status().message().find("toy.gain"), std::string::npos) << loader.status().message();
+}
+
+}  // namespace
+}  // namespace surround
