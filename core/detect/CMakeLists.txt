@@ -1,0 +1,4 @@
+# The top-level find_package(OpenCV) does not ask for objdetect (cv::CascadeClassifier); ask here, so
+# ${OpenCV_LIBS} in this directory also names opencv_objdetect.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc objdetect)
+surround_core_module(detect DEPS surround::common ${OpenCV_LIBS})

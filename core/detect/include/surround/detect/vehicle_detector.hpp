@@ -1,0 +1,61 @@
+// Vehicle detection in one camera image: one interface for every detector family (Haar-AdaBoost
+// cascade now; HOG-SVM later, issue 5) and a factory that loads a model file.
+#pragma once
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "surround/common/perception_result.hpp"
+#include "surround/common/status.hpp"
+
+namespace surround::detect {
+
+// What to look for in one call to VehicleDetector::detect.
+struct DetectOptions {
+  // Only windows inside this region are searched [px]; an empty rectangle means the whole image.
+  // A region that leaves the image is clipped to it. Use below_horizon() for "rows below v".
+  cv::Rect search_region;
+  int min_width_px = 24;         // [px] narrowest window searched (never below the model's width)
+  int max_width_px = 0;          // [px] widest window searched; 0 = no limit
+  double scale_factor = 1.1;     // window growth between pyramid levels, > 1
+  int min_neighbors = 3;         // raw windows needed to keep a group (OpenCV grouping); 0 = no grouping
+  double nms_iou = 0.3;          // non-maximum suppression: drop a box overlapping a better one by more
+  double score_threshold = 0.0;  // keep detections with score >= this, in [0, 1]
+};
+
+// The region of the rows from horizon_row_px to the bottom of an image of that size.
+cv::Rect below_horizon(int horizon_row_px, cv::Size image_size);
+
+// Checks every field of the options; the message names the field and its allowed range.
+Status validate(const DetectOptions& options);
+
+class VehicleDetector {
+ public:
+  virtual ~VehicleDetector() = default;
+  // Detections in a BGR (or grey) 8-bit image, best score first, every score in [0, 1].
+  virtual Result<std::vector<ImageDetection>> detect(const cv::Mat& bgr, const DetectOptions& options) = 0;
+  // Short name written into ImageDetection::detector, e.g. "haar".
+  virtual std::string name() const = 0;
+  // The model's window size [px] (width, height).
+  virtual cv::Size window_size() const = 0;
+};
+
+// Loads a detector from a model file. Any OpenCV Haar cascade XML (old "opencv-haar-classifier" or
+// the new "BOOST"/"HAAR" format) gives a cascade detector. Errors: kNotFound for a missing file,
+// kDataLoss for a file that is not a cascade.
+Result<std::unique_ptr<VehicleDetector>> load_detector(const std::string& model_path);
+
+// Eq. 4.3: p(y = 1 | x) = 1 / (1 + exp(-2 H(x))), H the boosted sum (here its margin over the
+// last stage threshold).
+double boosted_confidence(double boosted_sum);
+
+// Intersection over union of two boxes (0 when either is empty).
+double box_iou(const ImageDetection& a, const ImageDetection& b);
+
+// Greedy non-maximum suppression: best score first; a box is dropped when its IoU with a kept box
+// exceeds max_iou. The result is sorted by descending score.
+std::vector<ImageDetection> non_max_suppression(std::vector<ImageDetection> detections, double max_iou);
+
+}  // namespace surround::detect

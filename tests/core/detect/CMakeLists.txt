@@ -1,0 +1,1 @@
+surround_test(detect_test SOURCES vehicle_detector_test.cpp DEPS surround::detect ${OpenCV_LIBS})
