@@ -1,0 +1,336 @@
+// surround-detect: runs a vehicle detector (core/detect) over a video or an image folder, writes every
+// detection as MOTChallenge lines and, given hand-made ground truth, prints the seed's detection
+// metrics (Eq. 3.5-3.9).
+//
+//   surround-detect --model ../shared/data/peer-haar/cars.xml
+//       --video ../shared/data/udacity-clips/project_video_shadow.mp4
+//       --gt ../shared/data/udacity-clips/gt/shadow/gt.txt --mot-out /tmp/shadow-det.txt
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "surround/detect/detection_metrics.hpp"
+#include "surround/detect/vehicle_detector.hpp"
+#include "surround/eval/motchallenge.hpp"
+
+namespace fs = std::filesystem;
+using namespace surround;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: surround-detect --model FILE (--video FILE | --images DIR) [--mot-out OUT] [--gt FILE] [options]\n"
+    "\n"
+    "Detects vehicles in every frame (or in the frames of --frames) and writes them as MOTChallenge\n"
+    "lines 'frame,-1,left,top,width,height,score,-1,-1,-1' (frame 1-based, box [px], score in [0, 1]).\n"
+    "Inputs:\n"
+    "  --model FILE          an OpenCV Haar cascade XML (no default model is shipped yet)\n"
+    "  --video FILE          a video file; frame 1 is its first frame\n"
+    "  --images DIR          every *.jpg / *.png in DIR in sorted order, frame 1 = the first\n"
+    "  --frames LIST         only these 1-based frames: a file with one number a line (e.g.\n"
+    "                        udacity-clips/gt/shadow/frames.txt) or a comma-separated list\n"
+    "Outputs (at least one):\n"
+    "  --mot-out OUT         the detections, MOTChallenge text\n"
+    "  --gt FILE             MOTChallenge-17 ground truth 'frame,id,left,top,width,height,flag,...'\n"
+    "                        (flag 0 = don't care); prints TPR, FDR, FP/frame, TP/frame, FP/object on the\n"
+    "                        annotated frames: --frames, else frames.txt beside FILE, else the frames in FILE\n"
+    "  --curve-out FILE      with --gt: CSV of the metrics at every score threshold\n"
+    "Detector options:\n"
+    "  --horizon ROW         search only rows >= ROW [px] (default: whole image)\n"
+    "  --min-width PX        narrowest window [px], default 24\n"
+    "  --max-width PX        widest window [px], default 0 = no limit\n"
+    "  --scale-factor F      pyramid step, default 1.1\n"
+    "  --min-neighbors N     raw windows per kept group, default 3\n"
+    "  --nms-iou F           non-maximum suppression IoU, default 0.3\n"
+    "  --score-threshold S   keep detections with score >= S, default 0\n"
+    "  --help                this text\n";
+
+int fail(const std::string& m) {
+  std::cerr << "surround-detect: " << m << "\n";
+  return 2;
+}
+
+std::optional<double> parse_double(const std::string& t) {
+  if (t.empty()) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(t.c_str(), &end);
+  if (errno != 0 || end != t.c_str() + t.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::optional<long> parse_long(const std::string& t) {
+  if (t.empty()) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(t.c_str(), &end, 10);
+  if (errno != 0 || end != t.c_str() + t.size()) return std::nullopt;
+  return v;
+}
+
+// Frame numbers from a file (one a line, blank lines skipped) or from "1,11,21".
+Result<std::set<int>> read_frame_list(const std::string& arg) {
+  std::string text;
+  std::string origin = "--frames";
+  if (fs::is_regular_file(arg)) {
+    std::ifstream in(arg);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+    origin = arg;
+  } else if (arg.find_first_not_of("0123456789, ") == std::string::npos) {
+    text = arg;
+  } else {
+    return not_found("--frames: no file '" + arg + "' (give a file or a list like 1,11,21)");
+  }
+  std::replace(text.begin(), text.end(), ',', '\n');
+  std::set<int> frames;
+  std::istringstream lines(text);
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    ++n;
+    line.erase(0, line.find_first_not_of(" \t\r"));
+    line.erase(line.find_last_not_of(" \t\r") + 1);
+    if (line.empty()) continue;
+    const auto v = parse_long(line);
+    if (!v || *v < 1 || *v > 100000000) {
+      return invalid_argument(origin + " entry " + std::to_string(n) + ": '" + line + "' is not a frame number >= 1");
+    }
+    frames.insert(static_cast<int>(*v));
+  }
+  if (frames.empty()) return invalid_argument(origin + " lists no frames");
+  return frames;
+}
+
+struct Options {
+  std::string model, video, images, mot_out, gt, curve_out, frames;
+  std::optional<long> horizon;
+  detect::DetectOptions detect;
+};
+
+// Parses argv; returns an exit code when the program should stop (help or error).
+std::optional<int> parse_args(int argc, char** argv, Options& o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (i + 1 >= argc) return fail("unknown flag or missing value for '" + a + "' (see --help)");
+    const std::string v = argv[++i];
+    auto number = [&](double& out) -> bool {
+      const auto d = parse_double(v);
+      if (d) out = *d;
+      return d.has_value();
+    };
+    auto integer = [&](int& out) -> bool {
+      const auto d = parse_long(v);
+      if (d && *d >= -1000000 && *d <= 1000000) out = static_cast<int>(*d);
+      return d.has_value();
+    };
+    bool ok = true;
+    if (a == "--model") o.model = v;
+    else if (a == "--video") o.video = v;
+    else if (a == "--images") o.images = v;
+    else if (a == "--mot-out") o.mot_out = v;
+    else if (a == "--gt") o.gt = v;
+    else if (a == "--curve-out") o.curve_out = v;
+    else if (a == "--frames") o.frames = v;
+    else if (a == "--horizon") { o.horizon = parse_long(v); ok = o.horizon.has_value() && *o.horizon >= 0; }
+    else if (a == "--min-width") ok = integer(o.detect.min_width_px);
+    else if (a == "--max-width") ok = integer(o.detect.max_width_px);
+    else if (a == "--scale-factor") ok = number(o.detect.scale_factor);
+    else if (a == "--min-neighbors") ok = integer(o.detect.min_neighbors);
+    else if (a == "--nms-iou") ok = number(o.detect.nms_iou);
+    else if (a == "--score-threshold") ok = number(o.detect.score_threshold);
+    else return fail("unknown flag '" + a + "' (see --help)");
+    if (!ok) return fail(a + ": '" + v + "' is not a valid value (see --help)");
+  }
+  if (o.model.empty()) return fail("--model FILE is required (an OpenCV Haar cascade XML; no default model is shipped yet)");
+  if (o.video.empty() == o.images.empty()) return fail("give exactly one of --video FILE or --images DIR");
+  if (o.mot_out.empty() && o.gt.empty()) return fail("nothing to do: give --mot-out OUT and/or --gt FILE");
+  if (!o.curve_out.empty() && o.gt.empty()) return fail("--curve-out needs --gt FILE");
+  if (const Status st = detect::validate(o.detect); !st.ok()) return fail(st.message());
+  return std::nullopt;
+}
+
+// Reads frames in order and calls f(frame_1based, image) for the wanted ones; errors are one line.
+class FrameSource {
+ public:
+  static Result<FrameSource> open(const Options& o) {
+    FrameSource s;
+    if (!o.video.empty()) {
+      if (!fs::is_regular_file(o.video)) return not_found("no video file '" + o.video + "'");
+      s.capture_.open(o.video);
+      if (!s.capture_.isOpened()) return data_loss("cannot decode video '" + o.video + "'");
+    } else {
+      if (!fs::is_directory(o.images)) return not_found("no image directory '" + o.images + "'");
+      for (const auto& e : fs::directory_iterator(o.images)) {
+        std::string ext = e.path().extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+        if (e.is_regular_file() && (ext == ".jpg" || ext == ".jpeg" || ext == ".png")) s.images_.push_back(e.path());
+      }
+      std::sort(s.images_.begin(), s.images_.end());
+      if (s.images_.empty()) return not_found("no *.jpg or *.png images in '" + o.images + "'");
+    }
+    return s;
+  }
+  // The next frame (1-based number in *frame); decode only when wanted. False at the end.
+  bool next(int* frame, bool wanted, cv::Mat* image, std::string* error) {
+    ++index_;
+    *frame = index_;
+    if (!images_.empty()) {
+      if (index_ > static_cast<int>(images_.size())) return false;
+      if (wanted) {
+        *image = cv::imread(images_[index_ - 1].string(), cv::IMREAD_COLOR);
+        if (image->empty()) {
+          *error = "cannot read image '" + images_[index_ - 1].string() + "'";
+          return false;
+        }
+      }
+      return true;
+    }
+    if (!capture_.grab()) return false;
+    if (wanted && !capture_.retrieve(*image)) {
+      *error = "cannot decode frame " + std::to_string(index_);
+      return false;
+    }
+    return true;
+  }
+
+ private:
+  cv::VideoCapture capture_;
+  std::vector<fs::path> images_;
+  int index_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (const auto code = parse_args(argc, argv, o)) return *code;
+
+  auto detector = detect::load_detector(o.model);
+  if (!detector.ok()) return fail(detector.status().message());
+
+  std::optional<std::set<int>> wanted;
+  if (!o.frames.empty()) {
+    auto list = read_frame_list(o.frames);
+    if (!list.ok()) return fail(list.status().message());
+    wanted = *list;
+  }
+
+  // Ground truth and the frames it annotates.
+  std::map<int, std::vector<detect::TruthBox>> truth;
+  std::set<int> eval_frames;
+  if (!o.gt.empty()) {
+    auto gt = eval::read_motchallenge_file(o.gt);
+    if (!gt.ok()) return fail(gt.status().message());
+    for (const auto& r : *gt) {
+      truth[r.frame].push_back({r.bb_left, r.bb_top, r.bb_width, r.bb_height, r.confidence != 0});
+    }
+    const fs::path frames_txt = fs::path(o.gt).parent_path() / "frames.txt";
+    if (wanted) {
+      eval_frames = *wanted;
+    } else if (fs::is_regular_file(frames_txt)) {
+      auto list = read_frame_list(frames_txt.string());
+      if (!list.ok()) return fail(list.status().message());
+      eval_frames = *list;
+    } else {
+      for (const auto& [f, boxes] : truth) eval_frames.insert(f);
+      std::cerr << "surround-detect: no --frames and no " << frames_txt
+                << "; evaluating only the frames that have ground-truth lines\n";
+    }
+  }
+
+  auto source = FrameSource::open(o);
+  if (!source.ok()) return fail(source.status().message());
+
+  std::vector<eval::MotRecord> records;
+  std::vector<detect::EvalFrame> evaluated;
+  int frame = 0;
+  long processed = 0;
+  double detect_seconds = 0;  // [s]
+  cv::Mat image;
+  std::string error;
+  const int last_wanted = wanted ? *wanted->rbegin() : -1;
+  while (true) {
+    const bool peek_wanted = !wanted || wanted->count(frame + 1) > 0;
+    if (wanted && frame + 1 > last_wanted) break;
+    if (!source->next(&frame, peek_wanted, &image, &error)) break;
+    if (!peek_wanted) continue;
+    detect::DetectOptions options = o.detect;
+    if (o.horizon) options.search_region = detect::below_horizon(static_cast<int>(*o.horizon), image.size());
+    const auto t0 = std::chrono::steady_clock::now();
+    auto dets = (*detector)->detect(image, options);
+    detect_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!dets.ok()) return fail("frame " + std::to_string(frame) + ": " + dets.status().message());
+    ++processed;
+    for (const auto& d : *dets) {
+      eval::MotRecord r;
+      r.frame = frame;
+      r.bb_left = d.left_px;
+      r.bb_top = d.top_px;
+      r.bb_width = d.width_px;
+      r.bb_height = d.height_px;
+      r.confidence = d.score;
+      records.push_back(r);
+    }
+    if (eval_frames.count(frame)) {
+      const auto it = truth.find(frame);
+      evaluated.push_back({*dets, it == truth.end() ? std::vector<detect::TruthBox>{} : it->second});
+    }
+  }
+  if (!error.empty()) return fail(error);
+  if (processed == 0) return fail("no frames processed (is --frames beyond the end of the input?)");
+  if (wanted && processed < static_cast<long>(wanted->size())) {
+    std::cerr << "surround-detect: " << wanted->size() - processed << " listed frame(s) are beyond the input's "
+              << frame - 1 << " frames\n";
+  }
+
+  if (!o.mot_out.empty()) {
+    if (const Status st = eval::write_motchallenge_file(o.mot_out, records); !st.ok()) return fail(st.message());
+  }
+  std::printf("frames %ld  detections %zu  mean detect time %.1f ms/frame\n", processed, records.size(),
+              1e3 * detect_seconds / processed);
+
+  if (!o.gt.empty()) {
+    if (evaluated.size() < eval_frames.size()) {
+      std::cerr << "surround-detect: " << eval_frames.size() - evaluated.size()
+                << " annotated frame(s) were not processed and are left out of the metrics\n";
+    }
+    const detect::DetectionCounts c = detect::count_frames(evaluated, o.detect.score_threshold);
+    std::printf("annotated frames %ld  vehicles %ld  TP %ld  FP %ld  ignored (don't care) %ld\n", c.frames, c.vehicles,
+                c.true_positives, c.false_positives, c.ignored);
+    std::printf("TPR %.3f  FDR %.3f  FP/frame %.3f  TP/frame %.3f  FP/object %.3f\n", c.tpr(), c.fdr(),
+                c.fp_per_frame(), c.tp_per_frame(), c.fp_per_object());
+    if (!o.curve_out.empty()) {
+      std::ofstream out(o.curve_out);
+      if (!out) return fail("cannot write '" + o.curve_out + "'");
+      out << "score_threshold,tpr,fdr,fp_per_frame,tp_per_frame,fp_per_object,tp,fp\n";
+      for (const auto& p : detect::detection_curve(evaluated)) {
+        const auto& k = p.counts;
+        out << p.score_threshold << ',' << k.tpr() << ',' << k.fdr() << ',' << k.fp_per_frame() << ','
+            << k.tp_per_frame() << ',' << k.fp_per_object() << ',' << k.true_positives << ',' << k.false_positives
+            << '\n';
+      }
+      if (!out) return fail("cannot write '" + o.curve_out + "'");
+    }
+  }
+  return 0;
+}
