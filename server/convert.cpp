@@ -387,10 +387,4 @@ PerceptionResult result_from_proto(const v1::PerceptionResult& p) {
   return r;
 }
 
-v1::SensorFrame frame_to_proto_header(TimestampNs t) {
-  v1::SensorFrame f;
-  f.set_timestamp_ns(t);
-  return f;
-}
-
 }  // namespace surround::server

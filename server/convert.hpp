@@ -24,7 +24,6 @@ void result_to_proto(const PerceptionResult& result, v1::PerceptionResult* out);
 // Core types from a result proto (clients use it, e.g. the HUD and the evaluation tools).
 PerceptionResult result_from_proto(const v1::PerceptionResult& result);
 
-v1::SensorFrame frame_to_proto_header(TimestampNs t);  // helper for clients
 void can_to_proto(const CanSample& c, v1::CanSample* out);
 void scan_to_proto(const ObjectScan& s, v1::ObjectScan* out);
 

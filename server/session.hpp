@@ -84,7 +84,6 @@ class Session : public std::enable_shared_from_this<Session> {
 
   std::mutex queue_mu_;
   std::deque<Entry> queue_;
-  std::size_t started_ = 0;  // entries popped for processing (queue holds the rest)
 
   std::mutex sink_mu_;  // guards sink_ and watchers_; taken before a sink's or watcher's own lock
   ResultSink* sink_ = nullptr;
