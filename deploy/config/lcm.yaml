@@ -12,5 +12,14 @@ lcm:
   min_closing_speed: 0.1       # [m/s] below this a vehicle is not closing (TTC infinite), [0.001, 5]
   infeasible_cost: 1000.0      # cost of a cell no bounded acceleration makes safe, [1, 1e9]
   max_valid_cost: 60.0         # a recommendation costing more is invalid; below infeasible_cost, [0, 1e9]
+  # RSS feasibility (longitudinal, Shalev-Shwartz et al. 2017; same values as core/lcm_eval's judge):
+  # a target-lane cell is infeasible when a target-lane gap is below the RSS distance when the change
+  # starts or rss_lane_change_duration later.
+  rss_enabled: true            # false: only the Eq. 7.12 headway rule
+  rss_response_time: 1.0       # [s] rho, [0, 5]
+  rss_max_accel: 3.5           # [m/s^2] the rear car's worst acceleration during rho, [0, 10]
+  rss_min_brake: 4.0           # [m/s^2] braking the rear car is sure to manage, [0.5, 15]
+  rss_max_brake: 8.0           # [m/s^2] the hardest the front car might brake, [0.5, 15]
+  rss_lane_change_duration: 6.0  # [s] change start to end (the simulator's 4-6 s, longest), [0, 20]
   ego_length: 4.8              # [m], [1, 30]
   ego_centre_z: 1.4            # [m] rear axle (ego frame origin) to the ego's centre, forward, [-10, 10]

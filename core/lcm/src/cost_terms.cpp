@@ -41,6 +41,39 @@ SafeDynamics safe_dynamics(double x_o, double v_o, double other_length, double v
   return s;
 }
 
+double rss_min_safe_distance(double rear_speed, double front_speed, double response_time, double max_accel,
+                             double min_brake, double max_brake) {
+  const double vr = std::max(rear_speed, 0.0);
+  const double vf = std::max(front_speed, 0.0);
+  const double rho = response_time;
+  const double v_after = vr + rho * max_accel;  // [m/s] the rear car's speed when it starts braking
+  const double d = vr * rho + 0.5 * max_accel * rho * rho + v_after * v_after / (2.0 * min_brake) -
+                   vf * vf / (2.0 * max_brake);
+  return std::max(d, 0.0);
+}
+
+bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_ego, double acceleration, double time,
+                        const LcmParams& params) {
+  // The ego's travel under `acceleration` for `time`, stopping rather than reversing.
+  double ego_speed = v_ego + acceleration * time;  // [m/s]
+  double ego_travel = v_ego * time + 0.5 * acceleration * time * time;  // [m]
+  if (ego_speed < 0.0) {
+    ego_speed = 0.0;
+    ego_travel = acceleration < 0.0 ? v_ego * v_ego / (-2.0 * acceleration) : 0.0;
+  }
+  const double half_lengths = 0.5 * (params.ego_length + other_length);  // [m]
+  auto safe_at = [&](double offset) {  // offset [m]: the vehicle's centre relative to the ego's
+    const double gap = std::abs(offset) - half_lengths;
+    const double d_min = offset >= 0.0 ? rss_min_safe_distance(ego_speed, v_o, params)
+                                       : rss_min_safe_distance(v_o, ego_speed, params);
+    return gap >= d_min;
+  };
+  const double start = x_o + v_o * time - ego_travel;
+  const double end = start + (v_o - ego_speed) * params.rss_lane_change_duration;
+  if ((start >= 0.0) != (end >= 0.0)) return false;  // one passes the other during the change
+  return safe_at(start) && safe_at(end);
+}
+
 bool keeps_gap_while_preparing(double x_o, double v_o, double other_length, double v_ego, double acceleration,
                                double time, const LcmParams& params) {
   // Relative offset r(t) = x_o + (v_o - v_ego) t - a t^2 / 2 on [0, time]: its extremes are at the

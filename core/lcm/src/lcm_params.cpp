@@ -28,6 +28,12 @@ void visit(LcmParams& p, ParamCheck& c) {
   c.real("min_closing_speed", p.min_closing_speed, 0.001, 5.0);
   c.real("infeasible_cost", p.infeasible_cost, 1.0, 1e9);
   c.real("max_valid_cost", p.max_valid_cost, 0.0, 1e9);
+  c.flag("rss_enabled", p.rss_enabled);
+  c.real("rss_response_time", p.rss_response_time, 0.0, 5.0);
+  c.real("rss_max_accel", p.rss_max_accel, 0.0, 10.0);
+  c.real("rss_min_brake", p.rss_min_brake, 0.5, 15.0);
+  c.real("rss_max_brake", p.rss_max_brake, 0.5, 15.0);
+  c.real("rss_lane_change_duration", p.rss_lane_change_duration, 0.0, 20.0);
   c.real("ego_length", p.ego_length, 1.0, 30.0);
   c.real("ego_centre_z", p.ego_centre_z, -10.0, 10.0);
   if (!c.status().ok()) return;

@@ -82,6 +82,14 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j) {
   if (strongest_up > 0.0 && strongest_down < 0.0) feasible = false;
   c.safe_acceleration = strongest_up > 0.0 ? strongest_up : strongest_down;
   c.safe_time = strongest_up > 0.0 ? up_time : down_time;
+  // RSS, for the manoeuvre this cell would recommend: a_j + a_safe for max(t_j, t_safe), then the change.
+  if (in_target_lane && p.rss_enabled) {
+    const double acceleration = c.preparation_acceleration + c.safe_acceleration;  // [m/s^2]
+    const double time = std::max(c.preparation_time, c.safe_time);                 // [s]
+    for (const LaneVehicle& v : vehicles) {
+      if (!keeps_rss_distance(v.offset, v.speed, v.length, in.ego_speed, acceleration, time, p)) feasible = false;
+    }
+  }
   c.feasible = feasible;
   c.dynamics = feasible ? dynamics : p.infeasible_cost;
   c.local = c.spatial + c.distance + c.dynamics;

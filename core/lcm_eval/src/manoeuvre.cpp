@@ -1,18 +1,16 @@
 #include "surround/lcm_eval/manoeuvre.hpp"
 
+#include "surround/lcm/cost_terms.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace surround::lcm_eval {
 
 double rss_min_safe_distance(double rear_speed, double front_speed, const RssParams& p) {
-  const double vr = std::max(rear_speed, 0.0);
-  const double vf = std::max(front_speed, 0.0);
-  const double rho = p.response_time;
-  const double v_after = vr + rho * p.max_acceleration;
-  const double d = vr * rho + 0.5 * p.max_acceleration * rho * rho + v_after * v_after / (2.0 * p.min_braking) -
-                   vf * vf / (2.0 * p.max_braking);
-  return std::max(d, 0.0);
+  // The recommender's own RSS rule (core/lcm), so judge and rule cannot drift apart.
+  return lcm::rss_min_safe_distance(rear_speed, front_speed, p.response_time, p.max_acceleration, p.min_braking,
+                                    p.max_braking);
 }
 
 double longitudinal_gap(const sim::Vehicle& a, const sim::Vehicle& b) {

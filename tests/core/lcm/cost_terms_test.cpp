@@ -91,5 +91,36 @@ TEST(KeepsGapWhilePreparing, RejectsPassingThroughAVehicle) {
   EXPECT_TRUE(keeps_gap_while_preparing(-12.0, 25.0, 4.5, 25.0, 0.8, 5.0, p));
 }
 
+TEST(RssMinSafeDistance, MatchesDefinition1AndIsMonotone) {
+  const LcmParams p;
+  // 25 + 1.75 + 28.5^2 / 8 - 25^2 / 16 [m]
+  EXPECT_NEAR(rss_min_safe_distance(25.0, 25.0, p), 89.21875, 1e-9);
+  EXPECT_NEAR(rss_min_safe_distance(0.0, 0.0, p), 3.28125, 1e-9);
+  EXPECT_EQ(rss_min_safe_distance(10.0, 30.0, p), 0.0);  // a much faster front car: clamped at 0
+  for (double v = 0.0; v < 40.0; v += 1.0) {
+    EXPECT_LE(rss_min_safe_distance(v, 20.0, p), rss_min_safe_distance(v + 1.0, 20.0, p));
+    EXPECT_GE(rss_min_safe_distance(20.0, v, p), rss_min_safe_distance(20.0, v + 1.0, p));
+  }
+}
+
+TEST(KeepsRssDistance, ChecksTheStartAndTheEndOfTheChange) {
+  const LcmParams p;
+  // Equal speeds 25 m/s, no preparation: RSS wants 89.2 m bumper to bumper.
+  EXPECT_FALSE(keeps_rss_distance(30.0, 25.0, 4.5, 25.0, 0.0, 0.0, p));
+  EXPECT_TRUE(keeps_rss_distance(150.0, 25.0, 4.5, 25.0, 0.0, 0.0, p));
+  // Behind, the other car is the rear one: 35 m/s closing on 25 m/s needs 183 m.
+  EXPECT_FALSE(keeps_rss_distance(-80.0, 35.0, 4.5, 25.0, 0.0, 0.0, p));
+  EXPECT_TRUE(keeps_rss_distance(-300.0, 35.0, 4.5, 25.0, 0.0, 0.0, p));
+  // Safe at the start (100 m ahead, 95.35 m gap) but a 20 m/s leader is 30 m closer at the end.
+  EXPECT_TRUE(keeps_rss_distance(100.0, 25.0, 4.5, 25.0, 0.0, 0.0, p));
+  EXPECT_FALSE(keeps_rss_distance(100.0, 20.0, 4.5, 25.0, 0.0, 0.0, p));
+  // Braking 2 m/s^2 for 5 s behind a 30 m ahead equal-speed car opens the gap to 55 m at 15 m/s.
+  EXPECT_TRUE(keeps_rss_distance(30.0, 25.0, 4.5, 25.0, -2.0, 5.0, p));
+  // Disabled or not, the distance itself does not depend on rss_enabled (the recommender gates it).
+  LcmParams off = p;
+  off.rss_enabled = false;
+  EXPECT_EQ(rss_min_safe_distance(25.0, 25.0, off), rss_min_safe_distance(25.0, 25.0, p));
+}
+
 }  // namespace
 }  // namespace surround::lcm

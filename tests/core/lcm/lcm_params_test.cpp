@@ -23,6 +23,12 @@ TEST(LcmParams, DeployedConfigHoldsEveryKeyWithTheDefaults) {
   EXPECT_EQ(params->min_closing_speed, d.min_closing_speed);
   EXPECT_EQ(params->infeasible_cost, d.infeasible_cost);
   EXPECT_EQ(params->max_valid_cost, d.max_valid_cost);
+  EXPECT_EQ(params->rss_enabled, d.rss_enabled);
+  EXPECT_EQ(params->rss_response_time, d.rss_response_time);
+  EXPECT_EQ(params->rss_max_accel, d.rss_max_accel);
+  EXPECT_EQ(params->rss_min_brake, d.rss_min_brake);
+  EXPECT_EQ(params->rss_max_brake, d.rss_max_brake);
+  EXPECT_EQ(params->rss_lane_change_duration, d.rss_lane_change_duration);
   EXPECT_EQ(params->ego_length, d.ego_length);
   EXPECT_EQ(params->ego_centre_z, d.ego_centre_z);
   EXPECT_TRUE(validate(d).ok());
@@ -34,6 +40,17 @@ TEST(LcmParams, OutOfRangeValueIsRejectedNamingTheKey) {
   auto params = load_lcm_params(cfg->section("lcm"));
   ASSERT_FALSE(params.ok());
   EXPECT_NE(params.status().message().find("lcm.ttc_threshold"), std::string::npos) << params.status().message();
+}
+
+TEST(LcmParams, RssBrakingOutOfRangeIsRejectedNamingTheKey) {
+  auto cfg = ConfigReader::from_string("lcm:\n  rss_min_brake: 0\n");
+  ASSERT_TRUE(cfg.ok());
+  auto params = load_lcm_params(cfg->section("lcm"));
+  ASSERT_FALSE(params.ok());
+  EXPECT_NE(params.status().message().find("lcm.rss_min_brake"), std::string::npos) << params.status().message();
+  LcmParams p;
+  p.rss_max_brake = 20.0;
+  EXPECT_FALSE(validate(p).ok());
 }
 
 TEST(LcmParams, AValidThresholdMustBeBelowTheInfeasibleCost) {

@@ -170,7 +170,9 @@ double offset_when_changing(const TrackedObject& car, const Recommendation& r, d
 
 TEST(Recommender, OvertakesASlowerCarBesideTheEgo) {
   Scene scene;
-  const TrackedObject slower = make_car(1, -3.7, 1.4, 22.0);  // beside the ego, 3 m/s slower
+  // 3 m/s slower, 25 m behind: beside the ego RSS (66 m at 22/25 m/s) would leave no change within
+  // max_valid_cost; from here it is behind at the RSS distance after a 15 m forward preparation.
+  const TrackedObject slower = make_car(1, -3.7, 1.4 - 25.0, 22.0);
   scene.objects = {slower};
   const dpdm::DrivabilityMap map = settled_map(scene);
   const auto plans = plan_maneuvers(map, 25.0, LcmParams{});
@@ -187,7 +189,8 @@ TEST(Recommender, OvertakesASlowerCarBesideTheEgo) {
 
 TEST(Recommender, FallsInBehindAFasterCarBesideTheEgo) {
   Scene scene;
-  const TrackedObject faster = make_car(1, 3.7, 1.4, 28.0);  // beside the ego, 3 m/s faster
+  // 3 m/s faster, 25 m ahead (the mirror of the slower car above, for RSS).
+  const TrackedObject faster = make_car(1, 3.7, 1.4 + 25.0, 28.0);
   scene.objects = {faster};
   const dpdm::DrivabilityMap map = settled_map(scene);
   const auto plans = plan_maneuvers(map, 25.0, LcmParams{});
@@ -201,9 +204,11 @@ TEST(Recommender, FallsInBehindAFasterCarBesideTheEgo) {
 }
 
 TEST(Recommender, AFasterFollowerAtUrbanSpeedAsksForAcceleration) {
-  // The seed's Fig. 7.11: a car approaching from behind in the left lane.
+  // The seed's Fig. 7.11: a car approaching from behind in the left lane. A known answer of Eq. 7.12
+  // alone: RSS (22 m at 8 m/s) forbids every gap with TTC < 5 s here, so it is off.
   Scene scene;
-  const LcmParams p;
+  LcmParams p;
+  p.rss_enabled = false;
   const double half = 0.5 * (p.ego_length + 4.5);
   scene.ego_speed = 4.0;
   scene.objects = {make_car(1, -3.7, p.ego_centre_z - (19.0 + half), 8.0)};  // 19 m gap, closing 4 m/s
@@ -216,6 +221,37 @@ TEST(Recommender, AFasterFollowerAtUrbanSpeedAsksForAcceleration) {
   EXPECT_NEAR(left.acceleration, 1.5 * 16.0 / 9.0, 1e-9);  // Eq. 7.12
   EXPECT_NEAR(left.timing, 4.0 / left.acceleration, 1e-9);
   EXPECT_GT(left.cost, 8.0 - 1e-9);  // includes the dynamics cost dv^2 / 2
+}
+
+// A left-lane car `ahead` [m] (centre to centre) at `speed`: the left recommendation, RSS on or off.
+Recommendation left_with_car(double ahead, double speed, bool rss) {
+  Scene scene;
+  const LcmParams defaults;
+  scene.objects = {make_car(1, -3.7, defaults.ego_centre_z + ahead, speed)};
+  const dpdm::DrivabilityMap map = settled_map(scene);
+  EXPECT_EQ(map.objects().size(), 1u);
+  if (!map.objects().empty()) {
+    EXPECT_EQ(map.objects()[0].lane, -1);
+  }
+  LcmParams p;
+  p.rss_enabled = rss;
+  const auto plans = plan_maneuvers(map, 25.0, p);
+  EXPECT_TRUE(plans[1].best.valid);  // the right lane is empty
+  return plans[0].best;
+}
+
+TEST(Recommender, RssForbidsACarThirtyMetresAheadAtEqualSpeedButNotOneAt150) {
+  // At 25 m/s RSS wants 89.2 m bumper to bumper; 30 m centre to centre is a 25.35 m gap.
+  EXPECT_FALSE(left_with_car(30.0, 25.0, true).valid);
+  EXPECT_TRUE(left_with_car(150.0, 25.0, true).valid);
+  EXPECT_TRUE(left_with_car(150.0, 25.0, false).valid);
+}
+
+TEST(Recommender, RssForbidsChangingInFrontOfACarClosingFastFromBehind) {
+  // 80 m behind at 35 m/s: TTC 7.5 s > tau, so Eq. 7.12 ignores it; RSS wants 183 m.
+  EXPECT_TRUE(left_with_car(-80.0, 35.0, false).valid);
+  EXPECT_FALSE(left_with_car(-80.0, 35.0, true).valid);
+  EXPECT_TRUE(left_with_car(-300.0, 35.0, true).valid);
 }
 
 TEST(Recommender, AMirroredSceneGivesMirroredRecommendations) {

@@ -46,6 +46,24 @@ SafeDynamics safe_dynamics(double x_o, double v_o, double other_length, double v
 // Whether the ego, accelerating at `acceleration` [m/s^2] from speed v_ego [m/s] for `time` [s] in
 // its own lane, keeps at least min_gap to a vehicle at relative centre offset x_o [m] with speed v_o
 // [m/s] at every instant (and never passes through it).
+// RSS Definition 1 (Shalev-Shwartz et al. 2017), speeds [m/s] clamped to >= 0, result [m]:
+//   d_min = [v_r rho + a_max rho^2 / 2 + (v_r + rho a_max)^2 / (2 b_min) - v_f^2 / (2 b_max)]_+
+// with rho = response_time [s], a_max = max_accel, b_min = min_brake, b_max = max_brake [m/s^2].
+// core/lcm_eval judges recommendations with this same function.
+double rss_min_safe_distance(double rear_speed, double front_speed, double response_time, double max_accel,
+                             double min_brake, double max_brake);
+inline double rss_min_safe_distance(double rear_speed, double front_speed, const LcmParams& params) {
+  return rss_min_safe_distance(rear_speed, front_speed, params.rss_response_time, params.rss_max_accel,
+                               params.rss_min_brake, params.rss_max_brake);
+}
+
+// Whether the ego keeps the RSS distance to a target-lane vehicle (x_o, v_o as for safe_dynamics)
+// when the change starts, after `acceleration` [m/s^2] for `time` [s] (speed floored at 0), and
+// rss_lane_change_duration later at the speeds then; everyone else at constant velocity. The ego is
+// the rear car for a vehicle ahead, the vehicle for one behind.
+bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_ego, double acceleration, double time,
+                        const LcmParams& params);
+
 bool keeps_gap_while_preparing(double x_o, double v_o, double other_length, double v_ego, double acceleration,
                                double time, const LcmParams& params);
 

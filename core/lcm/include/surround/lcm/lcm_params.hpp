@@ -20,6 +20,16 @@ struct LcmParams {
   double infeasible_cost = 1000.0;     // cost of a cell no bounded acceleration makes safe
   double max_valid_cost = 60.0;        // a recommendation costing more is invalid (Sec. 7.4.2)
 
+  // RSS feasibility (Shalev-Shwartz et al. 2017, longitudinal): a target-lane cell is infeasible
+  // when the gap to a target-lane vehicle is below rss_min_safe_distance when the change starts or
+  // rss_lane_change_duration later. Same values as core/lcm_eval's judge.
+  bool rss_enabled = true;
+  double rss_response_time = 1.0;         // rho [s]
+  double rss_max_accel = 3.5;             // a_max,accel [m/s^2] of the rear vehicle during rho
+  double rss_min_brake = 4.0;             // a_min,brake [m/s^2] the rear vehicle is sure to manage
+  double rss_max_brake = 8.0;             // a_max,brake [m/s^2] the front vehicle might brake with
+  double rss_lane_change_duration = 6.0;  // [s] start to end of the change (the simulator's 4-6 s, longest)
+
   // The ego vehicle.
   double ego_length = 4.8;             // [m]
   double ego_centre_z = 1.4;           // [m] from the rear axle (the ego frame's origin) forward to its centre

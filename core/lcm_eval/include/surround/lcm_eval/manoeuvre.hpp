@@ -20,6 +20,7 @@ struct RssParams {
 
 // RSS Definition 1: d_min = [v_r rho + a_max rho^2 / 2 + (v_r + rho a_max)^2 / (2 b_min)
 //                            - v_f^2 / (2 b_max)]_+   with speeds [m/s] >= 0, result [m].
+// Delegates to surround::lcm::rss_min_safe_distance, the recommender's feasibility rule.
 double rss_min_safe_distance(double rear_speed, double front_speed, const RssParams& params);
 
 struct SafetyParams {
