@@ -1,1 +1,3 @@
-surround_test(detect_test SOURCES vehicle_detector_test.cpp detection_metrics_test.cpp DEPS surround::detect ${OpenCV_LIBS})
+# Every *_test.cpp in this folder goes into one test binary.
+file(GLOB _detect_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+surround_test(detect_test SOURCES ${_detect_tests} DEPS surround::detect ${OpenCV_LIBS})
