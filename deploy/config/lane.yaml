@@ -14,6 +14,8 @@ lane:
     sigma_px: 1.5              # [px] Gaussian scale in IPM columns, range [0.5, 10]; ~ marking width / 2
     min_ridge_response: 5.0    # grey levels of -G2(theta_min) a candidate needs, range [0.1, 255]
     max_marking_slope: 0.45    # largest |dx/dz| of a candidate's direction, range [0.05, 2]
+    min_side_contrast: 3.0     # grey levels a candidate must be brighter than the road 2.5 sigma_px to each side
+                               # (a stripe, not a car's or kerb's edge), range [0, 255]
   # RANSAC fit of the parabolic road model (Eq. 5.5)
   fit:
     ransac_iterations: 100     # Section 5.3.1 uses 100, range [1, 10000]
@@ -22,6 +24,7 @@ lane:
     min_length: 3.0            # [m] z extent of a boundary's inliers, range [0, 100]
     search_gate: 0.7           # [m] lateral gate around a predicted boundary, range [0.1, 3]
     seed: 1                    # RANSAC random seed (runs are deterministic), range [0, 2^31-1]
+    initial_max_curvature: 0.003  # [1/m] largest |C| of a fit without a track (radius >= 167 m), range [1e-5, 0.1]
   # Kalman tracking of the lane state (Eq. 5.6); process noise per sqrt(second)
   track:
     sigma_phi: 0.25            # [m/sqrt(s)] lateral position in the lane, range [1e-4, 10]

@@ -35,6 +35,7 @@ constexpr const char* kUsage =
     "                      each file (else --size WxH, default 1640x590)\n"
     "  --size WxH          canvas size when there is no image\n"
     "  --width PX          lane width [px], default 30\n"
+    "  --per-frame         also print each frame's counts and the best IoU of each truth ego lane\n"
     "  Reports all lanes and the two ego boundaries (the lanes nearest the image centre at the\n"
     "  bottom row, on either side; chosen the same way in prediction and truth).\n"
     "TuSimple (accuracy, FP, FN; 20 px threshold, 85 % of points):\n"
@@ -54,7 +55,8 @@ int fail(const std::string& m) {
   return 2;
 }
 
-int eval_culane(const std::string& pred_dir, const std::string& gt_dir, int def_w, int def_h, int width_px) {
+int eval_culane(const std::string& pred_dir, const std::string& gt_dir, int def_w, int def_h, int width_px,
+                bool per_frame) {
   std::error_code ec;
   if (!fs::is_directory(gt_dir, ec)) return fail("--culane-gt '" + gt_dir + "' is not a readable directory");
   if (!fs::is_directory(pred_dir, ec)) return fail("--culane-pred '" + pred_dir + "' is not a readable directory");
@@ -93,8 +95,22 @@ int eval_culane(const std::string& pred_dir, const std::string& gt_dir, int def_
         h = m.rows;
       }
     }
-    all += lane::culane_match(pred, *truth, w, h, width_px);
-    ego += lane::culane_match(lane::ego_lanes(pred, w, h), lane::ego_lanes(*truth, w, h), w, h, width_px);
+    const lane::DetectionCounts a = lane::culane_match(pred, *truth, w, h, width_px);
+    const auto pe = lane::ego_lanes(pred, w, h), te = lane::ego_lanes(*truth, w, h);
+    const lane::DetectionCounts e = lane::culane_match(pe, te, w, h, width_px);
+    all += a;
+    ego += e;
+    if (per_frame) {
+      // Each truth ego lane's best IoU with any predicted ego lane.
+      std::printf("%s  all TP %d FP %d FN %d  ego TP %d FP %d FN %d  ego IoU", rel.string().c_str(), a.true_positives,
+                  a.false_positives, a.false_negatives, e.true_positives, e.false_positives, e.false_negatives);
+      for (const auto& t : te) {
+        double best = 0;
+        for (const auto& q : pe) best = std::max(best, lane::culane_iou(q, t, w, h, width_px));
+        std::printf(" %.2f", best);
+      }
+      std::printf("\n");
+    }
   }
   auto report = [](const char* name, const lane::DetectionCounts& c) {
     std::printf("%-18s TP %4d  FP %4d  FN %4d  precision %.3f  recall %.3f  F1 %.3f\n", name, c.true_positives,
@@ -250,6 +266,7 @@ int eval_synthetic(const std::string& dir, const std::string& camera_path, doubl
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   std::string culane_pred, culane_gt, ts_pred, ts_gt, types, exp_left, exp_right, synthetic, camera_path, out;
+  bool per_frame = false;
   double warm_up = 0.0;
   int w = 1640, h = 590, width_px = 30;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -263,6 +280,8 @@ int main(int argc, char** argv) {
     if (a == "--help" || a == "-h") {
       std::cout << kUsage;
       return 0;
+    } else if (a == "--per-frame") {
+      per_frame = true;
     } else if (a == "--culane-pred") {
       if (!value(culane_pred)) return fail("--culane-pred needs a directory (see --help)");
     } else if (a == "--culane-gt") {
@@ -311,7 +330,7 @@ int main(int argc, char** argv) {
   if (!synthetic.empty()) return eval_synthetic(synthetic, camera_path, warm_up, out);
   if (!culane_pred.empty() || !culane_gt.empty()) {
     if (culane_pred.empty() || culane_gt.empty()) return fail("CULane needs both --culane-pred and --culane-gt");
-    return eval_culane(culane_pred, culane_gt, w, h, width_px);
+    return eval_culane(culane_pred, culane_gt, w, h, width_px, per_frame);
   }
   if (!ts_pred.empty() || !ts_gt.empty()) {
     if (ts_pred.empty() || ts_gt.empty()) return fail("TuSimple needs both --tusimple-pred and --tusimple-gt");

@@ -40,8 +40,11 @@ constexpr const char* kUsage =
     "                      one lane a line 'x1 y1 x2 y2 ...' [px], left to right, up to 4 lanes\n"
     "  --tusimple-out FILE TuSimple JSON lines (raw_file, h_samples every 10 px, lanes, run_time [ms])\n"
     "  --types-out FILE    CSV per frame: frame,file,left_left,left,right,right_right marking types\n"
-    "  --overlay-out DIR   PNG of each frame with the boundaries drawn (debugging)\n"
+    "  --overlay-out DIR   PNG of each frame with the boundaries drawn (debugging); with --images, the\n"
+    "                      ground truth NAME.lines.txt beside an image, if any, is drawn thin in blue\n"
+    "  --ipm-out DIR       PNG of each frame's IPM image and ridge strength side by side (debugging)\n"
     "  --timing            print the mean ms/frame of every stage at the end\n"
+    "  --verbose           print one line per frame: vanishing point, candidates, boundaries found\n"
     "Options:\n"
     "  --camera FILE       calibration YAML (core/camera); without it the camera is estimated\n"
     "  --config FILE       YAML with a `lane` section (deploy/config/lane.yaml)\n"
@@ -66,8 +69,8 @@ std::optional<double> parse_double(const std::string& t) {
 }
 
 struct Options {
-  std::string images, video, culane_out, tusimple_out, types_out, overlay_out, camera, config;
-  bool sequence = false, timing = false;
+  std::string images, video, culane_out, tusimple_out, types_out, overlay_out, ipm_out, camera, config;
+  bool sequence = false, timing = false, verbose = false;
   double fps = 10.0;
   std::optional<double> speed;
   long max_frames = -1;
@@ -132,12 +135,16 @@ int main(int argc, char** argv) {
       if (!value(o.types_out)) return fail("--types-out needs a file (see --help)");
     } else if (a == "--overlay-out") {
       if (!value(o.overlay_out)) return fail("--overlay-out needs a directory (see --help)");
+    } else if (a == "--ipm-out") {
+      if (!value(o.ipm_out)) return fail("--ipm-out needs a directory (see --help)");
     } else if (a == "--camera") {
       if (!value(o.camera)) return fail("--camera needs a file (see --help)");
     } else if (a == "--config") {
       if (!value(o.config)) return fail("--config needs a file (see --help)");
     } else if (a == "--sequence") {
       o.sequence = true;
+    } else if (a == "--verbose") {
+      o.verbose = true;
     } else if (a == "--timing") {
       o.timing = true;
     } else if (a == "--fps") {
@@ -197,7 +204,7 @@ int main(int argc, char** argv) {
     const double f = video.get(cv::CAP_PROP_FPS);
     if (f > 0 && f < 1000) video_fps = f;
   }
-  for (const std::string& d : {o.culane_out, o.overlay_out}) {
+  for (const std::string& d : {o.culane_out, o.overlay_out, o.ipm_out}) {
     if (d.empty()) continue;
     std::error_code ec;
     fs::create_directories(d, ec);
@@ -247,6 +254,16 @@ int main(int argc, char** argv) {
       total_time += st.duration;
     }
     const std::vector<ImageLane> lanes = to_image_lanes(*out);
+    if (o.verbose) {
+      std::printf("%s vp %.0f %.0f candidates %d lanes %zu:", rel.c_str(), out->vanishing_point_px.x(),
+                  out->vanishing_point_px.y(), out->candidates, out->lanes.size());
+      for (const auto& e : out->lanes) {
+        std::printf(" [%d a %.2f b %.3f C0 %.4f %s]", static_cast<int>(e.boundary.position),
+                    e.boundary.lateral_offset, std::tan(e.boundary.heading), e.boundary.curvature,
+                    marking_type_name(e.boundary.marking));
+      }
+      std::printf("\n");
+    }
     if (!o.culane_out.empty()) {
       fs::path p = fs::path(o.culane_out) / rel;
       p.replace_extension(".lines.txt");
@@ -271,7 +288,31 @@ int main(int argc, char** argv) {
             << type_at(*out, BoundaryPosition::kEgoLeft) << "," << type_at(*out, BoundaryPosition::kEgoRight) << ","
             << type_at(*out, BoundaryPosition::kRightOfRightLane) << "\n";
     }
+    if (!o.ipm_out.empty()) {
+      const cv::Mat ipm = (*tracker)->last_ipm(), ridge = (*tracker)->last_ridge();
+      if (!ipm.empty() && !ridge.empty()) {
+        cv::Mat r8, side;
+        ridge.convertTo(r8, CV_8U, 8.0);  // ridge strength x 8, clipped at 255
+        cv::hconcat(ipm, r8, side);
+        fs::path p = fs::path(o.ipm_out) / rel;
+        p.replace_extension(".png");
+        std::error_code ec;
+        fs::create_directories(p.parent_path(), ec);
+        cv::imwrite(p.string(), side);
+      }
+    }
     if (!o.overlay_out.empty()) {
+      if (!files.empty()) {
+        fs::path gt = files[k];
+        gt.replace_extension(".lines.txt");
+        if (auto truth = lane::read_culane_lines(gt.string()); truth.ok()) {
+          for (const auto& l : *truth) {
+            std::vector<cv::Point> pts;
+            for (const auto& p : l) pts.emplace_back(static_cast<int>(p.x()), static_cast<int>(p.y()));
+            cv::polylines(img, pts, false, cv::Scalar(255, 0, 0), 1);
+          }
+        }
+      }
       draw_overlay(img, *out);
       fs::path p = fs::path(o.overlay_out) / rel;
       p.replace_extension(".png");

@@ -15,6 +15,7 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   filter.read("sigma_px", p.filter.sigma_px, 0.5, 10.0);
   filter.read("min_ridge_response", p.filter.min_ridge_response, 0.1, 255.0);
   filter.read("max_marking_slope", p.filter.max_marking_slope, 0.05, 2.0);
+  filter.read("min_side_contrast", p.filter.min_side_contrast, 0.0, 255.0);
   ConfigReader fit = section.section("fit");
   fit.read("ransac_iterations", p.fit.ransac_iterations, 1, 10000);
   fit.read("inlier_tolerance", p.fit.inlier_tolerance, 0.01, 1.0);
@@ -22,6 +23,7 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   fit.read("min_length", p.fit.min_length, 0.0, 100.0);
   fit.read("search_gate", p.fit.search_gate, 0.1, 3.0);
   fit.read("seed", p.fit.seed, 0, 2147483647);
+  fit.read("initial_max_curvature", p.fit.initial_max_curvature, 1e-5, 0.1);
   ConfigReader track = section.section("track");
   track.read("sigma_phi", p.track.sigma_phi, 1e-4, 10.0);
   track.read("sigma_phi_rate", p.track.sigma_phi_rate, 1e-6, 1.0);

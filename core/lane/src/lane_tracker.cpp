@@ -30,7 +30,8 @@ constexpr double kMaxSpeed = 100.0;     // [m/s] sanity gate on the ego speed
 constexpr double kMaxYawRate = 3.0;     // [rad/s] sanity gate on the yaw rate
 constexpr double kMaxDt = 5.0;          // [s] a longer gap starts the tracks afresh
 constexpr double kGateChi2 = 30.0;      // squared Mahalanobis gate of an ego measurement (5 dof, generous)
-constexpr int kVanishingPointFrames = 15;  // frames with an image-based vanishing point before lanes take over
+constexpr int kVanishingPointFrames = 15;
+constexpr int kInitialHypotheses = 8;   // ego-pair hypotheses fitted when no lane is tracked  // frames with an image-based vanishing point before lanes take over
 
 // An outer boundary relative to its ego neighbour: X_outer(z) = X_ego(z) -+ (d + e z).
 struct OuterBoundary {
@@ -104,7 +105,7 @@ class LaneTrackerImpl final : public LaneTracker {
   TimestampNs last_t_ = 0;
   double speed_ = 0, yaw_rate_ = 0, dt_ = 0;
 
-  cv::Mat ipm_bgr_, ipm_grey_, ridge_;
+  cv::Mat ipm_bgr_, ipm_grey_, ipm_smooth_, ridge_;
   SteerableResponses resp_;
   std::vector<Candidate> cands_;
   std::array<SlotState, kSlots> slots_;
@@ -186,6 +187,9 @@ Status LaneTrackerImpl::update_camera(const cv::Mat& bgr) {
 
 void LaneTrackerImpl::find_candidates() {
   cands_.clear();
+  cv::blur(ipm_grey_, ipm_smooth_, cv::Size(3, 3));
+  const int side = std::max(2, static_cast<int>(std::lround(2.5 * p_.filter.sigma_px)));  // [px]
+  const double min_contrast = p_.filter.min_side_contrast;
   const double min_r = p_.filter.min_ridge_response;
   const double rx = p_.ipm.resolution_x, rz = p_.ipm.resolution_z;
   const cv::Mat& valid = mapper_->valid_mask();
@@ -193,9 +197,15 @@ void LaneTrackerImpl::find_candidates() {
     const float* r = ridge_.ptr<float>(j);
     const std::uint8_t* ok = valid.ptr<std::uint8_t>(j);
     const double z = mapper_->z_of_row(j);
+    const std::uint8_t* g = ipm_smooth_.ptr<std::uint8_t>(j);
     for (int i = 2; i + 2 < ridge_.cols; ++i) {
       const float v = r[i];
       if (v < min_r || v < r[i - 1] || v <= r[i + 1] || !ok[i]) continue;
+      // A stripe: brighter than the road on both sides (a step edge has one side as bright).
+      if (i - side >= 0 && i + side < ridge_.cols &&
+          g[i] < std::max(g[i - side], g[i + side]) + min_contrast) {
+        continue;
+      }
       // Orientation gate: the stripe runs along theta_max; (cos, sin) of it in (x, z) metres.
       const float gxx = resp_.gxx.at<float>(j, i), gyy = resp_.gyy.at<float>(j, i), gxy = resp_.gxy.at<float>(j, i);
       const double th = SteerableFilterBank::max_response_angle(gxx, gyy, gxy);
@@ -243,14 +253,19 @@ void LaneTrackerImpl::gate_candidates(std::vector<MarkingPoint>& pts, const std:
   }
 }
 
-// Finds the ego boundaries without a track: a histogram of candidates over x, sheared by a range of
-// headings; the best pair of peaks straddling the camera with a plausible width (or one peak).
+// Finds the ego boundaries without a track: histograms of the candidates over x, sheared by a range of
+// headings, give peaks; pairs of peaks straddling the camera with a plausible width (and single peaks,
+// discounted) are ranked, and the best few are each gated and fitted (Eq. 5.5). The fit with the most
+// inlier weight wins, so one wrong top hypothesis (a car's edge paired with a marking) does not leave
+// the frame without lanes.
 bool LaneTrackerImpl::initialise_ego(double now) {
+  struct Hypothesis {
+    double score, h, xl, xr;  // [-], [-] heading dx/dz, [m] x at z0 of each side (NaN: none)
+  };
   const double bin = 0.1;  // [m]
   const int nb = static_cast<int>((p_.ipm.x_max - p_.ipm.x_min) / bin);
   const double z0 = p_.ipm.z_min, z1 = std::min(p_.ipm.z_max, p_.ipm.z_min + 20.0);
-  double best_score = 0;
-  double best_h = 0, best_l = NAN, best_r = NAN;
+  std::vector<Hypothesis> hyps;
   std::vector<double> hist(nb);
   for (double h = -0.15; h <= 0.1501; h += 0.025) {
     std::fill(hist.begin(), hist.end(), 0.0);
@@ -276,45 +291,68 @@ bool LaneTrackerImpl::initialise_ego(double now) {
         const double w = xr - xl;
         if (w < p_.track.min_lane_width || w > p_.track.max_lane_width) continue;
         const double s = (vl + vr) * (1.0 - 0.15 * std::abs(w - p_.track.prior_lane_width));
-        if (s > best_score) {
-          best_score = s;
-          best_h = h;
-          best_l = xl;
-          best_r = xr;
-        }
+        if (s > 0) hyps.push_back({s, h, xl, xr});
       }
     }
-    // One side only: the strongest peak within a lane width of the camera, scored at a discount.
+    // One side only: a peak within a lane width of the camera, scored at a discount.
     for (const auto& [x, v] : peaks) {
       if (std::abs(x - cx) > p_.track.max_lane_width * 0.75 || std::abs(x - cx) < 0.3) continue;
-      const double s = 0.6 * v;
-      if (s > best_score) {
-        best_score = s;
-        best_h = h;
-        best_l = x < cx ? x : NAN;
-        best_r = x > cx ? x : NAN;
+      hyps.push_back({0.6 * v, h, x < cx ? x : NAN, x > cx ? x : NAN});
+    }
+  }
+  if (hyps.empty()) return false;
+  std::sort(hyps.begin(), hyps.end(), [](const Hypothesis& a, const Hypothesis& b) { return a.score > b.score; });
+  // The best few distinct hypotheses (neighbouring headings give near copies of one hypothesis).
+  auto same_side = [](double a, double b) {
+    return (std::isnan(a) && std::isnan(b)) || (!std::isnan(a) && !std::isnan(b) && std::abs(a - b) < 0.4);
+  };
+  std::vector<Hypothesis> tried;
+  for (const Hypothesis& h : hyps) {
+    if (static_cast<int>(tried.size()) >= kInitialHypotheses) break;
+    bool dup = false;
+    for (const Hypothesis& t : tried) dup = dup || (same_side(h.xl, t.xl) && same_side(h.xr, t.xr));
+    if (!dup) tried.push_back(h);
+  }
+  const double gate = p_.fit.search_gate;
+  RoadFit best_fit;
+  double best_quality = 0;
+  std::vector<MarkingPoint> pts;
+  for (const Hypothesis& hy : tried) {
+    // Gate the candidates to the hypothesis' straight lines and fit Eq. 5.5.
+    pts.clear();
+    for (const Candidate& c : cands_) {
+      const double grow = 1.0 + (c.z - z0) / 15.0;  // allow for curvature far away
+      for (int s = 0; s < 2; ++s) {
+        const double x0 = s == 0 ? hy.xl : hy.xr;
+        if (std::isnan(x0)) continue;
+        if (std::abs(c.x - (x0 + hy.h * (c.z - z0))) < gate * grow) pts.push_back({c.x, c.z, c.w, s});
       }
     }
-  }
-  if (best_score <= 0) return false;
-  // Gate candidates to the initial straight lines and fit Eq. 5.5.
-  std::vector<MarkingPoint> pts;
-  const double gate = p_.fit.search_gate;
-  for (const Candidate& c : cands_) {
-    const double grow = 1.0 + (c.z - z0) / 15.0;  // allow for curvature far away
-    for (int s = 0; s < 2; ++s) {
-      const double x0 = s == 0 ? best_l : best_r;
-      if (std::isnan(x0)) continue;
-      if (std::abs(c.x - (x0 + best_h * (c.z - z0))) < gate * grow) pts.push_back({c.x, c.z, c.w, s});
+    RansacOptions init_options = ransac_options();
+    init_options.max_curvature = p_.fit.initial_max_curvature;
+    RoadFit fit = fit_road_model(pts, 2, init_options, rng_);
+    if (!fit.valid) continue;
+    BoundaryFit& l = fit.boundaries[0];
+    BoundaryFit& r = fit.boundaries[1];
+    if (l.valid && r.valid) {
+      const double w = r.a - l.a;
+      if (w < p_.track.min_lane_width || w > p_.track.max_lane_width) {
+        (l.inlier_weight >= r.inlier_weight ? r : l).valid = false;  // keep the better-supported side
+      }
+    }
+    // A side must lie on its side of the camera.
+    if (l.valid && l.x(camera_z_, fit.C) >= camera_x_) l.valid = false;
+    if (r.valid && r.x(camera_z_, fit.C) <= camera_x_) r.valid = false;
+    const double quality = (l.valid && r.valid) ? l.inlier_weight + r.inlier_weight
+                                                : 0.6 * (l.valid ? l.inlier_weight : r.valid ? r.inlier_weight : 0.0);
+    if (quality > best_quality) {
+      best_quality = quality;
+      best_fit = fit;
     }
   }
-  RoadFit fit = fit_road_model(pts, 2, ransac_options(), rng_);
-  if (!fit.valid) return false;
+  if (best_quality <= 0) return false;
+  const RoadFit& fit = best_fit;
   const bool hl = fit.boundaries[0].valid, hr = fit.boundaries[1].valid;
-  if (hl && hr) {
-    const double w = fit.boundaries[1].a - fit.boundaries[0].a;
-    if (w < p_.track.min_lane_width || w > p_.track.max_lane_width) return false;
-  }
   LaneMeasurement y;
   y << fit.boundaries[0].a, fit.boundaries[1].a, fit.boundaries[0].b, fit.boundaries[1].b, fit.C;
   kf_.initialise(y, hl, hr);

@@ -20,6 +20,9 @@ struct FilterParams {
   double sigma_px = 1.5;              // [px] scale of the second derivative of Gaussian (Eq. 5.4), IPM columns
   double min_ridge_response = 5.0;    // grey levels: scale-normalised -G2 at theta_min a candidate needs
   double max_marking_slope = 0.45;    // |dx/dz| of a marking's direction kept as a candidate
+  double min_side_contrast = 3.0;     // grey levels a candidate must exceed the IPM on both sides by, at
+                                      // 2.5 sigma_px: a painted stripe is brighter than the road on both sides,
+                                      // a car's or kerb's edge (a step) is not
 };
 
 struct FitParams {
@@ -29,6 +32,8 @@ struct FitParams {
   double min_length = 3.0;         // [m] z extent the inliers of one boundary must span
   double search_gate = 0.7;        // [m] lateral gate around a predicted boundary when tracked
   int seed = 1;                    // RANSAC random stream (deterministic runs)
+  double initial_max_curvature = 0.003;  // [1/m] |C| of Eq. 5.5 a fit without a track may have (radius >= 167 m);
+                                         // a car's edge stretched by the IPM bends far more
 };
 
 struct TrackParams {
