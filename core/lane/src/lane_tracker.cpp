@@ -31,7 +31,8 @@ constexpr double kMaxYawRate = 3.0;     // [rad/s] sanity gate on the yaw rate
 constexpr double kMaxDt = 5.0;          // [s] a longer gap starts the tracks afresh
 constexpr double kGateChi2 = 30.0;      // squared Mahalanobis gate of an ego measurement (5 dof, generous)
 constexpr int kVanishingPointFrames = 15;
-constexpr int kInitialHypotheses = 8;   // ego-pair hypotheses fitted when no lane is tracked  // frames with an image-based vanishing point before lanes take over
+constexpr int kInitialHypotheses = 8;
+constexpr int kConfirmFrames = 5;       // frames a track must last before its lanes refine the vanishing point   // ego-pair hypotheses fitted when no lane is tracked  // frames with an image-based vanishing point before lanes take over
 
 // An outer boundary relative to its ego neighbour: X_outer(z) = X_ego(z) -+ (d + e z).
 struct OuterBoundary {
@@ -65,6 +66,7 @@ class LaneTrackerImpl final : public LaneTracker {
     for (auto& s : slots_) s = SlotState{};
     outer_[0] = outer_[1] = OuterBoundary{};
     has_time_ = false;
+    tracked_frames_ = 0;
   }
   std::optional<camera::PinholeCamera> camera() const override { return camera_; }
   cv::Mat last_ipm() const override { return ipm_grey_; }
@@ -100,6 +102,7 @@ class LaneTrackerImpl final : public LaneTracker {
   Eigen::Vector2d vp_used_{0, 0};          // the one the current camera was built with
   int vp_frames_ = 0;
   int frame_ = 0;
+  int tracked_frames_ = 0;  // consecutive frames with an ego track
 
   bool has_time_ = false;
   TimestampNs last_t_ = 0;
@@ -736,7 +739,9 @@ Result<LaneFrameOutput> LaneTrackerImpl::process(const cv::Mat& bgr, TimestampNs
   }
   lap("marking");
 
-  if (kf_.initialised()) refine_vanishing_point();
+  tracked_frames_ = kf_.initialised() ? tracked_frames_ + 1 : 0;
+  // A fresh detection may be a car's edge; only a track confirmed over frames moves the camera.
+  if (kf_.initialised() && tracked_frames_ > kConfirmFrames) refine_vanishing_point();
   output(out);
   out.calibrated = given_.has_value();
   out.vanishing_point_px = vp_used_;

@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
-#include <random>
 #include <vector>
 
 namespace surround::lane {
@@ -17,20 +16,31 @@ struct Segment {
 
 }  // namespace
 
+// Painted markings are thin bright stripes, so the segments come from a white top-hat (bright structure
+// narrower than the kernel) rather than from every edge: a car's or building's outline is a step, which the
+// top-hat suppresses. Each segment then votes, with its length, for the grid points its direction points at
+// (within kTolerance), above it; the best grid point is refined by weighted least squares.
 std::optional<VanishingPoint> estimate_vanishing_point(const cv::Mat& image) {
+  constexpr double kWorkWidth = 640.0;      // [px] working width
+  constexpr double kTolerance = 3.0;        // [px] at the working scale: distance of the point from a segment's line
+  constexpr double kGridStep = 2.0;         // [px] at the working scale
   cv::Mat grey;
   if (image.channels() == 3) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
   else grey = image;
-  // Work at about 480 px width: enough for a vanishing point, and fast.
-  const double scale = std::min(1.0, 480.0 / grey.cols);
+  const double scale = std::min(1.0, kWorkWidth / grey.cols);
   cv::Mat small;
   cv::resize(grey, small, cv::Size(), scale, scale, cv::INTER_AREA);
-  cv::Mat edges;
-  cv::Canny(small, edges, 60, 150);
+  // Stripes up to ~1/40 of the width wide (a marking near the camera is ~1/50 of a 90 deg field of view).
+  const int k = std::max(5, static_cast<int>(small.cols / 40) | 1);
+  cv::GaussianBlur(small, small, cv::Size(3, 3), 0);  // leaves, gravel: texture finer than a marking
+  cv::Mat tophat;
+  cv::morphologyEx(small, tophat, cv::MORPH_TOPHAT, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, 1)));
+  cv::Mat stripes;
+  cv::threshold(tophat, stripes, 12, 255, cv::THRESH_BINARY);
   // The top fifth is sky or buildings in every road camera we know.
-  edges.rowRange(0, small.rows / 5).setTo(0);
+  stripes.rowRange(0, small.rows / 5).setTo(0);
   std::vector<cv::Vec4i> raw;
-  cv::HoughLinesP(edges, raw, 1, CV_PI / 180, 25, small.cols / 20.0, 4);
+  cv::HoughLinesP(stripes, raw, 1, CV_PI / 180, 20, small.cols / 25.0, 3);
   std::vector<Segment> segs;
   for (const auto& l : raw) {
     const Eigen::Vector2d p(l[0], l[1]), q(l[2], l[3]);
@@ -42,50 +52,47 @@ std::optional<VanishingPoint> estimate_vanishing_point(const cv::Mat& image) {
     s.line = p.homogeneous().cross(q.homogeneous());
     s.line /= s.line.head<2>().norm();
     s.mid = 0.5 * (p + q);
-    s.length = len;
+    // Road markings fill the lower image; clutter (trees, buildings) sits near the horizon and above.
+    const double low = s.mid.y() / small.rows;
+    s.length = len * low * low;
     segs.push_back(s);
   }
   if (segs.size() < 2) return std::nullopt;
-  std::mt19937 rng(12345);
-  std::uniform_int_distribution<int> pick(0, static_cast<int>(segs.size()) - 1);
-  const double tol = 2.5;  // [px] at the working scale
-  auto support_of = [&](const Eigen::Vector2d& vp, std::vector<int>* inliers) {
+  // Votes over a grid in the middle half of the columns and rows 0.2-0.8 of the height.
+  const double u0 = 0.25 * small.cols, u1 = 0.75 * small.cols, v0 = 0.2 * small.rows, v1 = 0.8 * small.rows;
+  const int nu = static_cast<int>((u1 - u0) / kGridStep) + 1, nv = static_cast<int>((v1 - v0) / kGridStep) + 1;
+  auto support_of = [&](const Eigen::Vector2d& vp, std::vector<int>* inliers, bool* both_sides) {
     double s = 0;
+    bool left = false, right = false;
     for (int i = 0; i < static_cast<int>(segs.size()); ++i) {
       const Segment& g = segs[i];
-      if (g.mid.y() <= vp.y() + 3) continue;  // a road line lies below its vanishing point
-      if (std::abs(g.line.dot(vp.homogeneous())) < tol) {
-        s += g.length;
-        if (inliers) inliers->push_back(i);
-      }
+      const Eigen::Vector2d to = vp - g.mid;
+      if (to.y() >= -3) continue;  // a road line lies below its vanishing point
+      if (std::abs(g.line.dot(vp.homogeneous())) > kTolerance) continue;
+      s += g.length;
+      (g.mid.x() < vp.x() ? left : right) = true;
+      if (inliers) inliers->push_back(i);
     }
+    if (both_sides) *both_sides = left && right;
     return s;
   };
   Eigen::Vector2d best(0, 0);
   double best_support = 0;
-  for (int it = 0; it < 300; ++it) {
-    const Segment& a = segs[pick(rng)];
-    const Segment& b = segs[pick(rng)];
-    // Opposite lean: one left of the vanishing point, one right.
-    if (a.line.x() * a.line.y() * b.line.x() * b.line.y() >= 0) continue;
-    const Eigen::Vector3d x = a.line.cross(b.line);
-    if (std::abs(x.z()) < 1e-9) continue;
-    const Eigen::Vector2d vp = x.hnormalized();
-    // A forward camera sees the road's vanishing point near the middle columns, below the top fifth.
-    if (std::abs(vp.x() - 0.5 * small.cols) > 0.25 * small.cols || vp.y() < 0.2 * small.rows ||
-        vp.y() > 0.8 * small.rows) {
-      continue;
-    }
-    const double s = support_of(vp, nullptr);
-    if (s > best_support) {
-      best_support = s;
-      best = vp;
+  for (int a = 0; a < nv; ++a) {
+    for (int b = 0; b < nu; ++b) {
+      const Eigen::Vector2d vp(u0 + b * kGridStep, v0 + a * kGridStep);
+      bool both = false;
+      const double s = support_of(vp, nullptr, &both);
+      if (both && s > best_support) {
+        best_support = s;
+        best = vp;
+      }
     }
   }
   if (best_support <= 0) return std::nullopt;
   // Least squares on the inliers: minimise sum len * (n . vp + c)^2.
   std::vector<int> inl;
-  support_of(best, &inl);
+  support_of(best, &inl, nullptr);
   Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
   Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
   for (int i : inl) {
@@ -93,7 +100,10 @@ std::optional<VanishingPoint> estimate_vanishing_point(const cv::Mat& image) {
     A += segs[i].length * n * n.transpose();
     rhs -= segs[i].length * segs[i].line.z() * n;
   }
-  if (std::abs(A.determinant()) > 1e-9) best = A.inverse() * rhs;
+  if (std::abs(A.determinant()) > 1e-9) {
+    const Eigen::Vector2d refined = A.inverse() * rhs;
+    if ((refined - best).norm() < 3 * kGridStep) best = refined;
+  }
   VanishingPoint out;
   out.point_px = best / scale;
   out.support = best_support / scale;
