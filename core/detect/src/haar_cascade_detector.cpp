@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
+#include "surround/detect/hog_svm_detector.hpp"
 #include "surround/detect/vehicle_detector.hpp"
 
 namespace surround::detect {
@@ -87,14 +88,24 @@ Result<std::unique_ptr<VehicleDetector>> load_detector(const std::string& model_
   std::error_code ec;
   if (model_path.empty()) return invalid_argument("load_detector: no model path given");
   if (!fs::is_regular_file(model_path, ec)) {
-    return not_found("load_detector: no model file at '" + model_path + "'; pass an OpenCV Haar cascade XML");
+    return not_found("load_detector: no model file at '" + model_path +
+                     "'; pass one of our HOG-SVM models (models/*.yml) or an OpenCV Haar cascade XML");
   }
   double last_threshold = std::nan("");
+  bool has_format_tag = false;  // our own model files carry a top-level "format" string
   try {
     cv::FileStorage fs(model_path, cv::FileStorage::READ);
-    if (fs.isOpened()) last_threshold = last_stage_threshold(fs.getFirstTopLevelNode());
+    if (fs.isOpened()) {
+      has_format_tag = fs["format"].isString();
+      if (!has_format_tag) last_threshold = last_stage_threshold(fs.getFirstTopLevelNode());
+    }
   } catch (const cv::Exception&) {
     // Not XML/YAML/JSON at all: reported below.
+  }
+  if (has_format_tag) {
+    auto model = load_hog_svm_model(model_path);
+    if (!model.ok()) return Status(model.status().code(), "load_detector: " + model.status().message());
+    return create_hog_svm_detector(std::move(model).value());
   }
   cv::CascadeClassifier cascade;
   bool loaded = false;
@@ -105,8 +116,9 @@ Result<std::unique_ptr<VehicleDetector>> load_detector(const std::string& model_
   }
   if (!loaded || cascade.empty() || std::isnan(last_threshold)) {
     return data_loss("load_detector: '" + model_path +
-                     "' is not an OpenCV Haar cascade (expected an XML file with <stages> as written by "
-                     "opencv_traincascade or the old opencv-haar-classifier format)");
+                     "' is not one of our models (a YAML file with a 'format' key) and not an OpenCV Haar cascade "
+                     "(an XML file with <stages> as written by opencv_traincascade or the old "
+                     "opencv-haar-classifier format)");
   }
   return std::unique_ptr<VehicleDetector>(std::make_unique<HaarCascadeDetector>(std::move(cascade), last_threshold));
 }

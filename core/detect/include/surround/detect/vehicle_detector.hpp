@@ -1,5 +1,5 @@
 // Vehicle detection in one camera image: one interface for every detector family (Haar-AdaBoost
-// cascade now; HOG-SVM later, issue 5) and a factory that loads a model file.
+// cascade, HOG-SVM) and a factory that loads a model file.
 #pragma once
 
 #include <memory>
@@ -20,7 +20,7 @@ struct DetectOptions {
   int min_width_px = 24;         // [px] narrowest window searched (never below the model's width)
   int max_width_px = 0;          // [px] widest window searched; 0 = no limit
   double scale_factor = 1.1;     // window growth between pyramid levels, > 1
-  int min_neighbors = 3;         // raw windows needed to keep a group (OpenCV grouping); 0 = no grouping
+  int min_neighbors = 3;         // raw windows needed to keep a group (Haar only: OpenCV grouping); 0 = none
   double nms_iou = 0.3;          // non-maximum suppression: drop a box overlapping a better one by more
   double score_threshold = 0.0;  // keep detections with score >= this, in [0, 1]
 };
@@ -42,9 +42,11 @@ class VehicleDetector {
   virtual cv::Size window_size() const = 0;
 };
 
-// Loads a detector from a model file. Any OpenCV Haar cascade XML (old "opencv-haar-classifier" or
-// the new "BOOST"/"HAAR" format) gives a cascade detector. Errors: kNotFound for a missing file,
-// kDataLoss for a file that is not a cascade.
+// Loads a detector from a model file, by its content: a FileStorage document with a top-level
+// "format" key is one of our models ("surround-hog-svm": HOG + linear SVM + Platt, see
+// hog_svm_detector.hpp); anything else must be an OpenCV Haar cascade XML (old
+// "opencv-haar-classifier" or the new "BOOST"/"HAAR" format). Errors: kNotFound for a missing
+// file, kDataLoss for a malformed model (the message names the bad key) or a file of neither kind.
 Result<std::unique_ptr<VehicleDetector>> load_detector(const std::string& model_path);
 
 // Eq. 4.3: p(y = 1 | x) = 1 / (1 + exp(-2 H(x))), H the boosted sum (here its margin over the

@@ -1,0 +1,446 @@
+// surround-train-hog: trains the HOG + linear SVM vehicle detector (Table 4.4) with a hard-negative
+// mining round, fits Platt's sigmoid (Eq. 4.4) on a held-out split and writes a model file that
+// load_detector() reads. Progress goes to stderr; the same flags and --seed give the same model.
+//
+//   surround-train-hog --data ../shared/data --out models/hog_svm_vehicle.yml
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <numeric>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
+#include <optional>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "surround/detect/hog_svm_detector.hpp"
+#include "surround/detect/platt.hpp"
+#include "surround/detect/training_samples.hpp"
+
+namespace fs = std::filesystem;
+using namespace surround;
+using namespace surround::detect;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: surround-train-hog --out MODEL.yml [--data DIR] [options]\n"
+    "\n"
+    "Trains HOG (96x72 window, 8x8 cells, 4 orientations) + a linear SVM on labelled crops, mines hard\n"
+    "negatives on the vehicle-free parts of training video frames, fits Platt's sigmoid on the held-out\n"
+    "split and writes the model. Data (paths relative to --data, default $SURROUND_DATA or ../shared/data):\n"
+    "  vehicles-64/vehicles (+1), vehicles-64/non-vehicles (-1), uiuc-cars/TrainImages/neg-* (-1),\n"
+    "  mining clips: udacity-clips/project_video_shadow.mp4 with gt/shadow and test_small1.mp4 with\n"
+    "  gt/small1; only frames NOT in gt/*/frames.txt and at least --mining-gap frames away from them are\n"
+    "  used (their vehicle boxes interpolated between annotated frames, grown by --mining-margin).\n"
+    "Options:\n"
+    "  --data DIR             data root\n"
+    "  --no-mining-clips      train on the crops only (no udacity frames at all)\n"
+    "  --block-size N         split unit: N consecutive file numbers of a folder, default 100\n"
+    "  --validation-every K   every K-th unit (sorted) is held out for Platt and metrics, default 5\n"
+    "  --c C                  SVM cost, default 0.01\n"
+    "  --positive-weight W    extra cost factor of positives, default 1\n"
+    "  --no-flip              do not add mirrored positives\n"
+    "  --mining-rounds N      hard-negative rounds, default 2\n"
+    "  --mining-step N        every N-th clip frame is a mining frame, default 2\n"
+    "  --mining-gap G         mining frames are >= G frames from any annotated frame, default 3\n"
+    "  --mining-margin PX     [px] growth of the vehicle boxes before the overlap test, default 16\n"
+    "  --mining-horizon ROW   [px] mine rows >= ROW of the 1280x720 frames, default 360\n"
+    "  --mining-per-frame N   false positives kept per frame and round, default 40\n"
+    "  --random-per-frame N   random vehicle-free windows per mining frame, default 30\n"
+    "  --no-box-calibration   keep the detection box = the window\n"
+    "  --seed S               default 1\n"
+    "  --help                 this text\n";
+
+int fail(const std::string& m) {
+  std::cerr << "surround-train-hog: " << m << "\n";
+  return 2;
+}
+
+struct Options {
+  std::string data, out;
+  bool mining_clips = true, flip = true, box_calibration = true;
+  int block_size = 100, validation_every = 5, mining_rounds = 2, mining_step = 2, mining_gap = 3;
+  int mining_per_frame = 40, random_per_frame = 30, mining_horizon = 360;
+  double c = 0.01, positive_weight = 1.0, mining_margin = 16;
+  unsigned seed = 1;
+};
+
+std::optional<int> parse_args(int argc, char** argv, Options& o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (a == "--no-mining-clips") { o.mining_clips = false; continue; }
+    if (a == "--no-flip") { o.flip = false; continue; }
+    if (a == "--no-box-calibration") { o.box_calibration = false; continue; }
+    if (i + 1 >= argc) return fail("unknown flag or missing value for '" + a + "' (see --help)");
+    const std::string v = argv[++i];
+    char* end = nullptr;
+    const double num = std::strtod(v.c_str(), &end);
+    const bool is_num = !v.empty() && end == v.c_str() + v.size() && std::isfinite(num);
+    auto integer = [&](int& out, int lo, int hi) {
+      if (!is_num || num != std::floor(num) || num < lo || num > hi) {
+        return fail(a + ": '" + v + "' must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      }
+      out = static_cast<int>(num);
+      return -1;
+    };
+    int r = -1;
+    if (a == "--data") o.data = v;
+    else if (a == "--out") o.out = v;
+    else if (a == "--block-size") r = integer(o.block_size, 1, 100000);
+    else if (a == "--validation-every") r = integer(o.validation_every, 2, 1000);
+    else if (a == "--mining-rounds") r = integer(o.mining_rounds, 0, 10);
+    else if (a == "--mining-step") r = integer(o.mining_step, 1, 1000);
+    else if (a == "--mining-gap") r = integer(o.mining_gap, 1, 1000);
+    else if (a == "--mining-per-frame") r = integer(o.mining_per_frame, 0, 10000);
+    else if (a == "--random-per-frame") r = integer(o.random_per_frame, 0, 10000);
+    else if (a == "--mining-horizon") r = integer(o.mining_horizon, 0, 100000);
+    else if (a == "--seed") { int s = 0; r = integer(s, 0, 1 << 30); o.seed = static_cast<unsigned>(s); }
+    else if (a == "--c") { if (!is_num || num <= 0) return fail("--c must be > 0"); o.c = num; }
+    else if (a == "--positive-weight") { if (!is_num || num <= 0) return fail("--positive-weight must be > 0"); o.positive_weight = num; }
+    else if (a == "--mining-margin") { if (!is_num || num < 0) return fail("--mining-margin must be >= 0"); o.mining_margin = num; }
+    else return fail("unknown flag '" + a + "' (see --help)");
+    if (r >= 0) return r;
+  }
+  if (o.out.empty()) return fail("--out MODEL.yml is required (see --help)");
+  if (o.data.empty()) {
+    const char* env = std::getenv("SURROUND_DATA");
+    o.data = env ? env : "../shared/data";
+  }
+  if (!fs::is_directory(o.data)) return fail("no data folder '" + o.data + "' (give --data DIR or set SURROUND_DATA)");
+  return std::nullopt;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Descriptors of crops (rows of a CV_32F matrix), in parallel, deterministic.
+cv::Mat descriptors(const std::vector<const cv::Mat*>& crops, const HogParams& hog) {
+  const int d = hog_descriptor_size(hog);
+  cv::Mat x(static_cast<int>(crops.size()), d, CV_32F);
+  cv::parallel_for_(cv::Range(0, static_cast<int>(crops.size())), [&](const cv::Range& r) {
+    for (int i = r.start; i < r.end; ++i) {
+      auto v = hog_descriptor(*crops[static_cast<std::size_t>(i)], hog);
+      if (v.ok()) std::copy(v->begin(), v->end(), x.ptr<float>(i));
+      else x.row(i).setTo(0);
+    }
+  });
+  return x;
+}
+
+struct Clip {
+  std::string video;
+  Annotations annotations;
+  std::vector<int> train_frames, validation_frames;  // mining frames
+  int frame_count = 0;
+};
+
+// One frame of a clip kept in memory for mining (grey is enough for HOG; BGR for the crops).
+struct MiningFrame {
+  const Clip* clip;
+  int frame;
+  bool validation;
+  cv::Mat image;
+  std::vector<AnnotatedBox> boxes;  // interpolated vehicle boxes
+};
+
+struct Dataset {
+  std::vector<cv::Mat> crops;
+  std::vector<int> labels;
+  std::vector<std::string> kinds;  // "crop", "flip", "random", "mined" (for the summary)
+};
+
+void add(Dataset& d, cv::Mat crop, int label, const std::string& kind) {
+  d.crops.push_back(std::move(crop));
+  d.labels.push_back(label);
+  d.kinds.push_back(kind);
+}
+
+// The window's pixels; parts outside the image are filled with the edge pixels, as the scan does.
+cv::Mat crop_window(const cv::Mat& image, const cv::Rect2d& w) {
+  const cv::Rect r(cvRound(w.x), cvRound(w.y), cvRound(w.width), cvRound(w.height));
+  const cv::Rect inside = r & cv::Rect(0, 0, image.cols, image.rows);
+  if (inside.area() == 0) return {};
+  cv::Mat out;
+  cv::copyMakeBorder(image(inside), out, inside.y - r.y, r.y + r.height - inside.y - inside.height, inside.x - r.x,
+                     r.x + r.width - inside.x - inside.width, cv::BORDER_REPLICATE);
+  return out;
+}
+
+double iou(const cv::Rect2d& a, const cv::Rect2d& b) {
+  const double inter = (a & b).area();
+  return inter > 0 ? inter / (a.area() + b.area() - inter) : 0.0;
+}
+
+// Windows of the model's scan on a mining frame whose detection box overlaps every vehicle box by
+// IoU < 0.3 (so windows on parts of a vehicle count too): the false positives, best first, spread.
+std::vector<ScoredWindow> false_positives(const HogSvmModel& m, const MiningFrame& f, const Options& o, int keep) {
+  DetectOptions opt;
+  opt.search_region = below_horizon(o.mining_horizon, f.image.size());
+  opt.scale_factor = 1.15;
+  const double p_floor = m.platt.probability(-1.0);  // decision value >= -1: inside the margin
+  auto windows = scan_windows(m, f.image, opt, std::min(p_floor, 0.5));
+  std::vector<ScoredWindow> fp;
+  if (!windows.ok()) return fp;
+  for (const auto& w : *windows) {
+    const cv::Rect2d box = calibrated_box(w.window_px, m.box, f.image.size());
+    const bool on_vehicle = std::any_of(f.boxes.begin(), f.boxes.end(), [&](const AnnotatedBox& b) {
+      return iou(box, b.box_px) >= 0.3;
+    });
+    if (!on_vehicle) fp.push_back(w);
+  }
+  std::stable_sort(fp.begin(), fp.end(), [](const ScoredWindow& a, const ScoredWindow& b) { return a.decision_value > b.decision_value; });
+  std::vector<ScoredWindow> kept;
+  for (const auto& w : fp) {
+    if (static_cast<int>(kept.size()) >= keep) break;
+    const bool dup = std::any_of(kept.begin(), kept.end(), [&](const ScoredWindow& k) { return iou(w.window_px, k.window_px) > 0.5; });
+    if (!dup) kept.push_back(w);
+  }
+  return kept;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Box calibration: the median offset/size of the interpolated vehicle boxes relative to the window
+// that detects them best (IoU > 0.3 with the current calibration), on the training mining frames
+// (never on annotated frames). Keeps the current calibration with fewer than 5 matches.
+BoxCalibration fit_box_calibration(const HogSvmModel& model, const std::vector<MiningFrame>& frames, const Options& o,
+                                   bool verbose) {
+  std::vector<double> dl, dt, dw, dh;
+  for (const auto& f : frames) {
+    if (f.validation) continue;
+    DetectOptions opt;
+    opt.search_region = below_horizon(o.mining_horizon, f.image.size());
+    auto windows = scan_windows(model, f.image, opt, 0.5);
+    if (!windows.ok()) continue;
+    for (const auto& b : f.boxes) {
+      if (!b.must_detect || b.box_px.height < 40) continue;  // the window cannot fit smaller ones
+      if (b.box_px.x <= 1 || b.box_px.x + b.box_px.width >= f.image.cols - 1) continue;  // cut by the edge
+      double best = 0.3;
+      const ScoredWindow* match = nullptr;
+      for (const auto& w : *windows) {
+        const double v = iou(calibrated_box(w.window_px, model.box, f.image.size()), b.box_px);
+        if (v > best) { best = v; match = &w; }
+      }
+      if (!match) continue;
+      const cv::Rect2d& w = match->window_px;
+      dl.push_back((b.box_px.x - w.x) / w.width);
+      dt.push_back((b.box_px.y - w.y) / w.height);
+      dw.push_back(b.box_px.width / w.width);
+      dh.push_back(b.box_px.height / w.height);
+    }
+  }
+  if (dl.size() < 5) {
+    if (verbose) std::cerr << "box calibration: only " << dl.size() << " matched vehicles, keeping the current one\n";
+    return model.box;
+  }
+  const BoxCalibration c{median(dl), median(dt), median(dw), median(dh)};
+  if (verbose) {
+    std::cerr << "box calibration from " << dl.size() << " matched vehicles: left " << c.left << ", top " << c.top
+              << ", width " << c.width << ", height " << c.height << " (of the window)\n";
+  }
+  return c;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (const auto code = parse_args(argc, argv, o)) return *code;
+  const auto t_start = std::chrono::steady_clock::now();
+  const fs::path data(o.data);
+  HogSvmModel model;
+  const HogParams& hog = model.hog;
+
+  // 1. Labelled crops, split by blocks of file numbers inside each folder.
+  auto vehicles = load_image_folder((data / "vehicles-64" / "vehicles").string(), 1);
+  if (!vehicles.ok()) return fail(vehicles.status().message());
+  auto non_vehicles = load_image_folder((data / "vehicles-64" / "non-vehicles").string(), -1);
+  if (!non_vehicles.ok()) return fail(non_vehicles.status().message());
+  FolderOptions neg_only;
+  neg_only.name_prefix = "neg-";
+  auto uiuc = load_image_folder((data / "uiuc-cars" / "TrainImages").string(), -1, neg_only);
+  if (!uiuc.ok()) return fail(uiuc.status().message());
+  std::vector<LabelledCrop> crops = std::move(*vehicles);
+  crops.insert(crops.end(), non_vehicles->begin(), non_vehicles->end());
+  for (auto& c : *uiuc) c.group = "uiuc-neg";
+  crops.insert(crops.end(), uiuc->begin(), uiuc->end());
+  SplitOptions split_options;
+  split_options.block_size = o.block_size;
+  split_options.validation_every = o.validation_every;
+  split_options.validation_offset = 1 % o.validation_every;
+  auto split = split_by_group(crops, split_options);
+  if (!split.ok()) return fail(split.status().message());
+  std::cerr << "crops: " << crops.size() << " (" << split->train.size() << " train, " << split->validation.size()
+            << " validation, split by blocks of " << o.block_size << " file numbers per folder, every "
+            << o.validation_every << "th block held out)\n";
+
+  Dataset train, validation;
+  for (int i : split->train) {
+    add(train, crops[static_cast<std::size_t>(i)].image, crops[static_cast<std::size_t>(i)].label, "crop");
+    if (o.flip && crops[static_cast<std::size_t>(i)].label == 1) {
+      cv::Mat f;
+      cv::flip(crops[static_cast<std::size_t>(i)].image, f, 1);
+      add(train, f, 1, "flip");
+    }
+  }
+  for (int i : split->validation) add(validation, crops[static_cast<std::size_t>(i)].image, crops[static_cast<std::size_t>(i)].label, "crop");
+
+  // 2. Mining frames from the udacity clips: never an annotated frame, >= mining_gap away from one.
+  std::vector<Clip> clips;
+  std::vector<MiningFrame> frames;
+  if (o.mining_clips) {
+    const fs::path u = data / "udacity-clips";
+    for (const auto& [video, gt] : std::vector<std::pair<std::string, std::string>>{
+             {"project_video_shadow.mp4", "gt/shadow/gt.txt"}, {"test_small1.mp4", "gt/small1/gt.txt"}}) {
+      Clip clip;
+      clip.video = (u / video).string();
+      auto a = load_mot_annotations((u / gt).string());
+      if (!a.ok()) return fail(a.status().message());
+      clip.annotations = std::move(*a);
+      clips.push_back(std::move(clip));
+    }
+    for (auto& clip : clips) {
+      std::vector<int> annotated;
+      for (const auto& [f, b] : clip.annotations.frames) annotated.push_back(f);
+      const int last = annotated.back();  // boxes_at only interpolates between annotated frames
+      int k = 0;
+      for (int f = 1; f <= last; f += o.mining_step) {
+        const bool near = std::any_of(annotated.begin(), annotated.end(), [&](int a) { return std::abs(a - f) < o.mining_gap; });
+        if (near) continue;
+        (k++ % o.validation_every == 1 % o.validation_every ? clip.validation_frames : clip.train_frames).push_back(f);
+      }
+      std::vector<int> all(clip.train_frames);
+      all.insert(all.end(), clip.validation_frames.begin(), clip.validation_frames.end());
+      std::sort(all.begin(), all.end());
+      const std::set<int> val(clip.validation_frames.begin(), clip.validation_frames.end());
+      const Status st = for_each_video_frame(clip.video, all, [&](int frame, const cv::Mat& image) -> Status {
+        frames.push_back({&clip, frame, val.count(frame) > 0, image.clone(), boxes_at(clip.annotations, frame)});
+        return {};
+      });
+      if (!st.ok()) {
+        // Frames past the end of the clip are dropped; any other error stops.
+        if (st.code() != StatusCode::kOutOfRange) return fail(st.message());
+      }
+      std::cerr << "mining frames from " << fs::path(clip.video).filename().string() << ": " << clip.train_frames.size()
+                << " train, " << clip.validation_frames.size() << " validation (annotated frames and +-" << o.mining_gap - 1
+                << " excluded)\n";
+    }
+    // Random vehicle-free windows of every mining frame.
+    std::mt19937 rng(o.seed);
+    NegativeWindowOptions nw;
+    nw.window_px = hog.window_px;
+    nw.min_scale = 1.0;
+    nw.max_scale = 4.0;
+    nw.margin_px = o.mining_margin;
+    long n_random = 0;
+    for (const auto& f : frames) {
+      nw.region_px = below_horizon(o.mining_horizon, f.image.size());
+      auto windows = vehicle_free_windows(f.image.size(), f.boxes, nw);
+      std::shuffle(windows.begin(), windows.end(), rng);
+      if (static_cast<int>(windows.size()) > o.random_per_frame) windows.resize(static_cast<std::size_t>(o.random_per_frame));
+      for (const auto& r : windows) add(f.validation ? validation : train, f.image(r).clone(), -1, "random");
+      n_random += static_cast<long>(windows.size());
+    }
+    std::cerr << "random vehicle-free windows: " << n_random << "\n";
+  }
+
+  // 3. Train, mine, retrain.
+  LinearSvmOptions svm_options;
+  svm_options.c = o.c;
+  svm_options.positive_weight = o.positive_weight;
+  svm_options.seed = o.seed;
+  auto pointers = [](const Dataset& d) {
+    std::vector<const cv::Mat*> v;
+    for (const auto& c : d.crops) v.push_back(&c);
+    return v;
+  };
+  cv::Mat x_train = descriptors(pointers(train), hog);
+  for (int round = 0;; ++round) {
+    const auto t0 = std::chrono::steady_clock::now();
+    long pos = std::count(train.labels.begin(), train.labels.end(), 1);
+    std::cerr << "round " << round << ": training on " << train.labels.size() << " samples (" << pos << " positive) ... ";
+    auto svm = train_linear_svm(x_train, train.labels, svm_options);
+    if (!svm.ok()) return fail(svm.status().message());
+    model.svm = *svm;
+    long errors = 0;
+    for (int i = 0; i < x_train.rows; ++i) {
+      errors += (model.svm.decision_value(x_train.ptr<float>(i)) >= 0 ? 1 : -1) != train.labels[static_cast<std::size_t>(i)];
+    }
+    std::cerr << "done in " << seconds_since(t0) << " s, training error " << static_cast<double>(errors) / x_train.rows << "\n";
+    if (round >= o.mining_rounds || frames.empty()) break;
+    // Platt from the margin for now (A = -2, B = 0 keeps f = -1 at p ~ 0.12); the real fit comes last.
+    model.platt = {-2.0, 0.0};
+    if (o.box_calibration) model.box = fit_box_calibration(model, frames, o, true);
+    long added = 0, added_val = 0;
+    std::vector<std::vector<ScoredWindow>> per_frame(frames.size());
+    for (std::size_t i = 0; i < frames.size(); ++i) per_frame[i] = false_positives(model, frames[i], o, o.mining_per_frame);
+    Dataset mined_train;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      for (const auto& w : per_frame[i]) {
+        cv::Mat crop = crop_window(frames[i].image, w.window_px);
+        if (crop.empty()) continue;
+        if (frames[i].validation) {
+          add(validation, crop, -1, "mined");
+          ++added_val;
+        } else {
+          add(mined_train, crop, -1, "mined");
+          ++added;
+        }
+      }
+    }
+    std::cerr << "round " << round << ": mined " << added << " false positives for training, " << added_val
+              << " for validation\n";
+    if (added == 0) break;
+    cv::Mat x_new = descriptors(pointers(mined_train), hog);
+    cv::vconcat(x_train, x_new, x_train);
+    for (std::size_t i = 0; i < mined_train.crops.size(); ++i) {
+      add(train, mined_train.crops[i], -1, "mined");
+    }
+  }
+
+  // 4. Platt's sigmoid on the held-out split.
+  cv::Mat x_val = descriptors(pointers(validation), hog);
+  std::vector<double> f_val(static_cast<std::size_t>(x_val.rows));
+  for (int i = 0; i < x_val.rows; ++i) f_val[static_cast<std::size_t>(i)] = model.svm.decision_value(x_val.ptr<float>(i));
+  auto platt = fit_platt(f_val, validation.labels);
+  if (!platt.ok()) return fail(platt.status().message());
+  model.platt = *platt;
+  long tp = 0, fp = 0, pos = 0, neg = 0;
+  for (std::size_t i = 0; i < f_val.size(); ++i) {
+    const bool p = model.platt.probability(f_val[i]) >= 0.5;
+    if (validation.labels[i] == 1) { ++pos; tp += p; } else { ++neg; fp += p; }
+  }
+  std::cerr << "Platt on " << f_val.size() << " held-out samples: A = " << model.platt.a << ", B = " << model.platt.b
+            << "; at p >= 0.5 held-out TPR " << static_cast<double>(tp) / std::max(1L, pos) << ", FPR "
+            << static_cast<double>(fp) / std::max(1L, neg) << "\n";
+
+  if (o.box_calibration && !frames.empty()) model.box = fit_box_calibration(model, frames, o, true);
+
+  std::ostringstream prov;
+  prov << "surround-train-hog seed " << o.seed << ", C " << o.c << ", positive weight " << o.positive_weight << ", "
+       << (o.flip ? "mirrored positives, " : "") << "block split " << o.block_size << "/" << o.validation_every << ", "
+       << o.mining_rounds << " mining rounds on " << (o.mining_clips ? "udacity clip frames not annotated" : "no clip")
+       << "; " << train.labels.size() << " training samples, " << validation.labels.size() << " held out";
+  model.provenance = prov.str();
+  if (const Status st = save_hog_svm_model(model, o.out); !st.ok()) return fail(st.message());
+  std::cerr << "wrote " << o.out << " in " << seconds_since(t_start) << " s\n";
+  return 0;
+}
