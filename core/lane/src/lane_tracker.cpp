@@ -32,6 +32,8 @@ constexpr double kMaxDt = 5.0;          // [s] a longer gap starts the tracks af
 constexpr double kGateChi2 = 30.0;      // squared Mahalanobis gate of an ego measurement (5 dof, generous)
 constexpr int kVanishingPointFrames = 15;
 constexpr int kInitialHypotheses = 8;
+constexpr double kBendGain = 1.2;       // a first fit keeps its curvature only with this much more inlier weight
+constexpr double kVpConsensus = 0.02;   // [-] vanishing points closer than this share of the width agree
 constexpr int kConfirmFrames = 5;       // frames a track must last before its lanes refine the vanishing point   // ego-pair hypotheses fitted when no lane is tracked  // frames with an image-based vanishing point before lanes take over
 
 // An outer boundary relative to its ego neighbour: X_outer(z) = X_ego(z) -+ (d + e z).
@@ -334,6 +336,15 @@ bool LaneTrackerImpl::initialise_ego(double now) {
     RansacOptions init_options = ransac_options();
     init_options.max_curvature = p_.fit.initial_max_curvature;
     RoadFit fit = fit_road_model(pts, 2, init_options, rng_);
+    // Occam: a straight road unless the bend explains clearly more paint (a bend fitted to one frame
+    // often follows a car's edge beyond the marking's end).
+    RoadFit straight = fit_road_model(pts, 2, init_options, rng_, 0.0);
+    auto weight_of = [](const RoadFit& f) {
+      double w = 0;
+      for (const auto& b : f.boundaries) w += b.valid ? b.inlier_weight : 0.0;
+      return w;
+    };
+    if (straight.valid && weight_of(fit) < kBendGain * weight_of(straight)) fit = straight;
     if (!fit.valid) continue;
     BoundaryFit& l = fit.boundaries[0];
     BoundaryFit& r = fit.boundaries[1];
@@ -595,21 +606,31 @@ void LaneTrackerImpl::refine_vanishing_point() {
   add_vanishing_point(vp);
 }
 
-// The coordinate-wise median of the last estimates: single frames with a wrong vanishing point
-// (a truck's edges, a curve) do not move the camera.
+// The consensus of the last estimates: the one with the most others within kVpConsensus (ties: the older),
+// averaged with those. Single frames with a wrong vanishing point (a truck's edges, a curve) do not move
+// the camera, and unlike a coordinate-wise median it needs no majority of good frames in u and v separately.
 void LaneTrackerImpl::add_vanishing_point(const Eigen::Vector2d& vp) {
   vp_history_.push_back(vp);
   const std::size_t keep = static_cast<std::size_t>(std::max(1.0, 2.0 / p_.calibration.horizon_smoothing)) | 1u;
   while (vp_history_.size() > keep) vp_history_.pop_front();
-  std::vector<double> us, vs;
-  for (const auto& p : vp_history_) {
-    us.push_back(p.x());
-    vs.push_back(p.y());
+  const double radius = kVpConsensus * camera_->intrinsics().width_px;  // [px]
+  int best_count = -1;
+  Eigen::Vector2d best = vp;
+  for (const auto& c : vp_history_) {
+    int count = 0;
+    Eigen::Vector2d sum(0, 0);
+    for (const auto& q : vp_history_) {
+      if ((q - c).norm() <= radius) {
+        ++count;
+        sum += q;
+      }
+    }
+    if (count > best_count) {
+      best_count = count;
+      best = sum / count;
+    }
   }
-  const std::size_t mid = us.size() / 2;
-  std::nth_element(us.begin(), us.begin() + static_cast<std::ptrdiff_t>(mid), us.end());
-  std::nth_element(vs.begin(), vs.begin() + static_cast<std::ptrdiff_t>(mid), vs.end());
-  vp_ = Eigen::Vector2d(us[mid], vs[mid]);
+  vp_ = best;
 }
 
 void LaneTrackerImpl::output(LaneFrameOutput& out) const {
