@@ -10,3 +10,7 @@ target_link_libraries(surround-bench-lanes PRIVATE surround::lane ${OpenCV_LIBS}
 find_package(benchmark REQUIRED)
 add_executable(surround-bench-dpdm-lcm dpdm_lcm_bench.cpp)
 target_link_libraries(surround-bench-dpdm-lcm PRIVATE surround::dpdm surround::lcm benchmark::benchmark)
+
+# Vehicle detection ms/frame at 704x480, our HOG-SVM model and the peer Haar cascade (plain CLI).
+add_executable(surround-bench-detect detect_bench.cpp)
+target_link_libraries(surround-bench-detect PRIVATE surround::detect ${OpenCV_LIBS})

@@ -2,9 +2,9 @@
 // detection as MOTChallenge lines and, given hand-made ground truth, prints the seed's detection
 // metrics (Eq. 3.5-3.9).
 //
-//   surround-detect --model ../shared/data/peer-haar/cars.xml
-//       --video ../shared/data/udacity-clips/project_video_shadow.mp4
+//   surround-detect --video ../shared/data/udacity-clips/project_video_shadow.mp4 --horizon 360
 //       --gt ../shared/data/udacity-clips/gt/shadow/gt.txt --mot-out /tmp/shadow-det.txt
+// (the shipped models/hog_svm_vehicle.yml; --model FILE for another, e.g. an OpenCV Haar cascade)
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
@@ -33,12 +33,14 @@ using namespace surround;
 namespace {
 
 constexpr const char* kUsage =
-    "usage: surround-detect --model FILE (--video FILE | --images DIR) [--mot-out OUT] [--gt FILE] [options]\n"
+    "usage: surround-detect [--model FILE] (--video FILE | --images DIR) [--mot-out OUT] [--gt FILE] [options]\n"
     "\n"
     "Detects vehicles in every frame (or in the frames of --frames) and writes them as MOTChallenge\n"
     "lines 'frame,-1,left,top,width,height,score,-1,-1,-1' (frame 1-based, box [px], score in [0, 1]).\n"
     "Inputs:\n"
-    "  --model FILE          an OpenCV Haar cascade XML (no default model is shipped yet)\n"
+    "  --model FILE          one of our models (surround-hog-svm YAML) or any OpenCV Haar cascade XML;\n"
+    "                        default: hog_svm_vehicle.yml from $SURROUND_MODELS, else the repository's\n"
+    "                        models/ folder (found beside the executable or where it was built from)\n"
     "  --video FILE          a video file; frame 1 is its first frame\n"
     "  --images DIR          every *.jpg / *.png in DIR in sorted order, frame 1 = the first\n"
     "  --frames LIST         only these 1-based frames: a file with one number a line (e.g.\n"
@@ -62,6 +64,34 @@ constexpr const char* kUsage =
 int fail(const std::string& m) {
   std::cerr << "surround-detect: " << m << "\n";
   return 2;
+}
+
+constexpr const char* kDefaultModel = "hog_svm_vehicle.yml";
+
+// The shipped default model: $SURROUND_MODELS/, then models/ two levels above the executable
+// (build/bin/ -> the repository), then the source tree's models/ (compile definition).
+Result<std::string> default_model_path(const char* argv0) {
+  std::vector<fs::path> tried;
+  if (const char* env = std::getenv("SURROUND_MODELS"); env && *env) {
+    const fs::path p = fs::path(env) / kDefaultModel;
+    if (fs::is_regular_file(p)) return p.string();
+    return not_found("no default model " + p.string() + " (SURROUND_MODELS is set to '" + env +
+                     "'; unset it or give --model FILE)");
+  }
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) exe = fs::absolute(argv0, ec);
+  if (!exe.empty()) tried.push_back(exe.parent_path().parent_path().parent_path() / "models" / kDefaultModel);
+#ifdef SURROUND_MODELS_DIR
+  tried.push_back(fs::path(SURROUND_MODELS_DIR) / kDefaultModel);
+#endif
+  std::string list;
+  for (const auto& p : tried) {
+    if (fs::is_regular_file(p)) return p.lexically_normal().string();
+    list += (list.empty() ? "" : ", ") + p.lexically_normal().string();
+  }
+  return not_found("no --model given and the default model is not at " + list +
+                   " (set SURROUND_MODELS to the folder holding " + kDefaultModel + ", or give --model FILE)");
 }
 
 std::optional<double> parse_double(const std::string& t) {
@@ -161,7 +191,6 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     else return fail("unknown flag '" + a + "' (see --help)");
     if (!ok) return fail(a + ": '" + v + "' is not a valid value (see --help)");
   }
-  if (o.model.empty()) return fail("--model FILE is required (an OpenCV Haar cascade XML; no default model is shipped yet)");
   if (o.video.empty() == o.images.empty()) return fail("give exactly one of --video FILE or --images DIR");
   if (o.mot_out.empty() && o.gt.empty()) return fail("nothing to do: give --mot-out OUT and/or --gt FILE");
   if (!o.curve_out.empty() && o.gt.empty()) return fail("--curve-out needs --gt FILE");
@@ -225,6 +254,11 @@ int main(int argc, char** argv) {
   Options o;
   if (const auto code = parse_args(argc, argv, o)) return *code;
 
+  if (o.model.empty()) {
+    auto path = default_model_path(argv[0]);
+    if (!path.ok()) return fail(path.status().message());
+    o.model = *path;
+  }
   auto detector = detect::load_detector(o.model);
   if (!detector.ok()) return fail(detector.status().message());
 

@@ -54,7 +54,9 @@ constexpr const char* kUsage =
     "  --mining-gap G         mining frames are >= G frames from any annotated frame, default 3\n"
     "  --mining-margin PX     [px] growth of the vehicle boxes before the overlap test, default 16\n"
     "  --mining-horizon ROW   [px] mine rows >= ROW of the 1280x720 frames, default 360\n"
-    "  --mining-per-frame N   false positives kept per frame and round, default 40\n"
+    "  --mining-per-frame N   background false positives kept per frame and round, default 40\n"
+    "  --parts-per-frame N    false positives on parts of vehicles (0 < IoU < 0.3) kept per frame and\n"
+    "                         round, default 40\n"
     "  --random-per-frame N   random vehicle-free windows per mining frame, default 30\n"
     "  --no-box-calibration   keep the detection box = the window\n"
     "  --seed S               default 1\n"
@@ -69,7 +71,7 @@ struct Options {
   std::string data, out;
   bool mining_clips = true, flip = true, box_calibration = true;
   int block_size = 100, validation_every = 5, mining_rounds = 2, mining_step = 2, mining_gap = 3;
-  int mining_per_frame = 40, random_per_frame = 30, mining_horizon = 360;
+  int mining_per_frame = 40, parts_per_frame = 40, random_per_frame = 30, mining_horizon = 360;
   double c = 0.01, positive_weight = 1.0, mining_margin = 16;
   unsigned seed = 1;
 };
@@ -105,6 +107,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     else if (a == "--mining-step") r = integer(o.mining_step, 1, 1000);
     else if (a == "--mining-gap") r = integer(o.mining_gap, 1, 1000);
     else if (a == "--mining-per-frame") r = integer(o.mining_per_frame, 0, 10000);
+    else if (a == "--parts-per-frame") r = integer(o.parts_per_frame, 0, 10000);
     else if (a == "--random-per-frame") r = integer(o.random_per_frame, 0, 10000);
     else if (a == "--mining-horizon") r = integer(o.mining_horizon, 0, 100000);
     else if (a == "--seed") { int s = 0; r = integer(s, 0, 1 << 30); o.seed = static_cast<unsigned>(s); }
@@ -186,30 +189,37 @@ double iou(const cv::Rect2d& a, const cv::Rect2d& b) {
 }
 
 // Windows of the model's scan on a mining frame whose detection box overlaps every vehicle box by
-// IoU < 0.3 (so windows on parts of a vehicle count too): the false positives, best first, spread.
-std::vector<ScoredWindow> false_positives(const HogSvmModel& m, const MiningFrame& f, const Options& o, int keep) {
+// IoU < 0.3: the false positives, on the background and on parts of vehicles (0 < IoU < 0.3).
+std::vector<ScoredWindow> false_positives(const HogSvmModel& m, const MiningFrame& f, const Options& o) {
   DetectOptions opt;
   opt.search_region = below_horizon(o.mining_horizon, f.image.size());
   opt.scale_factor = 1.15;
   const double p_floor = m.platt.probability(-1.0);  // decision value >= -1: inside the margin
   auto windows = scan_windows(m, f.image, opt, std::min(p_floor, 0.5));
-  std::vector<ScoredWindow> fp;
-  if (!windows.ok()) return fp;
+  std::vector<ScoredWindow> background, parts;
+  if (!windows.ok()) return {};
   for (const auto& w : *windows) {
     const cv::Rect2d box = calibrated_box(w.window_px, m.box, f.image.size());
-    const bool on_vehicle = std::any_of(f.boxes.begin(), f.boxes.end(), [&](const AnnotatedBox& b) {
-      return iou(box, b.box_px) >= 0.3;
-    });
-    if (!on_vehicle) fp.push_back(w);
+    double best = 0;
+    for (const auto& b : f.boxes) best = std::max(best, iou(box, b.box_px));
+    if (best >= 0.3) continue;
+    (best > 0 ? parts : background).push_back(w);
   }
-  std::stable_sort(fp.begin(), fp.end(), [](const ScoredWindow& a, const ScoredWindow& b) { return a.decision_value > b.decision_value; });
-  std::vector<ScoredWindow> kept;
-  for (const auto& w : fp) {
-    if (static_cast<int>(kept.size()) >= keep) break;
-    const bool dup = std::any_of(kept.begin(), kept.end(), [&](const ScoredWindow& k) { return iou(w.window_px, k.window_px) > 0.5; });
-    if (!dup) kept.push_back(w);
-  }
-  return kept;
+  // Best first, spread (no two kept windows overlap by IoU > 0.5), a quota for each kind.
+  auto pick = [](std::vector<ScoredWindow> v, int keep) {
+    std::stable_sort(v.begin(), v.end(), [](const ScoredWindow& a, const ScoredWindow& b) { return a.decision_value > b.decision_value; });
+    std::vector<ScoredWindow> kept;
+    for (const auto& w : v) {
+      if (static_cast<int>(kept.size()) >= keep) break;
+      const bool dup = std::any_of(kept.begin(), kept.end(), [&](const ScoredWindow& k) { return iou(w.window_px, k.window_px) > 0.5; });
+      if (!dup) kept.push_back(w);
+    }
+    return kept;
+  };
+  std::vector<ScoredWindow> out = pick(std::move(background), o.mining_per_frame);
+  const auto p = pick(std::move(parts), o.parts_per_frame);
+  out.insert(out.end(), p.begin(), p.end());
+  return out;
 }
 
 double median(std::vector<double> v) {
@@ -391,7 +401,7 @@ int main(int argc, char** argv) {
     if (o.box_calibration) model.box = fit_box_calibration(model, frames, o, true);
     long added = 0, added_val = 0;
     std::vector<std::vector<ScoredWindow>> per_frame(frames.size());
-    for (std::size_t i = 0; i < frames.size(); ++i) per_frame[i] = false_positives(model, frames[i], o, o.mining_per_frame);
+    for (std::size_t i = 0; i < frames.size(); ++i) per_frame[i] = false_positives(model, frames[i], o);
     Dataset mined_train;
     for (std::size_t i = 0; i < frames.size(); ++i) {
       for (const auto& w : per_frame[i]) {

@@ -42,36 +42,50 @@ cv::Mat to_grey(const cv::Mat& image) {
   return grey;
 }
 
-BlockMap compute_blocks(const cv::Mat& grey, const HogParams& p) {
-  BlockMap m;
+// Buffers of one pyramid level, kept between frames of the same size so that no large allocation
+// (and no page fault) happens per frame.
+struct LevelScratch {
+  cv::Mat level, padded, dx, dy, mag, ang;
+  std::vector<float> cells;
+  BlockMap blocks;
+};
+
+void compute_blocks(const cv::Mat& grey, const HogParams& p, LevelScratch& sc) {
+  BlockMap& m = sc.blocks;
+  m.blocks_x = m.blocks_y = 0;
   const int cell = p.cell_size_px, bins = p.orientation_bins, bc = p.block_cells;
   const int cells_x = grey.cols / cell, cells_y = grey.rows / cell;
-  if (cells_x < bc || cells_y < bc) return m;
-  cv::Mat dx, dy, mag, ang;
+  if (cells_x < bc || cells_y < bc) return;
+  cv::Mat &dx = sc.dx, &dy = sc.dy, &mag = sc.mag, &ang = sc.ang;
   cv::Sobel(grey, dx, CV_32F, 1, 0, 1, 1.0, 0.0, cv::BORDER_REPLICATE);  // [-1 0 1]
   cv::Sobel(grey, dy, CV_32F, 0, 1, 1, 1.0, 0.0, cv::BORDER_REPLICATE);
   cv::cartToPolar(dx, dy, mag, ang);  // ang in [0, 2 pi)
 
-  std::vector<float> cells(static_cast<std::size_t>(cells_x) * cells_y * bins, 0.0f);
+  std::vector<float>& cells = sc.cells;
+  cells.assign(static_cast<std::size_t>(cells_x) * cells_y * bins, 0.0f);
+  // Unsigned orientation voted into the two nearest bins: u = theta * bins / pi + 0.5 in [0.5,
+  // bins + 0.5) (the +1 of floor(u - 0.5) + 1 keeps it positive, so int truncation is floor);
+  // bins lower[i] and upper[i] get (1 - frac) and frac of the magnitude.
   const float bins_per_rad = static_cast<float>(bins / CV_PI);
   const float pi = static_cast<float>(CV_PI);
+  int lower[20], upper[20];
+  for (int i = 0; i <= bins + 1; ++i) {
+    lower[i] = (i - 1 + bins) % bins;
+    upper[i] = i % bins;
+  }
   for (int y = 0; y < cells_y * cell; ++y) {
     const float* mr = mag.ptr<float>(y);
     const float* ar = ang.ptr<float>(y);
-    float* row_cells = cells.data() + static_cast<std::size_t>(y / cell) * cells_x * bins;
-    for (int x = 0; x < cells_x * cell; ++x) {
-      float theta = ar[x];
-      if (theta >= pi) theta -= pi;  // unsigned orientation
-      const float u = theta * bins_per_rad - 0.5f;
-      float b0f = std::floor(u);
-      const float frac = u - b0f;
-      int b0 = static_cast<int>(b0f);
-      if (b0 < 0) b0 += bins;
-      if (b0 >= bins) b0 -= bins;
-      const int b1 = b0 + 1 == bins ? 0 : b0 + 1;
-      float* h = row_cells + (x / cell) * bins;
-      h[b0] += (1.0f - frac) * mr[x];
-      h[b1] += frac * mr[x];
+    float* h = cells.data() + static_cast<std::size_t>(y / cell) * cells_x * bins;
+    for (int cx = 0; cx < cells_x; ++cx, h += bins) {
+      for (int x = cx * cell; x < (cx + 1) * cell; ++x) {
+        const float theta = ar[x] >= pi ? ar[x] - pi : ar[x];
+        const float u = theta * bins_per_rad + 0.5f;
+        const int i = static_cast<int>(u);
+        const float frac = u - static_cast<float>(i);
+        h[lower[i]] += (1.0f - frac) * mr[x];
+        h[upper[i]] += frac * mr[x];
+      }
     }
   }
 
@@ -101,7 +115,6 @@ BlockMap compute_blocks(const cv::Mat& grey, const HogParams& p) {
       for (int i = 0; i < m.dim; ++i) v[i] *= s;
     }
   }
-  return m;
 }
 
 int window_blocks_x(const HogParams& p) { return p.window_px.width / p.cell_size_px - p.block_cells + 1; }
@@ -134,12 +147,15 @@ double window_score(const BlockMap& m, int bx, int by, const HogParams& p, const
   return s;
 }
 
+Result<std::vector<ScoredWindow>> scan(const HogSvmModel& model, const cv::Mat& image, const DetectOptions& options,
+                                       double min_probability, std::vector<LevelScratch>& scratch);
+
 class HogSvmDetector final : public VehicleDetector {
  public:
   explicit HogSvmDetector(HogSvmModel model) : model_(std::move(model)) {}
 
   Result<std::vector<ImageDetection>> detect(const cv::Mat& image, const DetectOptions& options) override {
-    auto windows = scan_windows(model_, image, options, std::max(options.score_threshold, kMinReportedProbability));
+    auto windows = scan(model_, image, options, std::max(options.score_threshold, kMinReportedProbability), scratch_);
     if (!windows.ok()) return windows.status();
     std::vector<ImageDetection> out;
     out.reserve(windows->size());
@@ -164,6 +180,7 @@ class HogSvmDetector final : public VehicleDetector {
 
  private:
   HogSvmModel model_;
+  std::vector<LevelScratch> scratch_;  // per pyramid level, reused between frames
 };
 
 Status check_model(const HogSvmModel& m) {
@@ -222,7 +239,9 @@ Result<std::vector<float>> hog_descriptor(const cv::Mat& crop, const HogParams& 
     cv::resize(grey, resized, p.window_px, 0, 0, cv::INTER_LINEAR);
     grey = resized;
   }
-  const BlockMap m = compute_blocks(grey, p);
+  LevelScratch sc;
+  compute_blocks(grey, p, sc);
+  const BlockMap& m = sc.blocks;
   std::vector<float> d;
   d.reserve(static_cast<std::size_t>(hog_descriptor_size(p)));
   for (int by = 0; by < window_blocks_y(p); ++by) {
@@ -402,8 +421,9 @@ Result<HogSvmModel> load_hog_svm_model(const std::string& path) {
   }
 }
 
-Result<std::vector<ScoredWindow>> scan_windows(const HogSvmModel& model, const cv::Mat& image, const DetectOptions& options,
-                                               double min_probability) {
+namespace {
+Result<std::vector<ScoredWindow>> scan(const HogSvmModel& model, const cv::Mat& image, const DetectOptions& options,
+                                       double min_probability, std::vector<LevelScratch>& scratch) {
   SURROUND_RETURN_IF_ERROR(validate(options));
   SURROUND_RETURN_IF_ERROR(check_model(model));
   if (image.empty()) return invalid_argument("detect: the image is empty");
@@ -433,16 +453,19 @@ Result<std::vector<ScoredWindow>> scan_windows(const HogSvmModel& model, const c
   const bool larger_is_better = model.platt.a < 0;
 
   std::vector<std::vector<ScoredWindow>> per_level(scales.size());
+  if (scratch.size() < scales.size()) scratch.resize(scales.size());
   cv::parallel_for_(cv::Range(0, static_cast<int>(scales.size())), [&](const cv::Range& range) {
     for (int li = range.start; li < range.end; ++li) {
       const double s = scales[static_cast<std::size_t>(li)];
+      LevelScratch& sc = scratch[static_cast<std::size_t>(li)];
       cv::Mat level;
       const cv::Size size(static_cast<int>(grey.cols / s), static_cast<int>(grey.rows / s));
       if (size.width < p.window_px.width || size.height < p.window_px.height) continue;
       if (size == grey.size()) {
         level = grey;
       } else {
-        cv::resize(grey, level, size, 0, 0, cv::INTER_LINEAR);
+        cv::resize(grey, sc.level, size, 0, 0, cv::INTER_LINEAR);
+        level = sc.level;
       }
       const double sx = static_cast<double>(grey.cols) / size.width, sy = static_cast<double>(grey.rows) / size.height;
       // Pad by whole cells so the cell grid stays aligned with the unpadded level.
@@ -450,11 +473,11 @@ Result<std::vector<ScoredWindow>> scan_windows(const HogSvmModel& model, const c
       const int pad_left = region.x == 0 ? pad_px : 0;
       const int pad_right = region.x + region.width == image.cols ? pad_px : 0;
       if (pad_left > 0 || pad_right > 0) {
-        cv::Mat padded;
-        cv::copyMakeBorder(level, padded, 0, 0, pad_left, pad_right, cv::BORDER_REPLICATE);
-        level = padded;
+        cv::copyMakeBorder(level, sc.padded, 0, 0, pad_left, pad_right, cv::BORDER_REPLICATE);
+        level = sc.padded;
       }
-      const BlockMap m = compute_blocks(level, p);
+      compute_blocks(level, p, sc);
+      const BlockMap& m = sc.blocks;
       const int wbx = window_blocks_x(p), wby = window_blocks_y(p);
       auto& found = per_level[static_cast<std::size_t>(li)];
       for (int by = 0; by + wby <= m.blocks_y; ++by) {
@@ -473,6 +496,13 @@ Result<std::vector<ScoredWindow>> scan_windows(const HogSvmModel& model, const c
   });
   for (auto& v : per_level) out.insert(out.end(), v.begin(), v.end());
   return out;
+}
+}  // namespace
+
+Result<std::vector<ScoredWindow>> scan_windows(const HogSvmModel& model, const cv::Mat& image, const DetectOptions& options,
+                                               double min_probability) {
+  std::vector<LevelScratch> scratch;
+  return scan(model, image, options, min_probability, scratch);
 }
 
 std::unique_ptr<VehicleDetector> create_hog_svm_detector(HogSvmModel model) {

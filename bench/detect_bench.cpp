@@ -1,0 +1,181 @@
+// surround-bench-detect: vehicle detection time per frame at the seed's 704x480, for our HOG-SVM
+// model and the peer Haar cascade on the same real frames.
+//
+//   surround-bench-detect [--video FILE] [--model FILE] [--peer FILE] [--frames N] [--size WxH]
+// Prints ms/frame (mean, median, 99th percentile) for each detector, the machine load and the
+// threads used, and checks the result is still sane: the HOG-SVM model must report between
+// --min-detections and --max-detections per frame on average at p >= 0.5 (exit 1 if not).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <string>
+#include <vector>
+
+#include "surround/detect/vehicle_detector.hpp"
+
+namespace fs = std::filesystem;
+using namespace surround;
+
+namespace {
+
+int fail(const std::string& m) {
+  std::cerr << "surround-bench-detect: " << m << "\n";
+  return 2;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
+}
+
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string a, b, c;
+  in >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
+fs::path data_dir() {
+  if (const char* env = std::getenv("SURROUND_DATA")) return env;
+  return "../shared/data";
+}
+
+fs::path models_dir() {
+  if (const char* env = std::getenv("SURROUND_MODELS")) return env;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path("models") : exe.parent_path().parent_path().parent_path() / "models";
+}
+
+struct Timing {
+  std::vector<double> ms;
+  long detections = 0;
+};
+
+Result<Timing> run(detect::VehicleDetector& d, const std::vector<cv::Mat>& frames, const detect::DetectOptions& o,
+                   int repeat) {
+  Timing t;
+  for (int r = 0; r < repeat; ++r) {
+    for (const auto& f : frames) {
+      const auto t0 = std::chrono::steady_clock::now();
+      auto dets = d.detect(f, o);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      if (!dets.ok()) return dets.status();
+      if (r == repeat - 1) {
+        t.ms.push_back(ms);
+        for (const auto& x : *dets) t.detections += x.score >= 0.5;
+      }
+    }
+  }
+  return t;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string video = (data_dir() / "udacity-clips" / "project_video_shadow.mp4").string();
+  std::string model = (models_dir() / "hog_svm_vehicle.yml").string();
+  std::string peer = (data_dir() / "peer-haar" / "cars.xml").string();
+  int width = 704, height = 480, n_frames = 100, repeat = 2, horizon = 250, max_width = 400;
+  double min_detections = 0.5, max_detections = 10, scale_factor = 1.2, score_threshold = 0.0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has = i + 1 < argc;
+    if (a == "--help" || a == "-h") {
+      std::cout << "usage: surround-bench-detect [--video FILE] [--model FILE] [--peer FILE|none] [--frames N]\n"
+                   "         [--size WxH] [--repeat N] [--horizon ROW] [--max-width PX] [--scale-factor F] [--score-threshold S]\n"
+                   "         [--min-detections F] [--max-detections F]\n"
+                   "  --video FILE        default $SURROUND_DATA/udacity-clips/project_video_shadow.mp4\n"
+                   "  --model FILE        default models/hog_svm_vehicle.yml ($SURROUND_MODELS overrides)\n"
+                   "  --peer FILE|none    the comparison cascade, default $SURROUND_DATA/peer-haar/cars.xml\n"
+                   "  --frames N          frames read from the video, default 100\n"
+                   "  --size WxH          every frame resized to this first, default 704x480\n"
+                   "  --repeat N          passes over the frames, default 2 (only the last is timed)\n"
+                   "  --horizon ROW       [px] search rows >= ROW of the resized frame, default 250\n"
+                   "  --max-width PX      [px] widest window, default 400\n"
+                   "  --scale-factor F    pyramid step, default 1.2\n"
+                   "  --score-threshold S detections with score >= S only, default 0\n"
+                   "  --min-detections F  least mean HOG-SVM detections (p >= 0.5) per frame, default 0.5\n"
+                   "  --max-detections F  most, default 10\n";
+      return 0;
+    }
+    if (!has) return fail("unknown flag or missing value for '" + a + "' (see --help)");
+    const std::string v = argv[++i];
+    if (a == "--video") video = v;
+    else if (a == "--model") model = v;
+    else if (a == "--peer") peer = v;
+    else if (a == "--frames") n_frames = std::atoi(v.c_str());
+    else if (a == "--repeat") repeat = std::atoi(v.c_str());
+    else if (a == "--horizon") horizon = std::atoi(v.c_str());
+    else if (a == "--max-width") max_width = std::atoi(v.c_str());
+    else if (a == "--scale-factor") scale_factor = std::atof(v.c_str());
+    else if (a == "--score-threshold") score_threshold = std::atof(v.c_str());
+    else if (a == "--min-detections") min_detections = std::atof(v.c_str());
+    else if (a == "--max-detections") max_detections = std::atof(v.c_str());
+    else if (a == "--size") {
+      if (std::sscanf(v.c_str(), "%dx%d", &width, &height) != 2 || width < 96 || height < 72) {
+        return fail("--size needs WxH of at least 96x72 (e.g. 704x480)");
+      }
+    } else {
+      return fail("unknown flag '" + a + "' (see --help)");
+    }
+  }
+  if (n_frames < 1 || n_frames > 100000) return fail("--frames needs an integer in [1, 100000]");
+  if (repeat < 1 || repeat > 100) return fail("--repeat needs an integer in [1, 100]");
+
+  cv::VideoCapture cap(video);
+  if (!cap.isOpened()) return fail("cannot open video '" + video + "' (set SURROUND_DATA or give --video)");
+  std::vector<cv::Mat> frames;
+  cv::Mat f;
+  while (static_cast<int>(frames.size()) < n_frames && cap.read(f)) {
+    cv::Mat r;
+    cv::resize(f, r, cv::Size(width, height), 0, 0, cv::INTER_AREA);
+    frames.push_back(r);
+  }
+  if (frames.empty()) return fail("no frame decoded from '" + video + "'");
+
+  detect::DetectOptions o;
+  o.search_region = detect::below_horizon(horizon, cv::Size(width, height));
+  o.max_width_px = max_width;
+  o.scale_factor = scale_factor;
+  o.score_threshold = score_threshold;
+  if (const Status st = detect::validate(o); !st.ok()) return fail(st.message());
+
+  std::printf("frames %zu of %s at %dx%d, search rows >= %d, max width %d px, step %.2f, OpenCV threads %d, cores %d\n",
+              frames.size(), fs::path(video).filename().c_str(), width, height, horizon, max_width, scale_factor,
+              cv::getNumThreads(), cv::getNumberOfCPUs());
+  std::printf("load average before: %s\n", load_average().c_str());
+  auto ours = detect::load_detector(model);
+  if (!ours.ok()) return fail(ours.status().message());
+  auto t = run(**ours, frames, o, repeat);
+  if (!t.ok()) return fail(t.status().message());
+  const double per_frame = static_cast<double>(t->detections) / static_cast<double>(frames.size());
+  std::printf("%-8s %-40s mean %6.2f  p50 %6.2f  p99 %6.2f ms/frame  detections(p>=0.5)/frame %.2f\n",
+              (*ours)->name().c_str(), fs::path(model).filename().c_str(), cv::mean(t->ms)[0], percentile(t->ms, 0.5),
+              percentile(t->ms, 0.99), per_frame);
+  if (peer != "none") {
+    auto theirs = detect::load_detector(peer);
+    if (!theirs.ok()) return fail(theirs.status().message());
+    auto tp = run(**theirs, frames, o, repeat);
+    if (!tp.ok()) return fail(tp.status().message());
+    std::printf("%-8s %-40s mean %6.2f  p50 %6.2f  p99 %6.2f ms/frame  detections(p>=0.5)/frame %.2f\n",
+                (*theirs)->name().c_str(), fs::path(peer).filename().c_str(), cv::mean(tp->ms)[0],
+                percentile(tp->ms, 0.5), percentile(tp->ms, 0.99),
+                static_cast<double>(tp->detections) / static_cast<double>(frames.size()));
+  }
+  std::printf("load average after: %s\n", load_average().c_str());
+  if (per_frame < min_detections || per_frame > max_detections) {
+    std::fprintf(stderr, "surround-bench-detect: %.2f HOG-SVM detections per frame is outside [%.2f, %.2f]\n", per_frame,
+                 min_detections, max_detections);
+    return 1;
+  }
+  return 0;
+}
