@@ -1,0 +1,98 @@
+// surround-al end to end: --quick on the real data (skips without SURROUND_DATA, default
+// ../shared/data) writes every row, the tables and readable plots; bad flags are one-line errors.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path data_dir() {
+  if (const char* env = std::getenv("SURROUND_DATA")) return env;
+  return fs::path(SURROUND_SOURCE_DIR) / ".." / "shared" / "data";
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+#ifdef SURROUND_AL_BIN
+// Runs surround-al with `args`; returns the exit code, stderr in *err.
+int run_al(const std::string& args, const fs::path& dir, std::string* err) {
+  const fs::path err_file = dir / "stderr.txt";
+  const std::string cmd = std::string(SURROUND_AL_BIN) + " " + args + " > " + (dir / "stdout.txt").string() + " 2> " +
+                          err_file.string();
+  const int status = std::system(cmd.c_str());
+  *err = read(err_file);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("surround_al_tool_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(SurroundAl, BadFlagsAreOneLineErrorsNamingTheFlag) {
+  const fs::path dir = fresh_dir("flags");
+  std::string err;
+  EXPECT_EQ(run_al("--out " + (dir / "o").string() + " --sizes 100,x", dir, &err), 2);
+  EXPECT_NE(err.find("--sizes"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_EQ(run_al("--out " + (dir / "o").string() + " --epsilon 0.7", dir, &err), 2);
+  EXPECT_NE(err.find("--epsilon"), std::string::npos) << err;
+  EXPECT_EQ(run_al("--out " + (dir / "o").string() + " --families svm", dir, &err), 2);
+  EXPECT_NE(err.find("--families"), std::string::npos) << err;
+  EXPECT_EQ(run_al("--sizes 10", dir, &err), 2);
+  EXPECT_NE(err.find("--out"), std::string::npos) << err;
+  fs::remove_all(dir);
+}
+
+TEST(SurroundAl, QuickRunWritesEveryRowTablesAndPlots) {
+  const fs::path data = data_dir();
+  if (!fs::is_directory(data / "vehicles-64") || !fs::is_directory(data / "udacity-clips" / "gt")) {
+    GTEST_SKIP() << "no vehicles-64 / udacity-clips at " << data << " (set SURROUND_DATA)";
+  }
+  const fs::path dir = fresh_dir("quick");
+  std::string err;
+  ASSERT_EQ(run_al("--quick --data " + data.string() + " --out " + (dir / "out").string(), dir, &err), 0) << err;
+  const auto results = nlohmann::json::parse(read(dir / "out" / "results.json"));
+  ASSERT_EQ(results["rows"].size(), 8u);  // haar x 4 methods x sizes 40, 80
+  for (const auto& row : results["rows"]) {
+    EXPECT_EQ(row["positives"].get<int>() + row["negatives"].get<int>(), row["samples"].get<int>()) << row.dump();
+    const double tpr = row["eval"]["all"]["tpr"];
+    EXPECT_GE(tpr, 0.0);
+    EXPECT_LE(tpr, 1.0);
+    EXPECT_FALSE(row["eval"]["curve"].empty());
+    if (row["method"] == "confidence-labelled" || row["method"] == "passive") {
+      EXPECT_EQ(row["query_labelling_time_s"].get<double>(), 0.0);
+    } else {
+      EXPECT_GT(row["query_labelling_time_s"].get<double>(), 0.0);
+    }
+  }
+  const std::string tables = read(dir / "out" / "tables.md");
+  EXPECT_NE(tables.find("Query by misclassification"), std::string::npos);
+  EXPECT_NE(tables.find("Labelling time"), std::string::npos);
+  for (const char* png : {"al_haar_40_roc.png", "al_haar_80_fppf.png"}) {
+    const cv::Mat img = cv::imread((dir / "out" / png).string());
+    ASSERT_FALSE(img.empty()) << png;
+    EXPECT_EQ(img.cols, 940);
+  }
+  EXPECT_TRUE(fs::exists(dir / "out" / "archive" / "haar-misclassification-80" / "index.jsonl"));
+  fs::remove_all(dir);
+}
+#endif
+
+}  // namespace

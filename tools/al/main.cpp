@@ -1,0 +1,652 @@
+// surround-al: the seed's comparative study of active learning (Chapter 4) on our data. For every
+// detector family with a trainer and every query method (passive, query by confidence on labelled
+// and on unlabelled data, query by misclassification) at several training-set sizes, trains a
+// detector through core/learn's retraining rounds with the ground-truth oracle, evaluates it on the
+// hand-boxed udacity-clips frames, and writes rows (JSON), tables like Tables 4.2-4.7 (Markdown)
+// and recall vs 1-precision / recall vs FP/frame plots (PNG).
+//
+//   surround-al --out out/al                  # full study, defaults below
+//   surround-al --out /tmp/al-smoke --quick   # a smoke test on tiny sizes
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <optional>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "plots.hpp"
+#include "surround/detect/detection_metrics.hpp"
+#include "surround/detect/training_samples.hpp"
+#include "surround/learn/active_learning.hpp"
+#include "surround/learn/trainers.hpp"
+
+namespace fs = std::filesystem;
+using namespace surround;
+using namespace surround::learn;
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: surround-al --out DIR [options]\n"
+    "\n"
+    "Reproduces the seed's active-learning study (Chapter 4, Tables 4.2-4.7, Fig. 4.5): for every\n"
+    "detector family and query method and training-set size, trains a detector (core/learn retraining\n"
+    "rounds, ground-truth oracle with the documented time model), evaluates it on udacity-clips/gt\n"
+    "(shadow + small1) and writes DIR/results.json, DIR/tables.md, DIR/al_<family>_<size>_{roc,fppf}.png\n"
+    "and DIR/archive/<family>-<method>-<size>/ (the sample archive). Progress goes to stderr.\n"
+    "\n"
+    "Data (under --data, default $SURROUND_DATA or ../shared/data):\n"
+    "  labelled corpus     vehicles-64 vehicles/GTI_* and uiuc-cars pos-* (positives),\n"
+    "                      vehicles-64 non-vehicles/GTI and uiuc-cars neg-* (negatives)\n"
+    "  independent data    vehicles-64 vehicles/KITTI_extracted crops, uiuc-cars TestImages_Scale and\n"
+    "                      kitti-object frames (labels known only to the oracle)\n"
+    "  evaluation          udacity-clips/gt shadow + small1 annotated frames (never used for training)\n"
+    "  not used            vehicles-64 non-vehicles/Extras (cut from the evaluation video)\n"
+    "Options:\n"
+    "  --out DIR             output directory (required)\n"
+    "  --data DIR            data root\n"
+    "  --families LIST       comma-separated of: haar (default: every family built: haar)\n"
+    "  --methods LIST        comma-separated of passive, confidence-labelled, confidence-unlabelled,\n"
+    "                        misclassification (default: all four)\n"
+    "  --sizes LIST          training-set sizes, default 1000,2500,5000\n"
+    "  --initial N           initial passive set of the query methods, default 1000\n"
+    "  --rounds N            retraining rounds, default 1\n"
+    "  --epsilon E           Eq. 4.5 half-width, (0, 0.5], default 0.25\n"
+    "  --tau T               Eq. 4.7 overlap, [0, 1), default 0.5\n"
+    "  --frame-windows N     random windows per independent frame for the unlabelled query, default 100\n"
+    "  --horizon ROW         evaluation: search rows >= ROW [px] of the 1280x720 frames, default 380\n"
+    "  --min-width PX        narrowest window searched [px] (evaluation, independent frames), default 24\n"
+    "  --scale-factor F      pyramid step, (1, 4], default 1.1\n"
+    "  --haar-stages N       cascade stages, default 10 (Table 4.8: 15)\n"
+    "  --haar-features N     random subset of the Haar feature pool, default 4000 (0 = all 118398)\n"
+    "  --haar-max-weak N     stumps per stage at most, default 50\n"
+    "  --threads N           trainer threads, default 2\n"
+    "  --seed N              default 1\n"
+    "  --quick               smoke test: sizes 40,80, initial 40, small corpora, 4 stages, 3 frames per\n"
+    "                        clip, --min-width 96 --scale-factor 1.3\n"
+    "  --help                this text\n";
+
+int fail(const std::string& m) {
+  std::cerr << "surround-al: " << m << "\n";
+  return 2;
+}
+
+std::optional<long> parse_long(const std::string& t) {
+  if (t.empty()) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(t.c_str(), &end, 10);
+  if (errno != 0 || end != t.c_str() + t.size()) return std::nullopt;
+  return v;
+}
+
+std::optional<double> parse_double(const std::string& t) {
+  if (t.empty()) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(t.c_str(), &end);
+  if (errno != 0 || end != t.c_str() + t.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+struct Options {
+  fs::path out, data;
+  std::vector<std::string> families;
+  std::vector<QueryMethod> methods = {QueryMethod::kPassive, QueryMethod::kConfidenceLabelled,
+                                      QueryMethod::kConfidenceUnlabelled, QueryMethod::kMisclassification};
+  std::vector<std::size_t> sizes = {1000, 2500, 5000};
+  std::size_t initial = 1000;
+  int rounds = 1;
+  double epsilon = 0.25, tau = 0.5;
+  int frame_windows = 100;
+  int horizon = 380;
+  int min_width = 24;        // [px] narrowest window searched (evaluation and independent frames)
+  double scale_factor = 1.1; // pyramid step
+  int haar_stages = 10, haar_features = 4000, haar_max_weak = 50, threads = 2;
+  std::uint64_t seed = 1;
+  bool quick = false;
+};
+
+const std::vector<std::string> kFamilies = {"haar"};
+
+std::optional<int> parse_args(int argc, char** argv, Options& o) {
+  std::set<std::string> given;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (a == "--quick") {
+      o.quick = true;
+      continue;
+    }
+    if (i + 1 >= argc) return fail("unknown flag or missing value for '" + a + "' (see --help)");
+    const std::string v = argv[++i];
+    given.insert(a);
+    auto integer = [&](long lo, long hi, auto& out) -> bool {
+      const auto n = parse_long(v);
+      if (!n || *n < lo || *n > hi) return false;
+      out = static_cast<std::remove_reference_t<decltype(out)>>(*n);
+      return true;
+    };
+    bool ok = true;
+    std::string range;
+    if (a == "--out") o.out = v;
+    else if (a == "--data") o.data = v;
+    else if (a == "--families") {
+      o.families = split_list(v);
+      ok = !o.families.empty();
+      for (const auto& f : o.families) ok = ok && std::count(kFamilies.begin(), kFamilies.end(), f) > 0;
+      range = "a comma-separated list of: haar (the HOG-SVM trainer has no adapter yet)";
+    } else if (a == "--methods") {
+      o.methods.clear();
+      for (const auto& m : split_list(v)) {
+        auto parsed = parse_query_method(m);
+        if (!parsed.ok()) return fail("--methods: " + parsed.status().message());
+        o.methods.push_back(*parsed);
+      }
+      ok = !o.methods.empty();
+      range = "a comma-separated list of query methods";
+    } else if (a == "--sizes") {
+      o.sizes.clear();
+      for (const auto& s : split_list(v)) {
+        const auto n = parse_long(s);
+        if (!n || *n < 2 || *n > 1000000) return fail("--sizes: '" + s + "' is not a training-set size in [2, 1000000]");
+        o.sizes.push_back(std::size_t(*n));
+      }
+      ok = !o.sizes.empty();
+      range = "a comma-separated list of sizes";
+    } else if (a == "--initial") { ok = integer(2, 1000000, o.initial); range = "in [2, 1000000]"; }
+    else if (a == "--rounds") { ok = integer(1, 100, o.rounds); range = "in [1, 100]"; }
+    else if (a == "--frame-windows") { ok = integer(0, 100000, o.frame_windows); range = "in [0, 100000]"; }
+    else if (a == "--horizon") { ok = integer(0, 100000, o.horizon); range = "a row >= 0 [px]"; }
+    else if (a == "--min-width") { ok = integer(1, 100000, o.min_width); range = "in [1, 100000] [px]"; }
+    else if (a == "--scale-factor") {
+      const auto d = parse_double(v);
+      ok = d && *d > 1 && *d <= 4;
+      if (ok) o.scale_factor = *d;
+      range = "in (1, 4]";
+    } else if (a == "--haar-stages") { ok = integer(1, 50, o.haar_stages); range = "in [1, 50]"; }
+    else if (a == "--haar-features") { ok = integer(0, 10000000, o.haar_features); range = ">= 0"; }
+    else if (a == "--haar-max-weak") { ok = integer(1, 10000, o.haar_max_weak); range = "in [1, 10000]"; }
+    else if (a == "--threads") { ok = integer(1, 64, o.threads); range = "in [1, 64]"; }
+    else if (a == "--seed") { ok = integer(0, 2147483647L, o.seed); range = "an integer >= 0"; }
+    else if (a == "--epsilon") {
+      const auto d = parse_double(v);
+      ok = d && *d > 0 && *d <= 0.5;
+      if (ok) o.epsilon = *d;
+      range = "in (0, 0.5]";
+    } else if (a == "--tau") {
+      const auto d = parse_double(v);
+      ok = d && *d >= 0 && *d < 1;
+      if (ok) o.tau = *d;
+      range = "in [0, 1)";
+    } else {
+      return fail("unknown flag '" + a + "' (see --help)");
+    }
+    if (!ok) return fail(a + ": '" + v + "' is not valid; it must be " + range);
+  }
+  if (o.out.empty()) return fail("--out DIR is required (see --help)");
+  if (o.data.empty()) {
+    const char* env = std::getenv("SURROUND_DATA");
+    o.data = env ? fs::path(env) : fs::path("../shared/data");
+  }
+  if (o.families.empty()) o.families = kFamilies;
+  if (o.quick) {
+    if (!given.count("--sizes")) o.sizes = {40, 80};
+    if (!given.count("--initial")) o.initial = 40;
+    if (!given.count("--haar-stages")) o.haar_stages = 4;
+    if (!given.count("--min-width")) o.min_width = 96;
+    if (!given.count("--scale-factor")) o.scale_factor = 1.3;
+    if (!given.count("--haar-features")) o.haar_features = 300;
+    if (!given.count("--haar-max-weak")) o.haar_max_weak = 10;
+    if (!given.count("--frame-windows")) o.frame_windows = 20;
+  }
+  return std::nullopt;
+}
+
+// ------------------------------------------------------------------ data
+
+Sample to_sample(const detect::LabelledCrop& c) {
+  Sample s;
+  s.crop = c.image;
+  s.label = c.label > 0 ? Label::kPositive : Label::kNegative;
+  s.provenance = {c.file, c.frame, cv::Rect2d(c.box_px)};
+  return s;
+}
+
+Status add_folder(std::vector<detect::LabelledCrop>& into, const fs::path& dir, int label, const std::string& prefix,
+                  int max_per_group) {
+  detect::FolderOptions fo;
+  fo.name_prefix = prefix;
+  fo.max_per_group = max_per_group;
+  auto crops = detect::load_image_folder(dir.string(), label, fo);
+  if (!crops.ok()) return crops.status();
+  for (auto& c : *crops) into.push_back(std::move(c));
+  return {};
+}
+
+// uiuc-cars trueLocations_Scale.txt: "n: (row,col,width) ...", 100x40 windows scaled to width.
+Result<std::map<int, std::vector<detect::TruthBox>>> read_uiuc_truth(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) return not_found("cannot read '" + path.string() + "'");
+  std::map<int, std::vector<detect::TruthBox>> truth;
+  std::string line;
+  const std::regex box(R"(\((-?\d+),(-?\d+),(\d+)\))");
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    const auto colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    const auto id = parse_long(line.substr(0, colon));
+    if (!id) return data_loss(path.string() + " line " + std::to_string(n) + ": no image number");
+    auto& boxes = truth[int(*id)];
+    for (std::sregex_iterator it(line.begin() + long(colon), line.end(), box), end; it != end; ++it) {
+      const double row = std::stod((*it)[1]), col = std::stod((*it)[2]), w = std::stod((*it)[3]);
+      boxes.push_back({col, row, w, w * 0.4, true});
+    }
+  }
+  return truth;
+}
+
+// kitti-object label_2: Car/Van/Truck at least 20 px tall, truncation < 0.5 and occlusion <= 1 are
+// vehicles to find; other vehicles, Tram and DontCare are don't care.
+Result<std::vector<detect::TruthBox>> read_kitti_labels(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) return not_found("cannot read '" + path.string() + "'");
+  std::vector<detect::TruthBox> truth;
+  std::string type;
+  double trunc, alpha, l, t, r, b;
+  int occ;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    if (!(ls >> type >> trunc >> occ >> alpha >> l >> t >> r >> b)) continue;
+    const bool vehicle = type == "Car" || type == "Van" || type == "Truck";
+    if (!vehicle && type != "Tram" && type != "DontCare") continue;
+    const bool must = vehicle && b - t >= 20 && trunc < 0.5 && occ <= 1;
+    truth.push_back({l, t, r - l, b - t, must});
+  }
+  return truth;
+}
+
+struct Data {
+  Corpus corpus;
+  GroundTruthOracle oracle;
+  std::vector<detect::EvalFrame> eval_template;  // truth only; detections filled per detector
+  std::vector<cv::Mat> eval_images;
+  std::vector<std::string> eval_clip;            // "shadow" / "small1" per frame
+  std::map<std::string, std::size_t> counts;
+};
+
+Status load_data(const Options& o, Data& d) {
+  const fs::path v64 = o.data / "vehicles-64", uiuc = o.data / "uiuc-cars";
+  const int cap = o.quick ? 30 : 0;  // crops per folder in --quick
+  std::vector<detect::LabelledCrop> labelled;
+  for (const char* g : {"GTI_Far", "GTI_Left", "GTI_MiddleClose"}) {
+    SURROUND_RETURN_IF_ERROR(add_folder(labelled, v64 / "vehicles" / g, +1, "", cap));
+  }
+  SURROUND_RETURN_IF_ERROR(add_folder(labelled, uiuc / "TrainImages", +1, "pos-", cap));
+  SURROUND_RETURN_IF_ERROR(add_folder(labelled, v64 / "non-vehicles" / "GTI", -1, "", cap * 3));
+  SURROUND_RETURN_IF_ERROR(add_folder(labelled, uiuc / "TrainImages", -1, "neg-", cap));
+  for (const auto& c : labelled) {
+    d.corpus.labelled.push_back(to_sample(c));
+    ++d.counts[c.label > 0 ? "labelled_positives" : "labelled_negatives"];
+  }
+  std::vector<detect::LabelledCrop> kitti;
+  SURROUND_RETURN_IF_ERROR(add_folder(kitti, v64 / "vehicles" / "KITTI_extracted", +1, "", o.quick ? 100 : 0));
+  for (const auto& c : kitti) {
+    d.oracle.add_crop(c.file, Label::kPositive, c.image.size());
+    CropQuery q;
+    q.crop = c.image;
+    q.provenance = {c.file, -1, cv::Rect2d(0, 0, c.image.cols, c.image.rows)};
+    d.corpus.independent_crops.push_back(std::move(q));
+  }
+  d.counts["independent_crops"] = kitti.size();
+  auto uiuc_truth = read_uiuc_truth(uiuc / "trueLocations_Scale.txt");
+  if (!uiuc_truth.ok()) return uiuc_truth.status();
+  for (const auto& [id, boxes] : *uiuc_truth) {
+    if (o.quick && id >= 10) break;
+    const fs::path img = uiuc / "TestImages_Scale" / ("test-" + std::to_string(id) + ".pgm");
+    FrameQuery f;
+    f.image = cv::imread(img.string(), cv::IMREAD_COLOR);
+    if (f.image.empty()) return data_loss("cannot read '" + img.string() + "'");
+    f.file = img.string();
+    d.oracle.add_frame_truth(f.file, -1, boxes);
+    d.corpus.independent_frames.push_back(std::move(f));
+  }
+  for (const auto& e : fs::directory_iterator(o.data / "kitti-object" / "image_2")) {
+    const fs::path label = o.data / "kitti-object" / "label_2" / (e.path().stem().string() + ".txt");
+    auto truth = read_kitti_labels(label);
+    if (!truth.ok()) return truth.status();
+    FrameQuery f;
+    f.image = cv::imread(e.path().string(), cv::IMREAD_COLOR);
+    if (f.image.empty()) return data_loss("cannot read '" + e.path().string() + "'");
+    f.file = e.path().string();
+    d.oracle.add_frame_truth(f.file, -1, *truth);
+    d.corpus.independent_frames.push_back(std::move(f));
+  }
+  d.counts["independent_frames"] = d.corpus.independent_frames.size();
+
+  // Evaluation frames: only the hand-annotated frames of the two clips.
+  const fs::path clips = o.data / "udacity-clips";
+  for (const auto& [name, video] : std::vector<std::pair<std::string, std::string>>{
+           {"shadow", "project_video_shadow.mp4"}, {"small1", "test_small1.mp4"}}) {
+    auto ann = detect::load_mot_annotations((clips / "gt" / name / "gt.txt").string());
+    if (!ann.ok()) return ann.status();
+    std::vector<int> frames;
+    for (const auto& [f, boxes] : ann->frames) frames.push_back(f);
+    if (o.quick && frames.size() > 3) frames.resize(3);
+    SURROUND_RETURN_IF_ERROR(detect::for_each_video_frame((clips / video).string(), frames, [&](int f, const cv::Mat& img) {
+      detect::EvalFrame e;
+      for (const auto& b : ann->frames.at(f)) {
+        e.truth.push_back({b.box_px.x, b.box_px.y, b.box_px.width, b.box_px.height, b.must_detect});
+      }
+      d.eval_template.push_back(std::move(e));
+      d.eval_images.push_back(img.clone());
+      d.eval_clip.push_back(name);
+      return Status{};
+    }));
+  }
+  d.counts["evaluation_frames"] = d.eval_images.size();
+  return {};
+}
+
+// ------------------------------------------------------------------ evaluation
+
+struct Evaluation {
+  detect::DetectionCounts all, shadow, small1;  // at score threshold 0
+  std::vector<detect::CurvePoint> curve;         // both clips together
+  double ms_per_frame = 0;                       // [ms]
+};
+
+Result<Evaluation> evaluate(detect::VehicleDetector& detector, const Data& d, const detect::DetectOptions& options,
+                            int horizon) {
+  Evaluation ev;
+  std::vector<detect::EvalFrame> frames = d.eval_template;
+  std::vector<detect::EvalFrame> shadow, small1;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    detect::DetectOptions opt = options;
+    opt.search_region = detect::below_horizon(horizon, d.eval_images[i].size());
+    auto dets = detector.detect(d.eval_images[i], opt);
+    if (!dets.ok()) return dets.status();
+    frames[i].detections = *dets;
+    (d.eval_clip[i] == "shadow" ? shadow : small1).push_back(frames[i]);
+  }
+  ev.ms_per_frame = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
+                    std::max<std::size_t>(1, frames.size());
+  ev.all = detect::count_frames(frames);
+  ev.shadow = detect::count_frames(shadow);
+  ev.small1 = detect::count_frames(small1);
+  ev.curve = detect::detection_curve(frames);
+  return ev;
+}
+
+json counts_json(const detect::DetectionCounts& c) {
+  return {{"frames", c.frames},         {"vehicles", c.vehicles},   {"tp", c.true_positives},
+          {"fp", c.false_positives},    {"tpr", c.tpr()},           {"fdr", c.fdr()},
+          {"fp_per_frame", c.fp_per_frame()}, {"tp_per_frame", c.tp_per_frame()}, {"fp_per_object", c.fp_per_object()}};
+}
+
+// Lowest FP/frame of the curve among the points with TPR >= tpr; NaN if none.
+double fp_per_frame_at(const std::vector<detect::CurvePoint>& curve, double tpr) {
+  double best = NAN;
+  for (const auto& p : curve) {
+    if (p.counts.tpr() + 1e-12 >= tpr && (std::isnan(best) || p.counts.fp_per_frame() < best)) best = p.counts.fp_per_frame();
+  }
+  return best;
+}
+
+double max_tpr(const std::vector<detect::CurvePoint>& curve) {
+  double m = 0;
+  for (const auto& p : curve) m = std::max(m, p.counts.tpr());
+  return m;
+}
+
+struct Row {
+  std::string family;
+  QueryMethod method;
+  std::size_t samples = 0;
+  ActiveLearningResult result;
+  std::size_t total_data = 0;
+  double train_seconds = 0;  // [s]
+  Evaluation eval;
+};
+
+std::string hours(double seconds) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f h", seconds / 3600.0);
+  return b;
+}
+
+const char* pretty(QueryMethod m) {
+  switch (m) {
+    case QueryMethod::kPassive: return "Random samples (passive)";
+    case QueryMethod::kConfidenceLabelled: return "Labelled query by confidence";
+    case QueryMethod::kConfidenceUnlabelled: return "Unlabelled query by confidence";
+    case QueryMethod::kMisclassification: return "Query by misclassification";
+  }
+  return "?";
+}
+
+const char* legend(QueryMethod m) {
+  switch (m) {
+    case QueryMethod::kPassive: return "passive (random)";
+    case QueryMethod::kConfidenceLabelled: return "QBC labelled";
+    case QueryMethod::kConfidenceUnlabelled: return "QBC unlabelled";
+    case QueryMethod::kMisclassification: return "QBM";
+  }
+  return "?";
+}
+
+cv::Scalar colour(QueryMethod m) {
+  switch (m) {
+    case QueryMethod::kPassive: return {200, 80, 0};             // blue
+    case QueryMethod::kConfidenceLabelled: return {0, 160, 0};   // green
+    case QueryMethod::kConfidenceUnlabelled: return {0, 140, 255};  // orange
+    case QueryMethod::kMisclassification: return {0, 0, 210};    // red
+  }
+  return {0, 0, 0};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (const auto code = parse_args(argc, argv, o)) return *code;
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec) return fail("--out: cannot create '" + o.out.string() + "': " + ec.message());
+  if (!fs::is_directory(o.data / "vehicles-64")) {
+    return fail("--data: no vehicles-64/ under '" + o.data.string() + "' (set --data or SURROUND_DATA)");
+  }
+
+  Data d;
+  std::cerr << "surround-al: loading data from " << o.data << "\n";
+  if (const Status st = load_data(o, d); !st.ok()) return fail(st.message());
+  for (const auto& [k, v] : d.counts) std::cerr << "  " << k << ": " << v << "\n";
+
+  std::vector<Row> rows;
+  for (const auto& family : o.families) {
+    for (const std::size_t size : o.sizes) {
+      for (const QueryMethod method : o.methods) {
+        std::unique_ptr<DetectorTrainer> trainer;
+        if (family == "haar") {
+          HaarTrainerOptions h;
+          h.cascade.num_stages = o.haar_stages;
+          h.cascade.max_features = o.haar_features;
+          h.cascade.max_weak_per_stage = o.haar_max_weak;
+          h.cascade.num_threads = o.threads;
+          h.cascade.seed = unsigned(o.seed);
+          trainer = create_haar_trainer(h);
+        }
+        ActiveLearningParams p;
+        p.method = method;
+        p.samples = size;
+        p.initial_size = o.initial;
+        p.rounds = o.rounds;
+        p.confidence.epsilon = o.epsilon;
+        p.confidence.tau = o.tau;
+        p.windows_per_frame = o.frame_windows;
+        p.seed = o.seed;
+        p.detect.min_width_px = o.min_width;
+        p.detect.scale_factor = o.scale_factor;
+        std::cerr << "surround-al: " << family << " " << query_method_name(method) << " " << size << "\n";
+        const fs::path archive_dir = o.out / "archive" / (family + "-" + query_method_name(method) + "-" + std::to_string(size));
+        fs::remove_all(archive_dir, ec);
+        auto archive = SampleArchive::open(archive_dir.string());
+        if (!archive.ok()) return fail(archive.status().message());
+        GroundTruthOracle& oracle = d.oracle;
+        const auto t0 = std::chrono::steady_clock::now();
+        auto result = run_active_learning(*trainer, d.corpus, oracle, p, &*archive, &std::cerr);
+        if (!result.ok()) return fail(family + " " + query_method_name(method) + " " + std::to_string(size) + ": " + result.status().message());
+        Row row;
+        row.family = family;
+        row.method = method;
+        row.samples = size;
+        row.train_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        row.total_data = result->initial_size;
+        for (const auto& s : result->training_set) row.total_data += s.round >= 1 || method == QueryMethod::kPassive;
+        auto ev = evaluate(*result->detector, d, p.detect, o.horizon);
+        if (!ev.ok()) return fail(ev.status().message());
+        row.eval = *ev;
+        row.result = std::move(*result);
+        std::cerr << "  -> TPR " << row.eval.all.tpr() << "  FP/frame " << row.eval.all.fp_per_frame() << "  FDR "
+                  << row.eval.all.fdr() << "  (" << row.train_seconds << " s training, " << row.eval.ms_per_frame
+                  << " ms/frame)\n";
+        rows.push_back(std::move(row));
+      }
+    }
+  }
+
+  // results.json
+  json out;
+  out["command"] = [&] {
+    std::string c;
+    for (int i = 0; i < argc; ++i) c += std::string(i ? " " : "") + argv[i];
+    return c;
+  }();
+  out["data_counts"] = d.counts;
+  out["time_model"] = {{"corpus_label_s", d.oracle.time_model().corpus_label}, {"click_s", d.oracle.time_model().click},
+                       {"draw_box_s", d.oracle.time_model().draw_box},     {"frame_look_s", d.oracle.time_model().frame_look},
+                       {"crop_decision_s", d.oracle.time_model().crop_decision}, {"mark_crop_s", d.oracle.time_model().mark_crop}};
+  for (const auto& r : rows) {
+    json j;
+    j["family"] = r.family;
+    j["method"] = query_method_name(r.method);
+    j["samples"] = r.samples;
+    j["positives"] = r.result.positives;
+    j["negatives"] = r.result.negatives;
+    j["initial_size"] = r.result.initial_size;
+    j["total_data"] = r.total_data;
+    j["corpus_labelling_time_s"] = r.result.corpus_labelling_time;
+    j["query_labelling_time_s"] = r.result.query_labelling_time;
+    j["train_seconds"] = r.train_seconds;
+    for (const auto& rr : r.result.rounds) {
+      j["rounds"].push_back({{"round", rr.round}, {"candidates", rr.candidates}, {"positives", rr.positives},
+                             {"negatives", rr.negatives}, {"topped_up", rr.topped_up}, {"tp", rr.true_positives},
+                             {"fp", rr.false_positives}, {"missed", rr.missed}, {"labelling_time_s", rr.labelling_time},
+                             {"effective_epsilon", rr.effective_epsilon}});
+    }
+    j["eval"] = {{"all", counts_json(r.eval.all)}, {"shadow", counts_json(r.eval.shadow)}, {"small1", counts_json(r.eval.small1)},
+                 {"ms_per_frame", r.eval.ms_per_frame}};
+    for (const auto& p : r.eval.curve) {
+      j["eval"]["curve"].push_back({{"score_threshold", p.score_threshold}, {"tpr", p.counts.tpr()}, {"fdr", p.counts.fdr()},
+                                    {"fp_per_frame", p.counts.fp_per_frame()}});
+    }
+    out["rows"].push_back(j);
+  }
+
+  // tables.md and plots
+  std::ostringstream md;
+  md << "# surround-al results\n\n`" << out["command"].get<std::string>() << "`\n\n";
+  md << "Evaluation: udacity-clips/gt shadow + small1, " << d.eval_images.size()
+     << " annotated frames, rows >= " << o.horizon << " px, windows >= " << o.min_width << " px wide, pyramid step "
+     << o.scale_factor << ", score threshold 0 (every detection). Labelling time: "
+        "passive and corpus samples projected at " << d.oracle.time_model().corpus_label
+     << " s a sample (seed Table 4.7); queried samples charged by the ground-truth oracle's time model.\n";
+  for (const auto& family : o.families) {
+    for (const std::size_t size : o.sizes) {
+      md << "\n## " << family << ", " << size << " samples\n\n";
+      md << "| Method | Data samples (pos/neg) | Total data | Labelling time | Total time | Indep. samples? | TPR | FDR | FP/frame | TP/frame |\n";
+      md << "|---|---|---|---|---|---|---|---|---|---|\n";
+      std::vector<al::Series> roc, fppf;
+      double fp_max = 0.5;
+      const Row* passive = nullptr;
+      const Row* qbm = nullptr;
+      for (const auto& r : rows) {
+        if (r.family != family || r.samples != size) continue;
+        if (r.method == QueryMethod::kPassive) passive = &r;
+        if (r.method == QueryMethod::kMisclassification) qbm = &r;
+        const bool independent = r.method == QueryMethod::kConfidenceUnlabelled || r.method == QueryMethod::kMisclassification;
+        const double labelling = r.method == QueryMethod::kPassive ? r.result.corpus_labelling_time : r.result.query_labelling_time;
+        char cells[256];
+        std::snprintf(cells, sizeof cells, "%.3f | %.3f | %.3f | %.3f", r.eval.all.tpr(), r.eval.all.fdr(),
+                      r.eval.all.fp_per_frame(), r.eval.all.tp_per_frame());
+        md << "| " << pretty(r.method) << " | " << r.samples << " (" << r.result.positives << "/" << r.result.negatives
+           << ") | " << r.total_data << " | " << hours(labelling) << (r.method == QueryMethod::kPassive ? " [projected]" : "")
+           << " | " << hours(r.result.corpus_labelling_time + r.result.query_labelling_time) << " | "
+           << (independent ? "Yes" : "No") << " | " << cells << " |\n";
+        al::Series a{legend(r.method), colour(r.method), {}}, b = a;
+        for (auto it = r.eval.curve.rbegin(); it != r.eval.curve.rend(); ++it) {
+          a.points.emplace_back(it->counts.fdr(), it->counts.tpr());
+          b.points.emplace_back(it->counts.fp_per_frame(), it->counts.tpr());
+          fp_max = std::max(fp_max, it->counts.fp_per_frame());
+        }
+        roc.push_back(std::move(a));
+        fppf.push_back(std::move(b));
+      }
+      if (passive && qbm) {
+        const double t = std::min(max_tpr(passive->eval.curve), max_tpr(qbm->eval.curve));
+        const double fp_p = fp_per_frame_at(passive->eval.curve, t), fp_q = fp_per_frame_at(qbm->eval.curve, t);
+        char line[256];
+        if (t > 0) {
+          std::snprintf(line, sizeof line,
+                        "\nAt equal TPR %.3f (the highest both reach): passive %.3f FP/frame, query by misclassification "
+                        "%.3f FP/frame, ratio %.2fx (target >= 3x).\n",
+                        t, fp_p, fp_q, fp_q > 0 ? fp_p / fp_q : INFINITY);
+        } else {
+          std::snprintf(line, sizeof line, "\nNo equal-TPR comparison: passive or query by misclassification finds no vehicle.\n");
+        }
+        md << line;
+      }
+      const std::string stem = "al_" + family + "_" + std::to_string(size);
+      const std::string title = family + ", " + std::to_string(size) + " samples, udacity-clips gt";
+      cv::imwrite((o.out / (stem + "_roc.png")).string(),
+                  al::draw_plot({"Recall vs 1-precision: " + title, "1 - precision (FDR)", "recall (TPR)", 1.0, 1.0}, roc));
+      cv::imwrite((o.out / (stem + "_fppf.png")).string(),
+                  al::draw_plot({"Recall vs FP/frame: " + title, "false positives per frame", "recall (TPR)",
+                                 std::ceil(fp_max * 2) / 2, 1.0},
+                                fppf));
+    }
+  }
+  std::ofstream(o.out / "results.json") << out.dump(1) << "\n";
+  std::ofstream(o.out / "tables.md") << md.str();
+  std::cout << md.str();
+  std::cerr << "surround-al: wrote " << (o.out / "results.json") << ", " << (o.out / "tables.md") << " and the plots\n";
+  return 0;
+}
