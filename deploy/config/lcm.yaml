@@ -13,13 +13,22 @@ lcm:
   infeasible_cost: 1000.0      # cost of a cell no bounded acceleration makes safe, [1, 1e9]
   max_valid_cost: 60.0         # a recommendation costing more is invalid; below infeasible_cost, [0, 1e9]
   # RSS feasibility (longitudinal, Shalev-Shwartz et al. 2017; same values as core/lcm_eval's judge):
-  # a target-lane cell is infeasible when a target-lane gap is below the RSS distance when the change
-  # starts or rss_lane_change_duration later.
+  # a target-lane cell is infeasible when a target-lane gap falls below the RSS distance at any
+  # instant of the change, the other vehicles braking (ahead) or speeding up (behind) at
+  # rss_other_accel; beyond the sensors' reach an unseen vehicle is assumed at the edge.
   rss_enabled: true            # false: only the Eq. 7.12 headway rule
   rss_response_time: 1.0       # [s] rho, [0, 5]
   rss_max_accel: 3.5           # [m/s^2] the rear car's worst acceleration during rho, [0, 10]
   rss_min_brake: 4.0           # [m/s^2] braking the rear car is sure to manage, [0.5, 15]
   rss_max_brake: 8.0           # [m/s^2] the hardest the front car might brake, [0.5, 15]
   rss_lane_change_duration: 6.0  # [s] change start to end (the simulator's 4-6 s, longest), [0, 20]
+  rss_check_period: 0.25       # [s] instants checked during the change, [0.01, 2]
+  rss_other_accel: 0.3         # [m/s^2] others' adversarial acceleration toward the ego, [0, 5]
+  rss_ego_change_accel: 1.0    # [m/s^2] the ego's own speed change during the change, toward the other, [0, 5]
+  observed_range_ahead: 100.0  # [m] the sensors see the target lane this far ahead (front lidar), [0, 1000]
+  observed_range_behind: 80.0  # [m] ... and this far behind (rear radars), [0, 1000]
+  unseen_closing_speed: 2.0    # [m/s] an unseen vehicle at the edge closes on the ego this fast, [0, 30]
+  lane_entry_speed: 0.3        # [m/s] a neighbour drifting toward a lane this fast counts in it, [0, 5]
+  lane_entry_margin: 0.4       # [m] ... as does one whose side is this close to it, [0, 3]
   ego_length: 4.8              # [m], [1, 30]
   ego_centre_z: 1.4            # [m] rear axle (ego frame origin) to the ego's centre, forward, [-10, 10]

@@ -22,6 +22,9 @@ constexpr const char* kUsage =
     "  --duration-per-scenario SEC   simulated seconds per scenario, default 60, (1, 3600]\n"
     "  --threads N                   scenarios in parallel, default 2\n"
     "  --classes a,b                 subset of merge,free-flow,dense,urban\n"
+    "  --density-scale X             traffic density relative to each class's preset, default 0.35, [0, 3]\n"
+    "  --long-range-radar M          reach of the added forward and backward long-range radars [m],\n"
+    "                                default 200; 0 = the default sensors only\n"
     "  --lcm-safe-time-gap SEC       recommender's t_s (LcmParams::safe_time_gap), default 1\n"
     "  --lcm-min-gap M               recommender's min_gap [m], default 2\n"
     "  --lcm-ttc-threshold SEC       recommender's tau [s], default 5\n"
@@ -79,6 +82,12 @@ int main(int argc, char** argv) {
     } else if (flag == "--threads") {
       if (!parse_double(value, v) || v < 1 || v > 256 || v != std::floor(v)) return fail("--threads must be a whole number in [1, 256]");
       params.threads = static_cast<int>(v);
+    } else if (flag == "--density-scale") {
+      if (!number(0, 3)) return 2;
+      params.density_scale = v;
+    } else if (flag == "--long-range-radar") {
+      if (!number(0, 500) || (v != 0 && v < 20)) return fail("--long-range-radar must be 0 (none) or a range in [20, 500] m");
+      params.long_range_radar_range = v;
     } else if (flag == "--classes") {
       classes.clear();
       std::size_t start = 0;

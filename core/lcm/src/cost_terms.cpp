@@ -54,24 +54,53 @@ double rss_min_safe_distance(double rear_speed, double front_speed, double respo
 
 bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_ego, double acceleration, double time,
                         const LcmParams& params) {
-  // The ego's travel under `acceleration` for `time`, stopping rather than reversing.
-  double ego_speed = v_ego + acceleration * time;  // [m/s]
-  double ego_travel = v_ego * time + 0.5 * acceleration * time * time;  // [m]
-  if (ego_speed < 0.0) {
-    ego_speed = 0.0;
-    ego_travel = acceleration < 0.0 ? v_ego * v_ego / (-2.0 * acceleration) : 0.0;
-  }
-  const double half_lengths = 0.5 * (params.ego_length + other_length);  // [m]
-  auto safe_at = [&](double offset) {  // offset [m]: the vehicle's centre relative to the ego's
-    const double gap = std::abs(offset) - half_lengths;
-    const double d_min = offset >= 0.0 ? rss_min_safe_distance(ego_speed, v_o, params)
-                                       : rss_min_safe_distance(v_o, ego_speed, params);
-    return gap >= d_min;
+  const bool ahead = x_o >= 0.0;
+  // The ego's speed and travel at t: `acceleration` until `time`; during the change its driver may
+  // speed up (toward a vehicle ahead) or slow down (toward one behind) by rss_ego_change_accel.
+  // Never reversing.
+  auto ego_at = [&](double t, double& speed, double& travel) {
+    const double t_prep = std::min(t, time);
+    double v_end = v_ego + acceleration * t_prep;
+    double prep_travel = v_ego * t_prep + 0.5 * acceleration * t_prep * t_prep;
+    if (v_end < 0.0) {
+      v_end = 0.0;
+      prep_travel = acceleration < 0.0 ? v_ego * v_ego / (-2.0 * acceleration) : 0.0;
+    }
+    const double t_change = t - t_prep;
+    const double a_change = ahead ? params.rss_ego_change_accel : -params.rss_ego_change_accel;  // [m/s^2]
+    speed = v_end + a_change * t_change;
+    travel = prep_travel + v_end * t_change + 0.5 * a_change * t_change * t_change;
+    if (speed < 0.0) {
+      speed = 0.0;
+      travel = prep_travel + (params.rss_ego_change_accel > 0.0 ? v_end * v_end / (2.0 * params.rss_ego_change_accel) : 0.0);
+    }
   };
-  const double start = x_o + v_o * time - ego_travel;
-  const double end = start + (v_o - ego_speed) * params.rss_lane_change_duration;
-  if ((start >= 0.0) != (end >= 0.0)) return false;  // one passes the other during the change
-  return safe_at(start) && safe_at(end);
+  // The other vehicle's speed and travel at t under its adversarial acceleration (floored at 0).
+  const double a_other = x_o >= 0.0 ? -params.rss_other_accel : params.rss_other_accel;  // [m/s^2]
+  auto other_at = [&](double t, double& speed, double& travel) {
+    speed = v_o + a_other * t;
+    travel = v_o * t + 0.5 * a_other * t * t;
+    if (speed < 0.0) {
+      speed = 0.0;
+      travel = v_o > 0.0 ? v_o * v_o / (2.0 * params.rss_other_accel) : 0.0;
+    }
+  };
+  const double half_lengths = 0.5 * (params.ego_length + other_length);  // [m]
+  const double duration = params.rss_lane_change_duration;
+  const int steps = std::max(1, static_cast<int>(std::ceil(duration / params.rss_check_period)));
+  for (int k = 0; k <= steps; ++k) {
+    const double t = time + duration * k / steps;  // [s] from now
+    double ego_speed = 0.0, ego_travel = 0.0, other_speed = 0.0, other_travel = 0.0;
+    ego_at(t, ego_speed, ego_travel);
+    other_at(t, other_speed, other_travel);
+    const double offset = x_o + other_travel - ego_travel;  // [m] centre to centre, ahead positive
+    if ((offset >= 0.0) != ahead) return false;             // one passes the other
+    const double gap = std::abs(offset) - half_lengths;
+    const double d_min = ahead ? rss_min_safe_distance(ego_speed, other_speed, params)
+                               : rss_min_safe_distance(other_speed, ego_speed, params);
+    if (gap < d_min) return false;
+  }
+  return true;
 }
 
 bool keeps_gap_while_preparing(double x_o, double v_o, double other_length, double v_ego, double acceleration,

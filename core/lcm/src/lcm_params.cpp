@@ -34,6 +34,14 @@ void visit(LcmParams& p, ParamCheck& c) {
   c.real("rss_min_brake", p.rss_min_brake, 0.5, 15.0);
   c.real("rss_max_brake", p.rss_max_brake, 0.5, 15.0);
   c.real("rss_lane_change_duration", p.rss_lane_change_duration, 0.0, 20.0);
+  c.real("rss_check_period", p.rss_check_period, 0.01, 2.0);
+  c.real("rss_other_accel", p.rss_other_accel, 0.0, 5.0);
+  c.real("rss_ego_change_accel", p.rss_ego_change_accel, 0.0, 5.0);
+  c.real("observed_range_ahead", p.observed_range_ahead, 0.0, 1000.0);
+  c.real("observed_range_behind", p.observed_range_behind, 0.0, 1000.0);
+  c.real("unseen_closing_speed", p.unseen_closing_speed, 0.0, 30.0);
+  c.real("lane_entry_speed", p.lane_entry_speed, 0.0, 5.0);
+  c.real("lane_entry_margin", p.lane_entry_margin, 0.0, 3.0);
   c.real("ego_length", p.ego_length, 1.0, 30.0);
   c.real("ego_centre_z", p.ego_centre_z, -10.0, 10.0);
   if (!c.status().ok()) return;

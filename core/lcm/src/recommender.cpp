@@ -1,6 +1,7 @@
 #include "surround/lcm/recommender.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "surround/lcm/cost_terms.hpp"
@@ -23,6 +24,7 @@ struct DirectionInput {
   const ManeuverContext* context = nullptr;
   const std::vector<LaneVehicle>* ego_lane = nullptr;
   const std::vector<LaneVehicle>* target_lane = nullptr;
+  const std::vector<LaneVehicle>* unseen = nullptr;  // assumed vehicles at the sensors' reach (RSS only)
   int target_lane_index = 0;  // -1 left, +1 right
   int direction = 1;          // +1 forward, -1 rearward
   double ego_speed = 0.0;     // [m/s]
@@ -88,6 +90,16 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j) {
     const double time = std::max(c.preparation_time, c.safe_time);                 // [s]
     for (const LaneVehicle& v : vehicles) {
       if (!keeps_rss_distance(v.offset, v.speed, v.length, in.ego_speed, acceleration, time, p)) feasible = false;
+    }
+    if (in.unseen) {
+      // An unseen vehicle stays behind (ahead of) the seen target-lane vehicle nearer the edge of
+      // the coverage: it matters only on a side of the ego where none is seen.
+      bool seen_ahead = false, seen_behind = false;
+      for (const LaneVehicle& v : vehicles) (v.offset >= 0.0 ? seen_ahead : seen_behind) = true;
+      for (const LaneVehicle& v : *in.unseen) {
+        if (v.offset >= 0.0 ? seen_ahead : seen_behind) continue;
+        if (!keeps_rss_distance(v.offset, v.speed, v.length, in.ego_speed, acceleration, time, p)) feasible = false;
+      }
     }
   }
   c.feasible = feasible;
@@ -188,11 +200,36 @@ std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double e
   // Vehicles by lane, relative to the ego's centre.
   const int m = map.lanes_per_side();
   std::vector<std::vector<LaneVehicle>> by_lane(2 * m + 1);
+  const dpdm::LaneGeometry& geometry = map.geometry();
+  std::array<double, dpdm::kMaxBoundaries> xs{}, xs_ahead{};  // [m] boundary x at z and z + 1 m
   for (const dpdm::MapObject& o : map.objects()) {
     if (o.lane == kLaneUnknown || o.lane < -m || o.lane > m) continue;
-    by_lane[o.lane + m].push_back({o.object.position.y() - params.ego_centre_z, o.object.velocity.y(), o.object.length});
+    const LaneVehicle vehicle{o.object.position.y() - params.ego_centre_z, o.object.velocity.y(), o.object.length};
+    by_lane[o.lane + m].push_back(vehicle);
+    // A vehicle about to enter a neighbouring lane is already there for the recommender: its side
+    // near that lane's edge, or its velocity relative to the lane's direction pointing to it.
+    const double z = o.object.position.y();
+    geometry.boundaries_x(z, xs.data());
+    geometry.boundaries_x(z + 1.0, xs_ahead.data());
+    const double left_edge = xs[o.lane + m], right_edge = xs[o.lane + m + 1];                     // [m]
+    const double slope = 0.5 * (xs_ahead[o.lane + m] + xs_ahead[o.lane + m + 1] - left_edge - right_edge);  // dx/dz
+    const double lateral_speed = o.object.velocity.x() - slope * o.object.velocity.y();  // [m/s] right positive
+    const double half_width = 0.5 * o.object.width;                                       // [m]
+    const bool to_left = o.object.position.x() - half_width - left_edge < params.lane_entry_margin ||
+                         lateral_speed < -params.lane_entry_speed;
+    const bool to_right = right_edge - (o.object.position.x() + half_width) < params.lane_entry_margin ||
+                          lateral_speed > params.lane_entry_speed;
+    if (to_left && o.lane - 1 >= -m) by_lane[o.lane - 1 + m].push_back(vehicle);
+    if (to_right && o.lane + 1 <= m) by_lane[o.lane + 1 + m].push_back(vehicle);
   }
   static const std::vector<LaneVehicle> kNone;
+  // Nothing is known beyond the sensors' reach: assume a vehicle right there, closing on the ego.
+  constexpr double kUnseenLength = 4.5;  // [m] a car
+  const double safe_speed = std::isfinite(ego_speed) ? std::max(ego_speed, 0.0) : 0.0;
+  const std::vector<LaneVehicle> unseen{
+      {params.observed_range_ahead + 0.5 * kUnseenLength, std::max(safe_speed - params.unseen_closing_speed, 0.0),
+       kUnseenLength},
+      {-params.observed_range_behind - 0.5 * kUnseenLength, safe_speed + params.unseen_closing_speed, kUnseenLength}};
 
   // The ego lane's cells cost the same for either side: evaluate them once per direction.
   std::array<std::vector<CellCost>, 2> ego_lane_costs;  // [0] forward, [1] rearward
@@ -216,7 +253,11 @@ std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double e
     sp.kind = context.merge_side && *context.merge_side == sp.side ? ManeuverKind::kMerge : ManeuverKind::kLaneChange;
     sp.lane_exists = m >= 1;
     sp.crossing_allowed = sp.lane_exists && map.crossing_allowed(sp.side);
-    const bool usable = inputs_sane && sp.lane_exists && map.updated();
+    const double target_end = sp.side == Side::kLeft ? context.left_lane_end : context.right_lane_end;  // [m]
+    const double needed = safe_speed * (params.preparation_time + params.rss_lane_change_duration) +
+                          params.observed_range_ahead;  // [m] the lane must go on at least this far
+    const bool target_continues = !(target_end < needed);
+    const bool usable = inputs_sane && sp.lane_exists && map.updated() && target_continues;
     DirectionInput in;
     in.map = &map;
     in.params = &params;
@@ -224,6 +265,7 @@ std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double e
     in.ego_lane = m >= 0 ? &by_lane[m] : &kNone;
     in.target_lane = sp.lane_exists ? &by_lane[target_lane + m] : &kNone;
     in.target_lane_index = target_lane;
+    in.unseen = &unseen;
     in.ego_speed = ego_speed;
     in.direction = 1;
     in.ego_lane_costs = &ego_lane_costs[0];

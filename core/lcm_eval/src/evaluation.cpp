@@ -30,6 +30,12 @@ Status validate(const EvalParams& p) {
   SURROUND_RETURN_IF_ERROR(range("decision_period", p.decision_period, 0.01, 10.0));
   SURROUND_RETURN_IF_ERROR(range("oracle_period", p.oracle_period, p.decision_period, 60.0));
   SURROUND_RETURN_IF_ERROR(range("threads", p.threads, 1, 256));
+  SURROUND_RETURN_IF_ERROR(range("density_scale", p.density_scale, 0.0, 3.0));
+  if (p.long_range_radar_range != 0.0) {
+    SURROUND_RETURN_IF_ERROR(range("long_range_radar_range", p.long_range_radar_range, 20.0, 500.0));
+    SURROUND_RETURN_IF_ERROR(range("long_range_radar_margin", p.long_range_radar_margin, 0.0,
+                                   p.long_range_radar_range - 10.0));
+  }
   SURROUND_RETURN_IF_ERROR(range("safety.rss.response_time", p.safety.rss.response_time, 0.0, 5.0));
   SURROUND_RETURN_IF_ERROR(range("safety.rss.max_acceleration", p.safety.rss.max_acceleration, 0.0, 10.0));
   SURROUND_RETURN_IF_ERROR(range("safety.rss.min_braking", p.safety.rss.min_braking, 0.1, 15.0));
@@ -110,12 +116,38 @@ void count(SystemStats& s, const Manoeuvre& m, const ManoeuvreOutcome& o) {
   if (o.rss_violation) ++s.rss_violations;
 }
 
+// A narrow-beam long-range radar on the bumper: forward (backward = false) or backward.
+sim::ObjectSensorParams long_range_radar(bool backward, double range) {
+  sim::ObjectSensorParams p = sim::default_radar_rear_left();
+  p.sensor_id = backward ? "radar_rear_long" : "radar_front_long";
+  p.mount_position = backward ? Eigen::Vector2d{0.0, -1.0} : Eigen::Vector2d{0.0, 3.8};
+  p.boresight = backward ? M_PI : 0.0;
+  p.field_of_view = 20.0 * M_PI / 180.0;
+  p.max_range = range;
+  p.lateral_noise = 0.4;
+  p.longitudinal_noise = 0.3;
+  p.clutter_rate = 0.1;
+  p.models_occlusion = true;
+  return p;
+}
+
+// A corner radar at the front bumper, looking sideways-forward: with the rear-side radars it closes
+// the default suite's blind spot beside the front half of the ego.
+sim::ObjectSensorParams front_corner_radar(bool left) {
+  sim::ObjectSensorParams p = sim::default_radar_rear_left();
+  p.sensor_id = left ? "radar_front_left" : "radar_front_right";
+  p.mount_position = {left ? -0.85 : 0.85, 3.6};
+  p.boresight = (left ? 60.0 : -60.0) * M_PI / 180.0;
+  return p;
+}
+
 // Oracle: some grid manoeuvre, legal and safe on ground truth. Forks share the preparation of
 // each acceleration across the timings.
 bool oracle_finds_safe(const sim::Simulator& sim, Side side, const EvalParams& params) {
-  const sim::World& w = sim.world();
-  const int target = w.ego().lane + (side == Side::kLeft ? -1 : +1);
-  if (!w.road->lane_exists(target, w.ego().station) || w.road->lane_end(target)) return false;
+  // Only where a change may be started now (the target lane exists, does not end, and the boundary
+  // is dashed here): the rule that a solid boundary blocks until it turns dashed holds for
+  // the oracle as for the system and the baselines.
+  if (!target_lane_open(sim.world(), side)) return false;
   std::vector<double> timings = params.oracle_timings;
   std::sort(timings.begin(), timings.end());
   for (double a : params.oracle_accelerations) {
@@ -145,6 +177,17 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
   SURROUND_RETURN_IF_ERROR(validate(params));
   auto config = sim::preset(preset_name, seed);
   if (!config.ok()) return config.status();
+  config->traffic.density *= params.density_scale;
+  lcm::LcmParams lcm_params = params.lcm;
+  if (params.long_range_radar_range > 0.0) {
+    config->sensors.object_sensors.push_back(long_range_radar(false, params.long_range_radar_range));
+    config->sensors.object_sensors.push_back(long_range_radar(true, params.long_range_radar_range));
+    config->sensors.object_sensors.push_back(front_corner_radar(true));
+    config->sensors.object_sensors.push_back(front_corner_radar(false));
+    const double reach = params.long_range_radar_range - params.long_range_radar_margin;  // [m]
+    lcm_params.observed_range_ahead = std::max(lcm_params.observed_range_ahead, reach);
+    lcm_params.observed_range_behind = std::max(lcm_params.observed_range_behind, reach);
+  }
   auto created = sim::Simulator::create(*config);
   if (!created.ok()) return created.status();
   sim::Simulator sim = std::move(created).value();
@@ -192,7 +235,14 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
       context.merge_side = Side::kLeft;  // the on-ramp joins the main road on its left
       context.ego_lane_end = *end - ego_vehicle.station + w.ego_rear_axle_to_center;
     }
-    const std::vector<Recommendation> recs = lcm::recommend(*map, speed, params.lcm, context);
+    // The lanes beside the ego that end (the on-ramp, once the ego has merged): known from the map.
+    if (const auto end = w.road->lane_end(ego_vehicle.lane - 1)) {
+      context.left_lane_end = *end - ego_vehicle.station + w.ego_rear_axle_to_center;
+    }
+    if (const auto end = w.road->lane_end(ego_vehicle.lane + 1)) {
+      context.right_lane_end = *end - ego_vehicle.station + w.ego_rear_axle_to_center;
+    }
+    const std::vector<Recommendation> recs = lcm::recommend(*map, speed, lcm_params, context);
 
     result.drive.speed_sum += ego_vehicle.speed;
     result.drive.speed_sq += ego_vehicle.speed * ego_vehicle.speed;

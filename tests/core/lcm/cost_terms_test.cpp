@@ -103,8 +103,10 @@ TEST(RssMinSafeDistance, MatchesDefinition1AndIsMonotone) {
   }
 }
 
-TEST(KeepsRssDistance, ChecksTheStartAndTheEndOfTheChange) {
-  const LcmParams p;
+TEST(KeepsRssDistance, ChecksEveryInstantOfTheChange) {
+  LcmParams p;
+  p.rss_other_accel = 0.0;  // everyone at constant speed for these known answers
+  p.rss_ego_change_accel = 0.0;
   // Equal speeds 25 m/s, no preparation: RSS wants 89.2 m bumper to bumper.
   EXPECT_FALSE(keeps_rss_distance(30.0, 25.0, 4.5, 25.0, 0.0, 0.0, p));
   EXPECT_TRUE(keeps_rss_distance(150.0, 25.0, 4.5, 25.0, 0.0, 0.0, p));
@@ -120,6 +122,27 @@ TEST(KeepsRssDistance, ChecksTheStartAndTheEndOfTheChange) {
   LcmParams off = p;
   off.rss_enabled = false;
   EXPECT_EQ(rss_min_safe_distance(25.0, 25.0, off), rss_min_safe_distance(25.0, 25.0, p));
+}
+
+TEST(KeepsRssDistance, AssumesTheOtherAndTheEgoDriftTowardEachOther) {
+  LcmParams still;
+  still.rss_other_accel = 0.0;
+  still.rss_ego_change_accel = 0.0;
+  const LcmParams drifting;  // defaults: the other 0.3 m/s^2, the ego 1.0 m/s^2 toward each other
+  // 150 m ahead at equal speeds is safe when nobody changes speed, not when they drift together:
+  // after 6 s the ego does 31 m/s and the leader 23.2 m/s, 122 m apart where RSS wants 148 m.
+  EXPECT_TRUE(keeps_rss_distance(150.0, 25.0, 4.5, 25.0, 0.0, 0.0, still));
+  EXPECT_FALSE(keeps_rss_distance(150.0, 25.0, 4.5, 25.0, 0.0, 0.0, drifting));
+  EXPECT_TRUE(keeps_rss_distance(250.0, 25.0, 4.5, 25.0, 0.0, 0.0, drifting));
+  // The same behind: the follower speeds up, the ego slows down.
+  EXPECT_TRUE(keeps_rss_distance(-135.0, 25.0, 4.5, 25.0, 0.0, 0.0, still));
+  EXPECT_FALSE(keeps_rss_distance(-135.0, 25.0, 4.5, 25.0, 0.0, 0.0, drifting));
+  // Monotone: more drift never makes an unsafe change safe.
+  for (double x = -300.0; x <= 300.0; x += 10.0) {
+    if (!keeps_rss_distance(x, 24.0, 4.5, 25.0, 0.0, 2.0, still)) {
+      EXPECT_FALSE(keeps_rss_distance(x, 24.0, 4.5, 25.0, 0.0, 2.0, drifting)) << x;
+    }
+  }
 }
 
 }  // namespace

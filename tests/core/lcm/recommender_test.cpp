@@ -48,6 +48,18 @@ std::string describe(const ManeuverPlan& plan) {
   return os.str();
 }
 
+// Most scenes here test the DP and the cost terms: fully observed (no unseen vehicle assumed at the
+// edge of the sensors' reach) and predicted at constant speed (no drift margins). The margins have
+// tests of their own below and in cost_terms_test.cpp.
+LcmParams nominal() {
+  LcmParams p;
+  p.observed_range_ahead = 1000.0;
+  p.observed_range_behind = 1000.0;
+  p.rss_other_accel = 0.0;
+  p.rss_ego_change_accel = 0.0;
+  return p;
+}
+
 bool path_contains(const std::vector<PathCell>& path, int lane, int row) {
   for (const PathCell& c : path) {
     if (c.lane == lane && c.row == row) return true;
@@ -57,7 +69,7 @@ bool path_contains(const std::vector<PathCell>& path, int lane, int row) {
 
 TEST(Recommender, AnEmptyRoadGivesConstantVelocityChangesNowOnBothSides) {
   const dpdm::DrivabilityMap map = settled_map(Scene{});
-  const std::vector<Recommendation> r = recommend(map, 25.0, LcmParams{});
+  const std::vector<Recommendation> r = recommend(map, 25.0, nominal());
   ASSERT_EQ(r.size(), 2u);
   EXPECT_EQ(r[0].side, Side::kLeft);
   EXPECT_EQ(r[1].side, Side::kRight);
@@ -75,7 +87,7 @@ TEST(Recommender, AnEmptyRoadGivesConstantVelocityChangesNowOnBothSides) {
 TEST(Recommender, ASolidBoundaryBlocksTheMergeUntilItTurnsDashed) {
   auto map = dpdm::DrivabilityMap::create({});
   ASSERT_TRUE(map.ok());
-  const LcmParams params;
+  const LcmParams params = nominal();
   ManeuverContext merge;
   merge.merge_side = Side::kLeft;
   merge.ego_lane_end = 150.0;  // [m] far enough not to matter here
@@ -115,7 +127,7 @@ TEST(Recommender, TheDpFindsTheOvertakingPathAroundASlowerCarAheadInTheEgoLane) 
   Scene scene;
   scene.objects = {make_car(1, 0.0, 12.0, 22.0)};  // z 9.75 .. 14.25: rows ego + 1, ego + 2
   const dpdm::DrivabilityMap map = settled_map(scene);
-  const auto plans = plan_maneuvers(map, 25.0, LcmParams{});
+  const auto plans = plan_maneuvers(map, 25.0, nominal());
   const int ego = map.ego_row();
   for (const SidePlan& side : plans) {
     const ManeuverPlan& fwd = side.forward;
@@ -134,9 +146,9 @@ TEST(Recommender, TheDpFindsTheOvertakingPathAroundASlowerCarAheadInTheEgoLane) 
       EXPECT_EQ(path.front().row, ego);
       EXPECT_EQ(path.back().lane, side.side == Side::kLeft ? -1 : 1);
       EXPECT_EQ(path.back().row, ego + j);
-      EXPECT_LT(fwd.cumulative[1][j], LcmParams{}.infeasible_cost);
+      EXPECT_LT(fwd.cumulative[1][j], nominal().infeasible_cost);
     }
-    EXPECT_GE(fwd.cumulative[0][2], LcmParams{}.infeasible_cost);  // through the car: infeasible
+    EXPECT_GE(fwd.cumulative[0][2], nominal().infeasible_cost);  // through the car: infeasible
   }
 }
 
@@ -144,7 +156,7 @@ TEST(Recommender, TheDpFindsTheUndertakingPathAroundACarBehindInTheEgoLane) {
   Scene scene;
   scene.objects = {make_car(1, 0.0, -9.0, 25.0)};  // z -11.25 .. -6.75: rows ego - 3, ego - 2
   const dpdm::DrivabilityMap map = settled_map(scene);
-  const auto plans = plan_maneuvers(map, 25.0, LcmParams{});
+  const auto plans = plan_maneuvers(map, 25.0, nominal());
   const int ego = map.ego_row();
   for (const SidePlan& side : plans) {
     const ManeuverPlan& back = side.rearward;
@@ -156,14 +168,14 @@ TEST(Recommender, TheDpFindsTheUndertakingPathAroundACarBehindInTheEgoLane) {
       EXPECT_FALSE(path_contains(path, 0, ego - 2));
       EXPECT_FALSE(path_contains(path, 0, ego - 3));
       EXPECT_EQ(path.back().row, ego - j);
-      EXPECT_LT(back.cumulative[1][j], LcmParams{}.infeasible_cost);
+      EXPECT_LT(back.cumulative[1][j], nominal().infeasible_cost);
     }
   }
 }
 
 // Where the car sits in the target lane relative to the ego when the lane change starts.
 double offset_when_changing(const TrackedObject& car, const Recommendation& r, double ego_speed, double cell_length) {
-  const LcmParams p;
+  const LcmParams p = nominal();
   return car.position.y() - p.ego_centre_z + (car.velocity.y() - ego_speed) * r.timing -
          (r.target_row - dpdm::DpdmParams{}.rows_behind) * cell_length;
 }
@@ -175,7 +187,7 @@ TEST(Recommender, OvertakesASlowerCarBesideTheEgo) {
   const TrackedObject slower = make_car(1, -3.7, 1.4 - 25.0, 22.0);
   scene.objects = {slower};
   const dpdm::DrivabilityMap map = settled_map(scene);
-  const auto plans = plan_maneuvers(map, 25.0, LcmParams{});
+  const auto plans = plan_maneuvers(map, 25.0, nominal());
   const SidePlan& left = plans[0];
   SCOPED_TRACE(describe(left.forward));
   EXPECT_FALSE(left.forward.cells[1][0].feasible);  // right beside it: no
@@ -193,7 +205,7 @@ TEST(Recommender, FallsInBehindAFasterCarBesideTheEgo) {
   const TrackedObject faster = make_car(1, 3.7, 1.4 + 25.0, 28.0);
   scene.objects = {faster};
   const dpdm::DrivabilityMap map = settled_map(scene);
-  const auto plans = plan_maneuvers(map, 25.0, LcmParams{});
+  const auto plans = plan_maneuvers(map, 25.0, nominal());
   const SidePlan& right = plans[1];
   SCOPED_TRACE(describe(right.rearward));
   ASSERT_TRUE(right.rearward.valid);
@@ -207,7 +219,7 @@ TEST(Recommender, AFasterFollowerAtUrbanSpeedAsksForAcceleration) {
   // The seed's Fig. 7.11: a car approaching from behind in the left lane. A known answer of Eq. 7.12
   // alone: RSS (22 m at 8 m/s) forbids every gap with TTC < 5 s here, so it is off.
   Scene scene;
-  LcmParams p;
+  LcmParams p = nominal();
   p.rss_enabled = false;
   const double half = 0.5 * (p.ego_length + 4.5);
   scene.ego_speed = 4.0;
@@ -226,14 +238,14 @@ TEST(Recommender, AFasterFollowerAtUrbanSpeedAsksForAcceleration) {
 // A left-lane car `ahead` [m] (centre to centre) at `speed`: the left recommendation, RSS on or off.
 Recommendation left_with_car(double ahead, double speed, bool rss) {
   Scene scene;
-  const LcmParams defaults;
+  const LcmParams defaults = nominal();
   scene.objects = {make_car(1, -3.7, defaults.ego_centre_z + ahead, speed)};
   const dpdm::DrivabilityMap map = settled_map(scene);
   EXPECT_EQ(map.objects().size(), 1u);
   if (!map.objects().empty()) {
     EXPECT_EQ(map.objects()[0].lane, -1);
   }
-  LcmParams p;
+  LcmParams p = nominal();
   p.rss_enabled = rss;
   const auto plans = plan_maneuvers(map, 25.0, p);
   EXPECT_TRUE(plans[1].best.valid);  // the right lane is empty
@@ -278,8 +290,8 @@ TEST(Recommender, AMirroredSceneGivesMirroredRecommendations) {
     mirror.ego_yaw_rate = -scene.ego_yaw_rate;
     const dpdm::DrivabilityMap a = settled_map(scene, 10);
     const dpdm::DrivabilityMap b = settled_map(mirror, 10);
-    const auto ra = plan_maneuvers(a, scene.ego_speed, LcmParams{});
-    const auto rb = plan_maneuvers(b, scene.ego_speed, LcmParams{});
+    const auto ra = plan_maneuvers(a, scene.ego_speed, nominal());
+    const auto rb = plan_maneuvers(b, scene.ego_speed, nominal());
     for (int s = 0; s < 2; ++s) {
       const Recommendation& x = ra[s].best;
       const Recommendation& y = rb[1 - s].best;
@@ -303,9 +315,9 @@ TEST(Recommender, TheEgoLaneEndingForcesTheMergeBeforeIt) {
   ManeuverContext merge;
   merge.merge_side = Side::kLeft;
   const dpdm::DrivabilityMap map = settled_map(scene);
-  const auto open_road = plan_maneuvers(map, 25.0, LcmParams{}, merge);
+  const auto open_road = plan_maneuvers(map, 25.0, nominal(), merge);
   merge.ego_lane_end = 5.0;  // [m] the on-ramp ends 5 m ahead of the rear axle
-  const auto ending = plan_maneuvers(map, 25.0, LcmParams{}, merge);
+  const auto ending = plan_maneuvers(map, 25.0, nominal(), merge);
   EXPECT_EQ(ending[0].kind, ManeuverKind::kMerge);
   // Cells of the ego lane past its end cost the full spatial cost K.
   EXPECT_GE(ending[0].forward.cells[0][1].spatial, 100.0 - 1e-9);
@@ -317,11 +329,71 @@ TEST(Recommender, WithoutAnAdjacentLaneOrASaneSpeedNothingIsValid) {
   dpdm::DpdmParams one_lane;
   one_lane.lanes = 1;
   const dpdm::DrivabilityMap narrow = settled_map(Scene{}, 5, one_lane);
-  for (const Recommendation& r : recommend(narrow, 25.0, LcmParams{})) EXPECT_FALSE(r.valid);
+  for (const Recommendation& r : recommend(narrow, 25.0, nominal())) EXPECT_FALSE(r.valid);
   const dpdm::DrivabilityMap map = settled_map(Scene{}, 5);
-  for (const Recommendation& r : recommend(map, std::nan(""), LcmParams{})) EXPECT_FALSE(r.valid);
+  for (const Recommendation& r : recommend(map, std::nan(""), nominal())) EXPECT_FALSE(r.valid);
   auto fresh = dpdm::DrivabilityMap::create({});
-  for (const Recommendation& r : recommend(*fresh, 25.0, LcmParams{})) EXPECT_FALSE(r.valid);  // never updated
+  for (const Recommendation& r : recommend(*fresh, 25.0, nominal())) EXPECT_FALSE(r.valid);  // never updated
+}
+
+TEST(Recommender, AnUnobservedTargetLaneIsNotAssumedEmpty) {
+  // 25 m/s on an empty road: with the default reach (80 m behind) an unseen car closing at 2 m/s
+  // could be within the RSS distance, so no change is proven safe; a 1000 m reach proves it.
+  const dpdm::DrivabilityMap map = settled_map(Scene{});
+  LcmParams far = LcmParams{};
+  far.observed_range_ahead = far.observed_range_behind = 1000.0;
+  for (const Recommendation& r : recommend(map, 25.0, LcmParams{})) EXPECT_FALSE(r.valid);
+  for (const Recommendation& r : recommend(map, 25.0, far)) EXPECT_TRUE(r.valid);
+  // At 6 m/s the default reach is enough.
+  const dpdm::DrivabilityMap slow = settled_map(Scene{.ego_speed = 6.0});
+  for (const Recommendation& r : recommend(slow, 6.0, LcmParams{})) EXPECT_TRUE(r.valid);
+}
+
+TEST(Recommender, ASeenVehicleShieldsTheEgoFromUnseenOnesBeyondIt) {
+  // 12 m/s, default reach and margins. Left: a slower car 70 m behind and a faster one 98 m ahead,
+  // both far enough; an unseen car beyond either would have to pass through it. Right: nothing
+  // seen, so an unseen car 80 m behind closing at 2 m/s is assumed, and it could come too close.
+  Scene scene;
+  scene.ego_speed = 12.0;
+  const LcmParams p;
+  scene.objects = {make_car(1, -3.7, p.ego_centre_z - 70.0, 10.0), make_car(2, -3.7, p.ego_centre_z + 98.0, 15.0)};
+  const dpdm::DrivabilityMap map = settled_map(scene);
+  const auto plans = plan_maneuvers(map, 12.0, p);
+  EXPECT_TRUE(plans[0].best.valid) << describe(plans[0].forward);
+  EXPECT_FALSE(plans[1].best.valid) << describe(plans[1].forward);
+}
+
+TEST(Recommender, AVehicleDriftingIntoTheTargetLaneCountsThere) {
+  // A car two lanes to the right, level with the ego, drifting left at 0.6 m/s: it may be in the
+  // right lane by the time the ego gets there, so changing right now is not valid; still in its
+  // lane (no drift) it does not matter.
+  Scene scene;
+  scene.lanes = three_lanes(MarkingType::kDashed, MarkingType::kDashed);
+  scene.ego_speed = 12.0;
+  const LcmParams p = nominal();
+  TrackedObject car = make_car(1, 7.4, p.ego_centre_z, 12.0);
+  scene.objects = {car};
+  const auto still = plan_maneuvers(settled_map(scene), 12.0, p);
+  car.velocity.x() = -0.6;
+  scene.objects = {car};
+  const auto drifting = plan_maneuvers(settled_map(scene), 12.0, p);
+  ASSERT_TRUE(still[1].lane_exists);
+  EXPECT_TRUE(still[1].forward.cells[1][0].feasible) << describe(still[1].forward);
+  EXPECT_EQ(still[1].best.timing, 0.0);  // change now
+  EXPECT_FALSE(drifting[1].forward.cells[1][0].feasible) << describe(drifting[1].forward);
+  EXPECT_FALSE(drifting[1].best.valid && drifting[1].best.timing == 0.0);  // not right now
+  EXPECT_TRUE(drifting[0].best.valid);  // the left side does not care
+}
+
+TEST(Recommender, ALaneThatEndsAheadIsNoTarget) {
+  const dpdm::DrivabilityMap map = settled_map(Scene{.ego_speed = 12.0});
+  ManeuverContext context;
+  context.right_lane_end = 60.0;  // [m] an on-ramp's taper ahead on the right
+  const auto plans = plan_maneuvers(map, 12.0, nominal(), context);
+  EXPECT_TRUE(plans[0].best.valid);
+  EXPECT_FALSE(plans[1].best.valid);
+  context.right_lane_end = 5000.0;  // far enough to finish the change and drive on
+  EXPECT_TRUE(plan_maneuvers(map, 12.0, nominal(), context)[1].best.valid);
 }
 
 }  // namespace

@@ -21,14 +21,28 @@ struct LcmParams {
   double max_valid_cost = 60.0;        // a recommendation costing more is invalid (Sec. 7.4.2)
 
   // RSS feasibility (Shalev-Shwartz et al. 2017, longitudinal): a target-lane cell is infeasible
-  // when the gap to a target-lane vehicle is below rss_min_safe_distance when the change starts or
-  // rss_lane_change_duration later. Same values as core/lcm_eval's judge.
+  // when the gap to a target-lane vehicle falls below rss_min_safe_distance at any instant of the
+  // change (checked every rss_check_period over rss_lane_change_duration), with every other vehicle
+  // assumed to accelerate against the ego at rss_other_accel from now on. Where the sensors do not
+  // see (beyond observed_range_ahead / _behind), an unseen vehicle is assumed at the edge of the
+  // coverage, unseen_closing_speed slower (ahead) or faster (behind) than the ego. Same RSS values
+  // as core/lcm_eval's judge.
   bool rss_enabled = true;
   double rss_response_time = 1.0;         // rho [s]
   double rss_max_accel = 3.5;             // a_max,accel [m/s^2] of the rear vehicle during rho
   double rss_min_brake = 4.0;             // a_min,brake [m/s^2] the rear vehicle is sure to manage
   double rss_max_brake = 8.0;             // a_max,brake [m/s^2] the front vehicle might brake with
   double rss_lane_change_duration = 6.0;  // [s] start to end of the change (the simulator's 4-6 s, longest)
+  double rss_check_period = 0.25;         // [s] spacing of the instants checked during the change
+  double rss_other_accel = 0.3;           // [m/s^2] others: ahead brake, behind speed up, by this much
+  double rss_ego_change_accel = 1.0;      // [m/s^2] the ego during the change: toward ahead / behind
+  double observed_range_ahead = 100.0;    // [m] from the ego's centre: the target lane is seen this far ahead
+  double observed_range_behind = 80.0;    // [m] ... and this far behind (the default sensor suite's reach)
+  double unseen_closing_speed = 2.0;      // [m/s] an unseen vehicle's speed relative to the ego (toward it)
+  // A vehicle of a neighbouring lane counts in that lane too when it moves toward it faster than
+  // lane_entry_speed (relative to the lane's direction) or its side is within lane_entry_margin of it.
+  double lane_entry_speed = 0.3;          // [m/s]
+  double lane_entry_margin = 0.4;         // [m]
 
   // The ego vehicle.
   double ego_length = 4.8;             // [m]

@@ -20,6 +20,11 @@ namespace surround::lcm {
 struct ManeuverContext {
   std::optional<Side> merge_side;  // the side to merge to; that side's recommendation is a kMerge
   double ego_lane_end = std::numeric_limits<double>::infinity();  // [m] z where the ego lane ends
+  // [m] z where the lane on the left / right ends (an on-ramp's taper). A side whose lane ends
+  // before the ego could finish the change and drive on (preparation_time + rss_lane_change_duration
+  // at the ego's speed, plus observed_range_ahead) gets no recommendation.
+  double left_lane_end = std::numeric_limits<double>::infinity();
+  double right_lane_end = std::numeric_limits<double>::infinity();
 };
 
 // The cost of one DP cell (i = ego or target lane, j = cells ahead or behind), Algorithm 2's body.

@@ -24,6 +24,15 @@ struct EvalParams {
   std::vector<double> oracle_timings{0.0, 1.0, 2.0, 3.5, 5.0};          // [s] <= 5
   double constant_band = 0.1;      // [m/s^2] |a| below this counts as constant speed
   int threads = 2;                 // scenarios run in parallel
+  // RSS at highway speed needs 90-150 m of clear target lane ahead and behind, more than the default
+  // sensors reach (front lidar 100 m, rear radars 80 m). The evaluated vehicle adds a long-range
+  // radar looking forward and one looking backward (ACC-class, narrow beam); the recommender's
+  // observed ranges are set to their reach minus long_range_radar_margin. 0 = default sensors only.
+  double long_range_radar_range = 250.0;  // [m]
+  // Traffic density of every class relative to its simulator preset (1 = the preset's density,
+  // 15-36 vehicles/km/lane, at which RSS-safe gaps almost never occur). See docs/lcm_eval.md.
+  double density_scale = 0.35;
+  double long_range_radar_margin = 10.0;  // [m]
   SafetyParams safety;
   lcm::LcmParams lcm;
   MobilBaselineParams mobil;
