@@ -49,6 +49,8 @@ lane:
     min_coverage: 0.06         # painted share below which it is not detected, range [0, 1]; < solid_coverage
     max_dot_length: 0.6        # [m] mean painted run below which it is Botts' dots, range [0.05, 5]
     max_dot_gap: 2.5           # [m] with >= 3 runs, a mean gap below this is Botts' dots too (far dots smear), range [0.1, 20]
+    solid_min_run: 8.0         # [m] a painted run this long reads solid even below solid_coverage (a vehicle
+                               # hides the rest; dashes are 3-6 m), range [0.5, 150]
     smoothing: 0.2             # weight of one frame in the temporal vote, range [0.01, 1]
   # Without a calibration file: a default camera pitched/yawed to the estimated vanishing point
   calibration:

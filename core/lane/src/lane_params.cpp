@@ -46,6 +46,7 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   marking.read("min_coverage", p.marking.min_coverage, 0.0, 1.0);
   marking.read("max_dot_length", p.marking.max_dot_length, 0.05, 5.0);
   marking.read("max_dot_gap", p.marking.max_dot_gap, 0.1, 20.0);
+  marking.read("solid_min_run", p.marking.solid_min_run, 0.5, 150.0);
   marking.read("smoothing", p.marking.smoothing, 0.01, 1.0);
   ConfigReader cal = section.section("calibration");
   cal.read("default_height", p.calibration.default_height, 0.2, 10.0);

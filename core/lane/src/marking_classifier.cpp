@@ -24,6 +24,7 @@ MarkingProfileFeatures marking_features(const std::vector<float>& responses, dou
       if (run > 0) {
         ++f.runs;
         total_run += run;
+        f.longest_run = std::max(f.longest_run, step * run);
         run = 0;
       }
       ++gap;
@@ -32,6 +33,7 @@ MarkingProfileFeatures marking_features(const std::vector<float>& responses, dou
   if (run > 0) {
     ++f.runs;
     total_run += run;
+    f.longest_run = std::max(f.longest_run, step * run);
   }
   f.coverage = static_cast<double>(painted) / static_cast<double>(responses.size());
   f.mean_run_length = f.runs > 0 ? step * total_run / f.runs : 0.0;
@@ -45,6 +47,8 @@ MarkingType classify_marking(const MarkingProfileFeatures& f, const MarkingParam
   if (f.runs >= 3 && (f.mean_run_length < p.max_dot_length || f.mean_gap_length < p.max_dot_gap)) {
     return MarkingType::kBottsDots;
   }
+  // A painted run longer than any dash: a solid line with a gap where a vehicle hides it.
+  if (f.longest_run >= p.solid_min_run) return MarkingType::kSolid;
   return MarkingType::kDashed;
 }
 

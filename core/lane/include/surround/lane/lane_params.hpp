@@ -63,6 +63,8 @@ struct MarkingParams {
   double max_dot_length = 0.6;      // [m] painted runs shorter than this (on average) are Botts' dots
   double max_dot_gap = 2.5;         // [m] gaps shorter than this (on average, >= 3 runs) are Botts' dots too:
                                     // far dots smear to ~1 m runs in the IPM, but dashes leave ~9 m gaps
+  double solid_min_run = 8.0;       // [m] a painted run this long makes a boundary solid even below solid_coverage
+                                    // (a vehicle hides part of it); dashes are 3 m (US) to 6 m (EU, China)
   double smoothing = 0.2;           // weight of one frame's vote in the temporal filter, (0, 1]
 };
 

@@ -16,13 +16,14 @@ struct MarkingProfileFeatures {
   int runs = 0;                // painted runs
   double mean_gap_length = 0;  // [m] mean length of the unpainted gaps between painted runs (0 with < 2 runs)
   double peak_response = 0;    // 90th percentile of the responses (grey levels)
+  double longest_run = 0;      // [m] longest painted run
 };
 
 MarkingProfileFeatures marking_features(const std::vector<float>& responses, double step, const MarkingParams& p,
                                         double min_response);
 
-// One frame's decision: solid (mostly painted), dashed (long runs and gaps), Botts' dots (short runs
-// or short gaps),
+// One frame's decision: solid (mostly painted, or one painted run longer than any dash: a solid line
+// partly hidden by a vehicle), dashed (long runs and gaps), Botts' dots (short runs or short gaps),
 // not detected (too little paint or too weak).
 MarkingType classify_marking(const MarkingProfileFeatures& f, const MarkingParams& p, double min_response);
 
