@@ -57,7 +57,7 @@ constexpr const char* kUsage =
     "Options:\n"
     "  --out DIR             output directory (required)\n"
     "  --data DIR            data root\n"
-    "  --families LIST       comma-separated of: haar (default: every family built: haar)\n"
+    "  --families LIST       comma-separated of: hog, haar (default: both)\n"
     "  --methods LIST        comma-separated of passive, confidence-labelled, confidence-unlabelled,\n"
     "                        misclassification (default: all four)\n"
     "  --sizes LIST          training-set sizes, default 1000,2500,5000\n"
@@ -69,6 +69,7 @@ constexpr const char* kUsage =
     "  --horizon ROW         evaluation: search rows >= ROW [px] of the 1280x720 frames, default 380\n"
     "  --min-width PX        narrowest window searched [px] (evaluation, independent frames), default 24\n"
     "  --scale-factor F      pyramid step, (1, 4], default 1.1\n"
+    "  --hog-c C             linear SVM cost C, > 0, default 0.01\n"
     "  --haar-stages N       cascade stages, default 10 (Table 4.8: 15)\n"
     "  --haar-features N     random subset of the Haar feature pool, default 4000 (0 = all 118398)\n"
     "  --haar-max-weak N     stumps per stage at most, default 50\n"
@@ -124,12 +125,13 @@ struct Options {
   int horizon = 380;
   int min_width = 24;        // [px] narrowest window searched (evaluation and independent frames)
   double scale_factor = 1.1; // pyramid step
+  double hog_c = 0.01;
   int haar_stages = 10, haar_features = 4000, haar_max_weak = 50, threads = 2;
   std::uint64_t seed = 1;
   bool quick = false;
 };
 
-const std::vector<std::string> kFamilies = {"haar"};
+const std::vector<std::string> kFamilies = {"hog", "haar"};
 
 std::optional<int> parse_args(int argc, char** argv, Options& o) {
   std::set<std::string> given;
@@ -160,7 +162,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
       o.families = split_list(v);
       ok = !o.families.empty();
       for (const auto& f : o.families) ok = ok && std::count(kFamilies.begin(), kFamilies.end(), f) > 0;
-      range = "a comma-separated list of: haar (the HOG-SVM trainer has no adapter yet)";
+      range = "a comma-separated list of: hog, haar";
     } else if (a == "--methods") {
       o.methods.clear();
       for (const auto& m : split_list(v)) {
@@ -199,6 +201,11 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
       ok = d && *d > 0 && *d <= 0.5;
       if (ok) o.epsilon = *d;
       range = "in (0, 0.5]";
+    } else if (a == "--hog-c") {
+      const auto d = parse_double(v);
+      ok = d && *d > 0;
+      if (ok) o.hog_c = *d;
+      range = "a number > 0";
     } else if (a == "--tau") {
       const auto d = parse_double(v);
       ok = d && *d >= 0 && *d < 1;
@@ -495,7 +502,12 @@ int main(int argc, char** argv) {
     for (const std::size_t size : o.sizes) {
       for (const QueryMethod method : o.methods) {
         std::unique_ptr<DetectorTrainer> trainer;
-        if (family == "haar") {
+        if (family == "hog") {
+          HogTrainerOptions h;
+          h.svm.c = o.hog_c;
+          h.svm.seed = unsigned(o.seed);
+          trainer = create_hog_trainer(h);
+        } else {
           HaarTrainerOptions h;
           h.cascade.num_stages = o.haar_stages;
           h.cascade.max_features = o.haar_features;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "surround/detect/cascade_trainer.hpp"
+#include "surround/detect/hog_svm_detector.hpp"
 #include "surround/learn/active_learning.hpp"
 
 namespace surround::learn {
@@ -30,5 +31,19 @@ struct HaarTrainerOptions {
 // WindowScorer: Eq. 4.3 on the margin of the last stage a window reached, so windows the cascade
 // rejects score below 0.5 and query by confidence sees both sides of the boundary.
 std::unique_ptr<DetectorTrainer> create_haar_trainer(HaarTrainerOptions options);
+
+struct HogTrainerOptions {
+  detect::HogParams hog;           // Table 4.4: 96x72 window, 4 orientations, 8x8 cells
+  detect::LinearSvmOptions svm;    // linear kernel, C
+  // Platt's sigmoid (Eq. 4.4) is fitted on every holdout_every-th sample, held out from a first SVM;
+  // the final SVM is then trained on all samples and keeps that sigmoid.
+  int holdout_every = 5;           // >= 2
+  Status validate() const;         // names the bad key
+};
+
+// HOG + linear SVM + Platt (detect::hog_svm_detector): descriptors of the crops as they are
+// (hog_descriptor resizes to the window). The detector is detect::create_hog_svm_detector; it is also
+// a WindowScorer: Eq. 4.4 on the SVM decision value of one window.
+std::unique_ptr<DetectorTrainer> create_hog_trainer(HogTrainerOptions options);
 
 }  // namespace surround::learn
