@@ -49,6 +49,9 @@ constexpr const char* kUsage =
     "  --camera FILE       calibration YAML (core/camera); without it the camera is estimated\n"
     "  --config FILE       YAML with a `lane` section (deploy/config/lane.yaml)\n"
     "  --sequence          treat --images as consecutive frames (default: each image on its own)\n"
+    "  --self-calibrate    with --images and no --camera: first run over every image only to estimate the\n"
+    "                      camera (vanishing point consensus; no ground truth used), then detect each image\n"
+    "                      with that camera fixed. For a set of images from one uncalibrated camera.\n"
     "  --fps F             frame rate for timestamps of --images --sequence, default 10\n"
     "  --speed V           ego speed [m/s] given to the tracker (default: none)\n"
     "  --max-frames N      stop after N frames\n"
@@ -70,7 +73,7 @@ std::optional<double> parse_double(const std::string& t) {
 
 struct Options {
   std::string images, video, culane_out, tusimple_out, types_out, overlay_out, ipm_out, camera, config;
-  bool sequence = false, timing = false, verbose = false;
+  bool sequence = false, timing = false, verbose = false, self_calibrate = false;
   double fps = 10.0;
   std::optional<double> speed;
   long max_frames = -1;
@@ -143,6 +146,8 @@ int main(int argc, char** argv) {
       if (!value(o.config)) return fail("--config needs a file (see --help)");
     } else if (a == "--sequence") {
       o.sequence = true;
+    } else if (a == "--self-calibrate") {
+      o.self_calibrate = true;
     } else if (a == "--verbose") {
       o.verbose = true;
     } else if (a == "--timing") {
@@ -221,6 +226,23 @@ int main(int argc, char** argv) {
     types << "frame,file,left_left,left,right,right_right\n";
   }
 
+  if (o.self_calibrate) {
+    if (files.empty() || o.sequence || cam) return fail("--self-calibrate needs --images, no --sequence and no --camera");
+    for (std::size_t k = 0; k < files.size(); ++k) {
+      const cv::Mat img = cv::imread(files[k].string(), cv::IMREAD_COLOR);
+      if (img.empty()) return fail("cannot read image '" + files[k].string() + "'");
+      (*tracker)->reset_tracks();
+      auto out = (*tracker)->process(img, seconds_to_ns(10.0 * static_cast<double>(k)), o.speed, std::nullopt);
+      if (!out.ok()) return fail(files[k].string() + ": " + out.status().message());
+    }
+    cam = (*tracker)->camera();
+    if (!cam) return fail("--self-calibrate: no camera could be estimated");
+    const auto& ex = cam->extrinsics();
+    std::cout << "surround-lanes: self-calibrated over " << files.size() << " images: pitch " << ex.pitch
+              << " rad, yaw " << ex.yaw << " rad\n";
+    tracker = lane::LaneTracker::create(params, cam);
+    if (!tracker.ok()) return fail(tracker.status().message());
+  }
   std::map<std::string, double> stage_total;
   std::vector<std::string> stage_order;
   long frames = 0, with_lanes = 0;
