@@ -6,6 +6,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cstdlib>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 #include <random>
@@ -292,6 +294,52 @@ TEST(CascadeTrainer, BadParamsGiveAnErrorNamingTheKey) {
   p = {};
   p.min_hit_rate = -1;
   EXPECT_EQ(train_cascade(synthetic_set(1, 5, 1), p).status().code(), StatusCode::kInvalidArgument);
+}
+
+}  // namespace
+}  // namespace surround::detect
+
+namespace surround::detect {
+namespace {
+
+TEST(ShippedCascade, LoadsInOpenCvAndDecidesLikeOurEvaluatorOnARealFrame) {
+  const fs::path model = fs::path(SURROUND_SOURCE_DIR) / "models" / "haar_vehicle.xml";
+  const char* env = std::getenv("SURROUND_DATA");
+  const fs::path data = env ? fs::path(env) : fs::path(SURROUND_SOURCE_DIR) / ".." / "shared" / "data";
+  const fs::path frame = data / "udacity-clips" / "test_images" / "test4.jpg";
+  if (!fs::exists(frame)) GTEST_SKIP() << "no " << frame << " (set SURROUND_DATA)";
+  ASSERT_TRUE(fs::exists(model)) << model;
+  cv::CascadeClassifier cv_cascade;
+  ASSERT_TRUE(cv_cascade.load(model.string()));
+  const Result<HaarCascade> ours = read_cascade_xml(model.string());
+  ASSERT_TRUE(ours.ok()) << ours.status().to_string();
+  EXPECT_EQ(ours->stages.size(), 15u);
+  const CascadeEvaluator ev(*ours);
+  cv::Mat bgr = cv::imread(frame.string());
+  ASSERT_FALSE(bgr.empty());
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  grey = grey(cv::Rect(640, 380, 400, 160)).clone();  // road, vehicles, shadows
+  std::vector<cv::Rect> found;
+  cv_cascade.detectMultiScale(grey, found, 1.1, 0, 0, kWin, kWin);
+  std::set<std::pair<int, int>> cv_hits;
+  for (const cv::Rect& f : found) cv_hits.insert({f.x, f.y});
+  const Result<IntegralImage> ii = IntegralImage::compute(grey);
+  ASSERT_TRUE(ii.ok());
+  long windows = 0, accepted = 0, disagree = 0;
+  for (int y = 0; y + kWin.height <= grey.rows; y += 2) {
+    for (int x = 0; x + kWin.width <= grey.cols; x += 2) {
+      const CascadeEvaluator::Decision d = ev.evaluate(*ii, {x, y});
+      ++windows;
+      accepted += d.accepted ? 1 : 0;
+      disagree += d.accepted != (cv_hits.count({x, y}) > 0) ? 1 : 0;
+      if (d.variance_ok && d.stages_passed == 0) x += 2;  // OpenCV skips the next window
+    }
+  }
+  EXPECT_GT(windows, 5000);
+  EXPECT_GT(accepted, 0) << "the comparison must cover accepted windows";
+  EXPECT_EQ(static_cast<std::size_t>(accepted), found.size());
+  EXPECT_EQ(disagree, 0);
 }
 
 }  // namespace
