@@ -46,17 +46,19 @@ constexpr const char* kUsage =
     "  --no-mining-clips      train on the crops only (no udacity frames at all)\n"
     "  --block-size N         split unit: N consecutive file numbers of a folder, default 100\n"
     "  --validation-every K   every K-th unit (sorted) is held out for Platt and metrics, default 5\n"
-    "  --c C                  SVM cost, default 0.01\n"
+    "  --c C                  SVM cost, default 1\n"
     "  --positive-weight W    extra cost factor of positives, default 1\n"
     "  --no-flip              do not add mirrored positives\n"
-    "  --mining-rounds N      hard-negative rounds, default 2\n"
-    "  --mining-step N        every N-th clip frame is a mining frame, default 2\n"
+    "  --truncate-share F     share of training positives also added cut by an image edge (10-35 % of\n"
+    "                         the width replaced by the edge column, as the scan pads), default 0.25\n"
+    "  --mining-rounds N      hard-negative rounds, default 3\n"
+    "  --mining-step N        every N-th clip frame is a mining frame, default 1\n"
     "  --mining-gap G         mining frames are >= G frames from any annotated frame, default 3\n"
     "  --mining-margin PX     [px] growth of the vehicle boxes before the overlap test, default 16\n"
     "  --mining-horizon ROW   [px] mine rows >= ROW of the 1280x720 frames, default 360\n"
-    "  --mining-per-frame N   background false positives kept per frame and round, default 40\n"
+    "  --mining-per-frame N   background false positives kept per frame and round, default 60\n"
     "  --parts-per-frame N    false positives on parts of vehicles (0 < IoU < 0.3) kept per frame and\n"
-    "                         round, default 40\n"
+    "                         round, default 60\n"
     "  --random-per-frame N   random vehicle-free windows per mining frame, default 30\n"
     "  --no-box-calibration   keep the detection box = the window\n"
     "  --seed S               default 1\n"
@@ -70,9 +72,9 @@ int fail(const std::string& m) {
 struct Options {
   std::string data, out;
   bool mining_clips = true, flip = true, box_calibration = true;
-  int block_size = 100, validation_every = 5, mining_rounds = 2, mining_step = 2, mining_gap = 3;
-  int mining_per_frame = 40, parts_per_frame = 40, random_per_frame = 30, mining_horizon = 360;
-  double c = 0.01, positive_weight = 1.0, mining_margin = 16;
+  int block_size = 100, validation_every = 5, mining_rounds = 3, mining_step = 1, mining_gap = 3;
+  int mining_per_frame = 60, parts_per_frame = 60, random_per_frame = 30, mining_horizon = 360;
+  double c = 1.0, positive_weight = 1.0, mining_margin = 16, truncate_share = 0.25;
   unsigned seed = 1;
 };
 
@@ -113,6 +115,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     else if (a == "--seed") { int s = 0; r = integer(s, 0, 1 << 30); o.seed = static_cast<unsigned>(s); }
     else if (a == "--c") { if (!is_num || num <= 0) return fail("--c must be > 0"); o.c = num; }
     else if (a == "--positive-weight") { if (!is_num || num <= 0) return fail("--positive-weight must be > 0"); o.positive_weight = num; }
+    else if (a == "--truncate-share") { if (!is_num || num < 0 || num > 1) return fail("--truncate-share must be in [0, 1]"); o.truncate_share = num; }
     else if (a == "--mining-margin") { if (!is_num || num < 0) return fail("--mining-margin must be >= 0"); o.mining_margin = num; }
     else return fail("unknown flag '" + a + "' (see --help)");
     if (r >= 0) return r;
@@ -310,6 +313,24 @@ int main(int argc, char** argv) {
       cv::flip(crops[static_cast<std::size_t>(i)].image, f, 1);
       add(train, f, 1, "flip");
     }
+  }
+  // Vehicles cut by the left or right image edge: the scan repeats the edge pixels there.
+  {
+    std::mt19937 rng(o.seed + 101);
+    std::uniform_real_distribution<double> u(0.0, 1.0), cut(0.10, 0.35);
+    const std::size_t n = train.crops.size();
+    long added = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (train.labels[i] != 1 || u(rng) >= o.truncate_share) continue;
+      cv::Mat t = train.crops[i].clone();
+      const int k = std::max(1, static_cast<int>(cut(rng) * t.cols));
+      const bool right = u(rng) < 0.5;
+      const int keep_col = right ? t.cols - k - 1 : k;
+      for (int x = 0; x < k; ++x) t.col(keep_col).copyTo(t.col(right ? t.cols - 1 - x : x));
+      add(train, t, 1, "truncated");
+      ++added;
+    }
+    std::cerr << "positives cut by an image edge: " << added << "\n";
   }
   for (int i : split->validation) add(validation, crops[static_cast<std::size_t>(i)].image, crops[static_cast<std::size_t>(i)].label, "crop");
 

@@ -20,7 +20,7 @@ constexpr double kMinReportedProbability = 0.01;  // windows below this are neve
 // Where the search region touches the left or right image edge, every level is padded (edge pixels
 // repeated) by this share of the window width, so a vehicle cut by the image edge still fits a
 // window; boxes are clipped to the image afterwards.
-constexpr double kEdgePadFraction = 0.25;
+constexpr double kEdgePadFraction = 0.35;
 
 Status bad(const std::string& what, const std::string& range, double value) {
   std::ostringstream m;

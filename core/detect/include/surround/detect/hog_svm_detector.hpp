@@ -99,7 +99,7 @@ struct ScoredWindow {
 // Every window of the multi-scale scan (see DetectOptions: search region, min/max width, scale
 // factor) whose probability is >= min_probability. Features once per pyramid level, levels in
 // parallel (cv::parallel_for_). Windows step one cell on every level. Where the region touches the
-// left or right image edge, windows may reach a quarter window width past it (edge pixels repeated),
+// left or right image edge, windows may reach 35 % of the window width past it (edge pixels repeated),
 // so a vehicle cut by the image edge can still be found.
 Result<std::vector<ScoredWindow>> scan_windows(const HogSvmModel& model, const cv::Mat& image,
                                                const DetectOptions& options, double min_probability);

@@ -1,0 +1,91 @@
+// Real data (SURROUND_DATA, default ../shared/data): the shipped default model
+// models/hog_svm_vehicle.yml on the hand-boxed udacity frames (udacity-clips/gt/shadow and small1)
+// must do no worse than what was measured when it was committed (docs/detection.md), with a margin.
+// Also: the udacity gt loads through training_samples and its hard-negative windows touch no box.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "surround/detect/detection_metrics.hpp"
+#include "surround/detect/training_samples.hpp"
+#include "surround/detect/vehicle_detector.hpp"
+
+namespace surround::detect {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path data_dir() {
+  if (const char* env = std::getenv("SURROUND_DATA")) return env;
+  return fs::path(SURROUND_SOURCE_DIR) / ".." / "shared" / "data";
+}
+
+fs::path shipped_model() { return fs::path(SURROUND_SOURCE_DIR) / "models" / "hog_svm_vehicle.yml"; }
+
+// The operating point of the model card: search rows >= 360 of the 1280x720 frames, p >= 0.86.
+constexpr int kHorizonRow = 360;  // [px]
+constexpr double kScoreThreshold = 0.86;
+// Measured at commit time on both clips together (25 frames, 48 vehicles): TPR 0.750 (36 TP),
+// 0.24 FP/frame (6 FP); see models/hog_svm_vehicle.md. The bounds leave a margin of about two
+// vehicles and six false positives.
+constexpr double kMinTpr = 0.70;
+constexpr double kMaxFpPerFrame = 0.50;
+
+TEST(ShippedHogSvmModel, UdacityGtNoWorseThanMeasured) {
+  const fs::path u = data_dir() / "udacity-clips";
+  if (!fs::is_directory(u / "gt")) GTEST_SKIP() << "no " << u / "gt" << " (set SURROUND_DATA)";
+  ASSERT_TRUE(fs::is_regular_file(shipped_model())) << shipped_model();
+  auto detector = load_detector(shipped_model().string());
+  ASSERT_TRUE(detector.ok()) << detector.status().message();
+  std::vector<EvalFrame> frames;
+  for (const auto& [clip, video] : std::vector<std::pair<std::string, std::string>>{
+           {"shadow", "project_video_shadow.mp4"}, {"small1", "test_small1.mp4"}}) {
+    auto gt = load_mot_annotations((u / "gt" / clip / "gt.txt").string());
+    ASSERT_TRUE(gt.ok()) << gt.status().message();
+    std::vector<int> listed;
+    for (const auto& [f, boxes] : gt->frames) listed.push_back(f);
+    const Status st = for_each_video_frame((u / video).string(), listed, [&](int f, const cv::Mat& image) -> Status {
+      DetectOptions o;
+      o.search_region = below_horizon(kHorizonRow, image.size());
+      o.score_threshold = kScoreThreshold;
+      auto dets = (*detector)->detect(image, o);
+      if (!dets.ok()) return dets.status();
+      EvalFrame e;
+      e.detections = *dets;
+      for (const auto& b : gt->frames.at(f)) {
+        e.truth.push_back({b.box_px.x, b.box_px.y, b.box_px.width, b.box_px.height, b.must_detect});
+      }
+      frames.push_back(std::move(e));
+      return {};
+    });
+    ASSERT_TRUE(st.ok()) << st.message();
+  }
+  const DetectionCounts c = count_frames(frames, kScoreThreshold);
+  ASSERT_EQ(c.frames, 25);
+  ASSERT_EQ(c.vehicles, 48);
+  EXPECT_GE(c.tpr(), kMinTpr) << "TP " << c.true_positives << " of " << c.vehicles;
+  EXPECT_LE(c.fp_per_frame(), kMaxFpPerFrame) << "FP " << c.false_positives;
+  std::cout << "shipped model on udacity gt: TPR " << c.tpr() << ", FP/frame " << c.fp_per_frame() << "\n";
+}
+
+TEST(UdacityGt, HardNegativeWindowsTouchNoBox) {
+  const fs::path gt_path = data_dir() / "udacity-clips" / "gt" / "shadow" / "gt.txt";
+  if (!fs::is_regular_file(gt_path)) GTEST_SKIP() << "no " << gt_path << " (set SURROUND_DATA)";
+  auto gt = load_mot_annotations(gt_path.string());
+  ASSERT_TRUE(gt.ok()) << gt.status().message();
+  EXPECT_EQ(gt->frames.size(), 16u);  // frames.txt: 1, 11, ..., 151
+  NegativeWindowOptions o;
+  o.margin_px = 0;
+  long windows = 0;
+  for (const auto& [f, boxes] : gt->frames) {
+    for (const auto& r : vehicle_free_windows({1280, 720}, boxes, o)) {
+      ++windows;
+      for (const auto& b : boxes) ASSERT_EQ((cv::Rect2d(r) & b.box_px).area(), 0.0) << "frame " << f;
+    }
+  }
+  EXPECT_GT(windows, 1000);
+}
+
+}  // namespace
+}  // namespace surround::detect
