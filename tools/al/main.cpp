@@ -386,6 +386,7 @@ Status load_data(const Options& o, Data& d) {
 
 struct Evaluation {
   detect::DetectionCounts all, shadow, small1;  // at score threshold 0
+  detect::DetectionCounts decision;              // both clips at p >= 0.5, the classifier's decision
   std::vector<detect::CurvePoint> curve;         // both clips together
   double ms_per_frame = 0;                       // [ms]
 };
@@ -407,6 +408,7 @@ Result<Evaluation> evaluate(detect::VehicleDetector& detector, const Data& d, co
   ev.ms_per_frame = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
                     std::max<std::size_t>(1, frames.size());
   ev.all = detect::count_frames(frames);
+  ev.decision = detect::count_frames(frames, 0.5);
   ev.shadow = detect::count_frames(shadow);
   ev.small1 = detect::count_frames(small1);
   ev.curve = detect::detection_curve(frames);
@@ -584,7 +586,7 @@ int main(int argc, char** argv) {
                              {"fp", rr.false_positives}, {"missed", rr.missed}, {"labelling_time_s", rr.labelling_time},
                              {"effective_epsilon", rr.effective_epsilon}});
     }
-    j["eval"] = {{"all", counts_json(r.eval.all)}, {"shadow", counts_json(r.eval.shadow)}, {"small1", counts_json(r.eval.small1)},
+    j["eval"] = {{"all", counts_json(r.eval.all)}, {"p_at_least_0_5", counts_json(r.eval.decision)}, {"shadow", counts_json(r.eval.shadow)}, {"small1", counts_json(r.eval.small1)},
                  {"ms_per_frame", r.eval.ms_per_frame}};
     for (const auto& p : r.eval.curve) {
       j["eval"]["curve"].push_back({{"score_threshold", p.score_threshold}, {"tpr", p.counts.tpr()}, {"fdr", p.counts.fdr()},
@@ -598,14 +600,15 @@ int main(int argc, char** argv) {
   md << "# surround-al results\n\n`" << out["command"].get<std::string>() << "`\n\n";
   md << "Evaluation: udacity-clips/gt shadow + small1, " << d.eval_images.size()
      << " annotated frames, rows >= " << o.horizon << " px, windows >= " << o.min_width << " px wide, pyramid step "
-     << o.scale_factor << ", score threshold 0 (every detection). Labelling time: "
+     << o.scale_factor << "; TPR, FDR, FP/frame, TP/frame at p >= 0.5 (the classifier's decision), the last two columns at p >= 0 (every detection). Labelling time: "
         "passive and corpus samples projected at " << d.oracle.time_model().corpus_label
      << " s a sample (seed Table 4.7); queried samples charged by the ground-truth oracle's time model.\n";
   for (const auto& family : o.families) {
     for (const std::size_t size : o.sizes) {
       md << "\n## " << family << ", " << size << " samples\n\n";
-      md << "| Method | Data samples (pos/neg) | Total data | Labelling time | Total time | Indep. samples? | TPR | FDR | FP/frame | TP/frame |\n";
-      md << "|---|---|---|---|---|---|---|---|---|---|\n";
+      md << "| Method | Data samples (pos/neg) | Total data | Labelling time | Total time | Indep. samples? | TPR | FDR | "
+            "FP/frame | TP/frame | TPR (p >= 0) | FP/frame (p >= 0) |\n";
+      md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
       std::vector<al::Series> roc, fppf;
       double fp_max = 0.5;
       const Row* passive = nullptr;
@@ -617,8 +620,9 @@ int main(int argc, char** argv) {
         const bool independent = r.method == QueryMethod::kConfidenceUnlabelled || r.method == QueryMethod::kMisclassification;
         const double labelling = r.method == QueryMethod::kPassive ? r.result.corpus_labelling_time : r.result.query_labelling_time;
         char cells[256];
-        std::snprintf(cells, sizeof cells, "%.3f | %.3f | %.3f | %.3f", r.eval.all.tpr(), r.eval.all.fdr(),
-                      r.eval.all.fp_per_frame(), r.eval.all.tp_per_frame());
+        std::snprintf(cells, sizeof cells, "%.3f | %.3f | %.3f | %.3f | %.3f | %.2f", r.eval.decision.tpr(),
+                      r.eval.decision.fdr(), r.eval.decision.fp_per_frame(), r.eval.decision.tp_per_frame(),
+                      r.eval.all.tpr(), r.eval.all.fp_per_frame());
         md << "| " << pretty(r.method) << " | " << r.samples << " (" << r.result.positives << "/" << r.result.negatives
            << ") | " << r.total_data << " | " << hours(labelling) << (r.method == QueryMethod::kPassive ? " [projected]" : "")
            << " | " << hours(r.result.corpus_labelling_time + r.result.query_labelling_time) << " | "
