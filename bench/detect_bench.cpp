@@ -2,8 +2,8 @@
 // model and the peer Haar cascade on the same real frames.
 //
 //   surround-bench-detect [--video FILE] [--model FILE] [--peer FILE] [--frames N] [--size WxH]
-// Prints ms/frame (mean, median, 99th percentile) for each detector, the machine load and the
-// threads used, and checks the result is still sane: the HOG-SVM model must report between
+// Prints ms/frame (wall: mean, median, 99th percentile; and CPU time of all threads) for each
+// detector, the machine load and the threads used, and checks the result is still sane: the HOG-SVM model must report between
 // --min-detections and --max-detections per frame on average at p >= 0.5 (exit 1 if not).
 #include <algorithm>
 #include <chrono>
@@ -16,6 +16,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <string>
+#include <sys/resource.h>
 #include <vector>
 
 #include "surround/detect/vehicle_detector.hpp"
@@ -56,14 +57,22 @@ fs::path models_dir() {
 }
 
 struct Timing {
-  std::vector<double> ms;
+  std::vector<double> ms;  // [ms] wall time per frame
+  double cpu_ms = 0;       // [ms] CPU time (all threads) per frame: what an idle machine would need
   long detections = 0;
 };
+
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 Result<Timing> run(detect::VehicleDetector& d, const std::vector<cv::Mat>& frames, const detect::DetectOptions& o,
                    int repeat) {
   Timing t;
   for (int r = 0; r < repeat; ++r) {
+    const double cpu0 = cpu_seconds();
     for (const auto& f : frames) {
       const auto t0 = std::chrono::steady_clock::now();
       auto dets = d.detect(f, o);
@@ -74,6 +83,7 @@ Result<Timing> run(detect::VehicleDetector& d, const std::vector<cv::Mat>& frame
         for (const auto& x : *dets) t.detections += x.score >= 0.5;
       }
     }
+    t.cpu_ms = 1e3 * (cpu_seconds() - cpu0) / static_cast<double>(frames.size());
   }
   return t;
 }
@@ -158,17 +168,17 @@ int main(int argc, char** argv) {
   auto t = run(**ours, frames, o, repeat);
   if (!t.ok()) return fail(t.status().message());
   const double per_frame = static_cast<double>(t->detections) / static_cast<double>(frames.size());
-  std::printf("%-8s %-40s mean %6.2f  p50 %6.2f  p99 %6.2f ms/frame  detections(p>=0.5)/frame %.2f\n",
+  std::printf("%-8s %-24s mean %6.2f  p50 %6.2f  p99 %6.2f ms/frame (wall), CPU %6.2f ms/frame, detections(p>=0.5)/frame %.2f\n",
               (*ours)->name().c_str(), fs::path(model).filename().c_str(), cv::mean(t->ms)[0], percentile(t->ms, 0.5),
-              percentile(t->ms, 0.99), per_frame);
+              percentile(t->ms, 0.99), t->cpu_ms, per_frame);
   if (peer != "none") {
     auto theirs = detect::load_detector(peer);
     if (!theirs.ok()) return fail(theirs.status().message());
     auto tp = run(**theirs, frames, o, repeat);
     if (!tp.ok()) return fail(tp.status().message());
-    std::printf("%-8s %-40s mean %6.2f  p50 %6.2f  p99 %6.2f ms/frame  detections(p>=0.5)/frame %.2f\n",
+    std::printf("%-8s %-24s mean %6.2f  p50 %6.2f  p99 %6.2f ms/frame (wall), CPU %6.2f ms/frame, detections(p>=0.5)/frame %.2f\n",
                 (*theirs)->name().c_str(), fs::path(peer).filename().c_str(), cv::mean(tp->ms)[0],
-                percentile(tp->ms, 0.5), percentile(tp->ms, 0.99),
+                percentile(tp->ms, 0.5), percentile(tp->ms, 0.99), tp->cpu_ms,
                 static_cast<double>(tp->detections) / static_cast<double>(frames.size()));
   }
   std::printf("load average after: %s\n", load_average().c_str());
