@@ -28,7 +28,7 @@ using namespace surround;
 
 constexpr const char* kUsage =
     "usage: surround-eval-real --kitti DIR [--sequences 0000-0018|LIST] [--noise-sigma M (0.2)] [--seed N (1)]\n"
-    "                          [--gate M (2)] [--max-range M (100)] [--settle S (0)] [--tracker-config FILE.yaml]\n"
+    "                          [--gate M (2)] [--max-range M (110)] [--settle S (0)] [--tracker-config FILE.yaml]\n"
     "                          [--out FILE.json] [--map-png FILE.png] [--map-sequence NNNN --map-frame K]\n"
     "       surround-eval-real --comma2k19 DIR [--tracker-config FILE.yaml] [--out FILE.json] [--no-radar-velocity]\n"
     "\n"
@@ -54,6 +54,15 @@ nlohmann::json metrics_json(const eval::TrackingMetrics& m) {
           {"misses", m.misses},                         {"false_positives", m.false_positives},
           {"identity_switches", m.identity_switches},   {"fragmentations", m.fragmentations},
           {"ground_truth_count", m.ground_truth_count}};
+}
+
+// Writes the JSON to `path` when given; the tool's exit code.
+int write_json(const std::optional<std::string>& path, const nlohmann::json& json) {
+  if (!path) return 0;
+  std::ofstream f(*path);
+  f << json.dump(2) << "\n";
+  if (!f) return fail("cannot write '" + *path + "'", 1);
+  return 0;
 }
 
 Result<std::vector<std::string>> parse_sequences(const std::string& text) {
@@ -214,7 +223,7 @@ int run_kitti(const cli::Args& args) {
   };
   if (auto png = args.get("map-png")) {
     if (!picked) return fail("--map-png: frame " + std::to_string(pick_frame) + " of sequence " + pick_sequence + " was not run");
-    int inside = datasets::vehicles_in_extent(drives.front().drive.ground_truth.front(), 0, 0, 0);
+    int inside = 0;
     for (std::size_t i = 0; i < drives.size(); ++i) {
       if ((*sequences)[i] == pick_sequence) {
         inside = datasets::vehicles_in_extent(drives[i].drive.ground_truth[pick_frame], map_half_width, map_z_min, map_z_max);
@@ -222,8 +231,7 @@ int run_kitti(const cli::Args& args) {
     }
     char caption[256];
     std::snprintf(caption, sizeof caption,
-                  "KITTI tracking %s frame %d: %d labelled vehicles in the map\n%zu confirmed tracks (filled), labels "
-                  "(white outlines)",
+                  "KITTI %s frame %d: %d labelled vehicles in the map\n%zu confirmed tracks (filled), labels (white)",
                   pick_sequence.c_str(), pick_frame, inside, picked->tracks.size());
     const cv::Mat image = render_map(*picked, picked_truth, caption);
     if (!cv::imwrite(*png, image, {cv::IMWRITE_PNG_COMPRESSION, 9})) return fail("cannot write '" + *png + "'", 1);
@@ -232,12 +240,7 @@ int run_kitti(const cli::Args& args) {
     std::printf("map: %s (sequence %s frame %d, %d labelled vehicles in the map, %zu confirmed tracks)\n", png->c_str(),
                 pick_sequence.c_str(), pick_frame, inside, picked->tracks.size());
   }
-  if (auto path = args.get("out")) {
-    std::ofstream f(*path);
-    if (!f) return fail("cannot write '" + *path + "'", 1);
-    f << out.dump(2) << "\n";
-  }
-  return 0;
+  return write_json(args.get("out"), out);
 }
 
 int run_comma2k19(const cli::Args& args) {
@@ -308,12 +311,7 @@ int run_comma2k19(const cli::Args& args) {
               s.lead_same_object_share, s.lead_radar_distance_mean);
   std::printf("map: occupied cells %.3f, P(D) < 0.5 cells %.3f, ego lane ahead P(D) < 0.5 %.3f\n",
               s.map_occupied_cell_share, s.map_blocked_cell_share, s.map_ego_lane_ahead_blocked_share);
-  if (auto path = args.get("out")) {
-    std::ofstream f(*path);
-    if (!f) return fail("cannot write '" + *path + "'", 1);
-    f << out.dump(2) << "\n";
-  }
-  return 0;
+  return write_json(args.get("out"), out);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 
 #include "cli_args.hpp"
 #include "surround/datasets/comma2k19.hpp"
-#include "surround/drive/drive.hpp"
+#include "surround/datasets/write_drive.hpp"
 
 namespace {
 
@@ -54,18 +54,9 @@ int main(int argc, char** argv) {
   if (!log.ok()) return fail(log.status().message(), 1);
   auto d = datasets::convert_comma2k19(*log, params);
   if (!d.ok()) return fail(d.status().message(), 1);
-  auto writer = drive::DriveWriter::create(*out, d->info, std::nullopt);
-  if (!writer.ok()) return fail(writer.status().message(), 1);
-  for (const CanSample& c : d->can) {
-    if (Status s = (*writer)->add_can(c); !s.ok()) return fail(*out + ": " + s.message(), 1);
-  }
-  std::size_t objects = 0;
-  for (const ObjectScan& scan : d->scans) {
-    objects += scan.objects.size();
-    if (Status s = (*writer)->add_scan(scan); !s.ok()) return fail(*out + ": " + s.message(), 1);
-  }
-  if (Status s = (*writer)->close(d->info.duration); !s.ok()) return fail(*out + ": " + s.message(), 1);
-  std::printf("wrote %s: %zu CAN samples, %zu radar scans, %zu radar objects, %.1f s\n", out->c_str(), d->can.size(),
-              d->scans.size(), objects, d->info.duration);
+  auto written = datasets::write_drive(*d, *out);
+  if (!written.ok()) return fail(written.status().message(), 1);
+  std::printf("wrote %s: %zu CAN samples, %zu radar scans, %zu radar objects, %.1f s\n", out->c_str(), written->can,
+              written->scans, written->objects, d->info.duration);
   return 0;
 }

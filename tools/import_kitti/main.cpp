@@ -8,7 +8,7 @@
 
 #include "cli_args.hpp"
 #include "surround/datasets/kitti_convert.hpp"
-#include "surround/drive/drive.hpp"
+#include "surround/datasets/write_drive.hpp"
 
 namespace {
 
@@ -62,20 +62,9 @@ int main(int argc, char** argv) {
   auto kitti = datasets::convert_kitti_sequence(*seq, params);
   if (!kitti.ok()) return fail(kitti.status().message(), 1);
   const drive::Drive& d = kitti->drive;
-  auto writer = drive::DriveWriter::create(*out, d.info, std::nullopt);
-  if (!writer.ok()) return fail(writer.status().message(), 1);
-  for (const CanSample& c : d.can) {
-    if (Status s = (*writer)->add_can(c); !s.ok()) return fail(*out + ": " + s.message(), 1);
-  }
-  std::size_t objects = 0;
-  for (const ObjectScan& scan : d.scans) {
-    objects += scan.objects.size();
-    if (Status s = (*writer)->add_scan(scan); !s.ok()) return fail(*out + ": " + s.message(), 1);
-  }
-  for (const drive::GroundTruthFrame& g : d.ground_truth) {
-    if (Status s = (*writer)->add_ground_truth(g); !s.ok()) return fail(*out + ": " + s.message(), 1);
-  }
-  if (Status s = (*writer)->close(d.info.duration); !s.ok()) return fail(*out + ": " + s.message(), 1);
+  auto written = datasets::write_drive(d, *out);
+  if (!written.ok()) return fail(written.status().message(), 1);
+  const std::size_t objects = written->objects;
   std::printf("wrote %s: kitti sequence %s, %zu frames (%.1f s), %zu lidar objects, noise sigma x %.3g m z %.3g m, seed %llu\n",
               out->c_str(), sequence->c_str(), d.scans.size(), d.info.duration, objects, params.noise_sigma_x,
               params.noise_sigma_z, static_cast<unsigned long long>(params.seed));

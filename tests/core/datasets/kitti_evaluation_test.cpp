@@ -26,7 +26,7 @@ TEST(KittiLabelRegion, AheadIsInsideBesideAndBehindAreOutside) {
   EXPECT_FALSE(in_kitti_label_region(tf, p, {10.0, 10.0}));   // 45 deg right
   EXPECT_FALSE(in_kitti_label_region(tf, p, {-20.0, 5.0}));   // 76 deg left: outside the image
   EXPECT_FALSE(in_kitti_label_region(tf, p, {0.0, -10.0}));   // behind
-  EXPECT_FALSE(in_kitti_label_region(tf, p, {0.0, 120.0}));   // beyond max_range (100 m)
+  EXPECT_FALSE(in_kitti_label_region(tf, p, {0.0, 120.0}));   // beyond max_range (110 m)
 }
 
 TEST(PoolTrackingMetrics, EqualsScoringTheSequencesAsOne) {

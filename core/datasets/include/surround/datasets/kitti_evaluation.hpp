@@ -29,7 +29,7 @@ namespace surround::datasets {
 
 struct KittiEvalParams {
   double match_gate = 2.0;        // [m] CLEAR-MOT match distance in the ground plane
-  double max_range = 100.0;       // [m] from the ego origin (the farthest KITTI vehicle label is 99.9 m away)
+  double max_range = 110.0;       // [m] from the ego origin (the farthest KITTI vehicle label is 100.9 m away)
   double image_width_px = 1242.0; // [px] of the left colour image (KITTI tracking: 1224-1242)
   double object_camera_y = 0.9;   // [m] camera-frame y (down) of a vehicle's centre: the camera is
                                   // 1.65 m above the road, a car's centre ~0.75 m
