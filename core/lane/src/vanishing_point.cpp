@@ -23,7 +23,9 @@ struct Segment {
 std::optional<VanishingPoint> estimate_vanishing_point(const cv::Mat& image) {
   constexpr double kWorkWidth = 640.0;      // [px] working width
   constexpr double kTolerance = 3.0;        // [px] at the working scale: distance of the point from a segment's line
-  constexpr double kGridStep = 2.0;         // [px] at the working scale
+  constexpr double kGridStep = 2.0;         // [px] at the working scale, final
+  constexpr double kCoarseStep = 4.0;       // [px] at the working scale, first pass; the fine pass searches
+                                            // +-kCoarseStep around its best point
   cv::Mat grey;
   if (image.channels() == 3) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
   else grey = image;
@@ -60,7 +62,6 @@ std::optional<VanishingPoint> estimate_vanishing_point(const cv::Mat& image) {
   if (segs.size() < 2) return std::nullopt;
   // Votes over a grid in the middle half of the columns and rows 0.2-0.8 of the height.
   const double u0 = 0.25 * small.cols, u1 = 0.75 * small.cols, v0 = 0.2 * small.rows, v1 = 0.8 * small.rows;
-  const int nu = static_cast<int>((u1 - u0) / kGridStep) + 1, nv = static_cast<int>((v1 - v0) / kGridStep) + 1;
   auto support_of = [&](const Eigen::Vector2d& vp, std::vector<int>* inliers, bool* both_sides) {
     double s = 0;
     bool left = false, right = false;
@@ -76,18 +77,27 @@ std::optional<VanishingPoint> estimate_vanishing_point(const cv::Mat& image) {
     if (both_sides) *both_sides = left && right;
     return s;
   };
+  // Coarse to fine: a grid of kCoarseStep, then kGridStep around the best coarse point.
   Eigen::Vector2d best(0, 0);
   double best_support = 0;
-  for (int a = 0; a < nv; ++a) {
-    for (int b = 0; b < nu; ++b) {
-      const Eigen::Vector2d vp(u0 + b * kGridStep, v0 + a * kGridStep);
-      bool both = false;
-      const double s = support_of(vp, nullptr, &both);
-      if (both && s > best_support) {
-        best_support = s;
-        best = vp;
+  auto search = [&](double ua, double ub, double va, double vb, double step) {
+    for (double v = va; v <= vb + 1e-9; v += step) {
+      for (double u = ua; u <= ub + 1e-9; u += step) {
+        const Eigen::Vector2d vp(u, v);
+        bool both = false;
+        const double s = support_of(vp, nullptr, &both);
+        if (both && s > best_support) {
+          best_support = s;
+          best = vp;
+        }
       }
     }
+  };
+  search(u0, u1, v0, v1, kCoarseStep);
+  if (best_support > 0) {
+    const Eigen::Vector2d c = best;
+    search(std::max(u0, c.x() - kCoarseStep), std::min(u1, c.x() + kCoarseStep), std::max(v0, c.y() - kCoarseStep),
+           std::min(v1, c.y() + kCoarseStep), kGridStep);
   }
   if (best_support <= 0) return std::nullopt;
   // Least squares on the inliers: minimise sum len * (n . vp + c)^2.

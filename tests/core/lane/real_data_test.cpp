@@ -1,6 +1,7 @@
 // Real data: CULane sample frames and the solidWhiteRight clip (SURROUND_DATA, default ../shared/data).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
@@ -19,42 +20,76 @@ fs::path data_dir() {
   return fs::path(SURROUND_SOURCE_DIR) / ".." / "shared" / "data";
 }
 
-TEST(LaneRealData, CulaneSampleDetectsLanes) {
-  const fs::path dir = data_dir() / "culane-sample";
-  if (!fs::is_directory(dir)) GTEST_SKIP() << "no CULane sample at " << dir << " (set SURROUND_DATA)";
+std::vector<fs::path> culane_images(const fs::path& dir) {
   std::vector<fs::path> images;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     if (e.path().extension() == ".jpg") images.push_back(e.path());
   }
   std::sort(images.begin(), images.end());
-  ASSERT_FALSE(images.empty());
-  auto tracker = LaneTracker::create(LaneParams{}, std::nullopt);
-  ASSERT_TRUE(tracker.ok());
+  return images;
+}
+
+// Each image on its own (tracks reset); the ego boundaries' CULane counts against the ground truth.
+DetectionCounts score_ego(LaneTracker& tracker, const std::vector<fs::path>& images) {
   DetectionCounts ego;
   int k = 0;
   for (const auto& img_path : images) {
     const cv::Mat img = cv::imread(img_path.string());
-    ASSERT_FALSE(img.empty()) << img_path;
-    (*tracker)->reset_tracks();
-    auto out = (*tracker)->process(img, seconds_to_ns(10.0 * k++), std::nullopt, std::nullopt);
-    ASSERT_TRUE(out.ok()) << out.status().to_string();
+    EXPECT_FALSE(img.empty()) << img_path;
+    tracker.reset_tracks();
+    auto out = tracker.process(img, seconds_to_ns(10.0 * k++), std::nullopt, std::nullopt);
+    EXPECT_TRUE(out.ok()) << out.status().to_string();
+    if (!out.ok()) continue;
     std::vector<ImageLane> pred;
     for (const auto& e : out->lanes) {
       pred.push_back(e.image_polyline);
       for (const auto& p : e.image_polyline) {
-        ASSERT_TRUE(p.x() >= 0 && p.x() < img.cols && p.y() >= 0 && p.y() < img.rows);
+        EXPECT_TRUE(p.x() >= 0 && p.x() < img.cols && p.y() >= 0 && p.y() < img.rows);
       }
     }
     std::string gt = img_path.string();
     gt = gt.substr(0, gt.size() - 4) + ".lines.txt";
     auto truth = read_culane_lines(gt);
-    ASSERT_TRUE(truth.ok()) << truth.status().to_string();
+    EXPECT_TRUE(truth.ok()) << truth.status().to_string();
+    if (!truth.ok()) continue;
     ego += culane_match(ego_lanes(pred, img.cols, img.rows), ego_lanes(*truth, img.cols, img.rows), img.cols,
                         img.rows);
   }
-  // A regression floor, well below the 0.70 target (see docs/lanes.md for the measured figure).
-  EXPECT_GT(ego.f1(), 0.2) << "TP " << ego.true_positives << " FP " << ego.false_positives << " FN "
-                           << ego.false_negatives;
+  return ego;
+}
+
+TEST(LaneRealData, CulaneSampleDetectsLanes) {
+  const fs::path dir = data_dir() / "culane-sample";
+  if (!fs::is_directory(dir)) GTEST_SKIP() << "no CULane sample at " << dir << " (set SURROUND_DATA)";
+  const auto images = culane_images(dir);
+  ASSERT_FALSE(images.empty());
+  auto tracker = LaneTracker::create(LaneParams{}, std::nullopt);
+  ASSERT_TRUE(tracker.ok());
+  const DetectionCounts ego = score_ego(**tracker, images);
+  // A regression floor below the measured 0.356 (docs/lanes.md); the target is 0.70.
+  EXPECT_GT(ego.f1(), 0.30) << "TP " << ego.true_positives << " FP " << ego.false_positives << " FN "
+                            << ego.false_negatives;
+}
+
+// As surround-lanes --self-calibrate: one pass over the images only to estimate the camera, then each
+// image with that camera fixed.
+TEST(LaneRealData, CulaneSampleSelfCalibratedDetectsMoreLanes) {
+  const fs::path dir = data_dir() / "culane-sample";
+  if (!fs::is_directory(dir)) GTEST_SKIP() << "no CULane sample at " << dir << " (set SURROUND_DATA)";
+  const auto images = culane_images(dir);
+  ASSERT_FALSE(images.empty());
+  auto first = LaneTracker::create(LaneParams{}, std::nullopt);
+  ASSERT_TRUE(first.ok());
+  const DetectionCounts per_image = score_ego(**first, images);
+  const auto camera = (*first)->camera();
+  ASSERT_TRUE(camera.has_value());
+  auto tracker = LaneTracker::create(LaneParams{}, camera);
+  ASSERT_TRUE(tracker.ok());
+  const DetectionCounts ego = score_ego(**tracker, images);
+  // Measured 0.436 (docs/lanes.md); a floor with margin, and above the per-image estimate.
+  EXPECT_GT(ego.f1(), 0.38) << "TP " << ego.true_positives << " FP " << ego.false_positives << " FN "
+                            << ego.false_negatives;
+  EXPECT_GT(ego.f1(), per_image.f1());
 }
 
 TEST(LaneRealData, SolidWhiteRightIsDashedLeftSolidRight) {
