@@ -7,6 +7,8 @@
 #include <iostream>
 #include <string>
 
+#include "surround/common/config.hpp"
+#include "surround/lcm/lcm_params.hpp"
 #include "surround/lcm_eval/evaluation.hpp"
 
 using namespace surround;
@@ -25,6 +27,7 @@ constexpr const char* kUsage =
     "  --density-scale X             traffic density relative to each class's preset, default 0.35, [0, 3]\n"
     "  --long-range-radar M          reach of the added forward and backward long-range radars [m],\n"
     "                                default 200; 0 = the default sensors only\n"
+    "  --lcm-config FILE.yaml        the recommender's LcmParams (the lcm: section, as deploy/config/lcm.yaml)\n"
     "  --lcm-safe-time-gap SEC       recommender's t_s (LcmParams::safe_time_gap), default 1\n"
     "  --lcm-min-gap M               recommender's min_gap [m], default 2\n"
     "  --lcm-ttc-threshold SEC       recommender's tau [s], default 5\n"
@@ -101,6 +104,15 @@ int main(int argc, char** argv) {
         if (comma == std::string::npos) break;
         start = comma + 1;
       }
+    } else if (flag == "--lcm-config") {
+      // The recommender's parameters as the server reads them (deploy/config/lcm.yaml); the
+      // --lcm-* flags below override single keys.
+      auto cfg = ConfigReader::from_file(value);
+      if (!cfg.ok()) return fail("--lcm-config: " + cfg.status().message());
+      auto loaded = lcm::load_lcm_params(cfg->section("lcm"));
+      if (!loaded.ok()) return fail("--lcm-config '" + value + "': " + loaded.status().message());
+      if (const Status s = cfg->finish(); !s.ok()) return fail("--lcm-config '" + value + "': " + s.message());
+      params.lcm = *loaded;
     } else if (flag == "--lcm-safe-time-gap") {
       if (!number(0, 10)) return 2;
       params.lcm.safe_time_gap = v;

@@ -52,55 +52,73 @@ double rss_min_safe_distance(double rear_speed, double front_speed, double respo
   return std::max(d, 0.0);
 }
 
+namespace {
+
+// Speed [m/s] and travel [m] after `dt` [s] from speed v at constant acceleration a, stopping at 0.
+void advance(double& v, double& travel, double a, double dt) {
+  const double v_next = v + a * dt;
+  if (v_next < 0.0) {
+    travel += a < 0.0 ? v * v / (-2.0 * a) : 0.0;
+    v = 0.0;
+    return;
+  }
+  travel += v * dt + 0.5 * a * dt * dt;
+  v = v_next;
+}
+
+// The same, but the speed does not cross `v_limit` [m/s] in the direction of a: it holds there.
+void advance_to(double& v, double& travel, double a, double dt, double v_limit) {
+  if (a == 0.0) {
+    travel += v * dt;
+    return;
+  }
+  const double t_hit = (v_limit - v) / a;  // [s] when v reaches v_limit (negative: already past)
+  if (t_hit <= 0.0) {
+    travel += v * dt;
+  } else if (t_hit >= dt) {
+    advance(v, travel, a, dt);
+  } else {
+    advance(v, travel, a, t_hit);
+    v = v_limit;
+    travel += v * (dt - t_hit);
+  }
+}
+
+}  // namespace
+
 bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_ego, double acceleration, double time,
                         const LcmParams& params) {
   const bool ahead = x_o >= 0.0;
-  // The ego's speed and travel at t: `acceleration` until `time`; during the change its driver may
-  // speed up (toward a vehicle ahead) or slow down (toward one behind) by rss_ego_change_accel.
-  // Never reversing.
-  auto ego_at = [&](double t, double& speed, double& travel) {
-    const double t_prep = std::min(t, time);
-    double v_end = v_ego + acceleration * t_prep;
-    double prep_travel = v_ego * t_prep + 0.5 * acceleration * t_prep * t_prep;
-    if (v_end < 0.0) {
-      v_end = 0.0;
-      prep_travel = acceleration < 0.0 ? v_ego * v_ego / (-2.0 * acceleration) : 0.0;
-    }
-    const double t_change = t - t_prep;
-    const double a_change = ahead ? params.rss_ego_change_accel : -params.rss_ego_change_accel;  // [m/s^2]
-    speed = v_end + a_change * t_change;
-    travel = prep_travel + v_end * t_change + 0.5 * a_change * t_change * t_change;
-    if (speed < 0.0) {
-      speed = 0.0;
-      travel = prep_travel + (params.rss_ego_change_accel > 0.0 ? v_end * v_end / (2.0 * params.rss_ego_change_accel) : 0.0);
-    }
-  };
-  // The other vehicle's speed and travel at t under its adversarial acceleration (floored at 0).
-  const double a_other = x_o >= 0.0 ? -params.rss_other_accel : params.rss_other_accel;  // [m/s^2]
-  auto other_at = [&](double t, double& speed, double& travel) {
-    speed = v_o + a_other * t;
-    travel = v_o * t + 0.5 * a_other * t * t;
-    if (speed < 0.0) {
-      speed = 0.0;
-      travel = v_o > 0.0 ? v_o * v_o / (2.0 * params.rss_other_accel) : 0.0;
-    }
-  };
   const double half_lengths = 0.5 * (params.ego_length + other_length);  // [m]
+  // The other vehicle brakes (ahead) or speeds up (behind) at rss_other_accel from now on.
+  const double a_other = ahead ? -params.rss_other_accel : params.rss_other_accel;  // [m/s^2]
+  double ego_speed = v_ego, ego_travel = 0.0, other_speed = std::max(v_o, 0.0), other_travel = 0.0;
+  // Preparation: the ego holds `acceleration` for `time`.
+  advance(ego_speed, ego_travel, acceleration, time);
+  advance(other_speed, other_travel, a_other, time);
+  // The change, checked every rss_check_period. The driver drifts toward the other vehicle at
+  // rss_ego_change_accel; one who sped up beyond the speed held before the manoeuvre first falls
+  // back to it at rss_ego_return_decel (a car-following driver braking toward its cruise speed).
   const double duration = params.rss_lane_change_duration;
   const int steps = std::max(1, static_cast<int>(std::ceil(duration / params.rss_check_period)));
-  for (int k = 0; k <= steps; ++k) {
-    const double t = time + duration * k / steps;  // [s] from now
-    double ego_speed = 0.0, ego_travel = 0.0, other_speed = 0.0, other_travel = 0.0;
-    ego_at(t, ego_speed, ego_travel);
-    other_at(t, other_speed, other_travel);
+  const double dt = duration / steps;
+  for (int k = 0;; ++k) {
     const double offset = x_o + other_travel - ego_travel;  // [m] centre to centre, ahead positive
     if ((offset >= 0.0) != ahead) return false;             // one passes the other
     const double gap = std::abs(offset) - half_lengths;
     const double d_min = ahead ? rss_min_safe_distance(ego_speed, other_speed, params)
                                : rss_min_safe_distance(other_speed, ego_speed, params);
     if (gap < d_min) return false;
+    if (k == steps) return true;
+    if (ahead) {
+      advance(ego_speed, ego_travel, params.rss_ego_change_accel, dt);
+    } else if (ego_speed > v_ego && params.rss_ego_return_decel > 0.0) {
+      advance_to(ego_speed, ego_travel, -params.rss_ego_return_decel, dt, v_ego);
+    } else {
+      advance(ego_speed, ego_travel, -params.rss_ego_change_accel, dt);
+    }
+    advance(other_speed, other_travel, a_other, dt);
   }
-  return true;
 }
 
 bool keeps_gap_while_preparing(double x_o, double v_o, double other_length, double v_ego, double acceleration,

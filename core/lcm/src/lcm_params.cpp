@@ -37,8 +37,10 @@ void visit(LcmParams& p, ParamCheck& c) {
   c.real("rss_check_period", p.rss_check_period, 0.01, 2.0);
   c.real("rss_other_accel", p.rss_other_accel, 0.0, 5.0);
   c.real("rss_ego_change_accel", p.rss_ego_change_accel, 0.0, 5.0);
+  c.real("rss_ego_return_decel", p.rss_ego_return_decel, 0.0, 10.0);
   c.real("observed_range_ahead", p.observed_range_ahead, 0.0, 1000.0);
   c.real("observed_range_behind", p.observed_range_behind, 0.0, 1000.0);
+  c.real("lane_order_margin", p.lane_order_margin, 0.0, 1000.0);
   c.real("unseen_closing_speed", p.unseen_closing_speed, 0.0, 30.0);
   c.real("lane_entry_speed", p.lane_entry_speed, 0.0, 5.0);
   c.real("lane_entry_margin", p.lane_entry_margin, 0.0, 3.0);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "surround/lcm/cost_terms.hpp"
 
@@ -88,17 +89,33 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j) {
   if (in_target_lane && p.rss_enabled) {
     const double acceleration = c.preparation_acceleration + c.safe_acceleration;  // [m/s^2]
     const double time = std::max(c.preparation_time, c.safe_time);                 // [s]
+    // Within a lane vehicles keep their order, so the nearest ones ahead and behind stand between
+    // the ego and every other: only vehicles within lane_order_margin of the nearest are checked
+    // (the margin covers duplicate or mislocated tracks). An unseen vehicle at the edge of the
+    // sensors' reach matters only on a side where none is seen.
+    double nearest_ahead = std::numeric_limits<double>::infinity();    // [m] offsets
+    double nearest_behind = -std::numeric_limits<double>::infinity();
     for (const LaneVehicle& v : vehicles) {
-      if (!keeps_rss_distance(v.offset, v.speed, v.length, in.ego_speed, acceleration, time, p)) feasible = false;
+      if (v.offset >= 0.0) {
+        nearest_ahead = std::min(nearest_ahead, v.offset);
+      } else {
+        nearest_behind = std::max(nearest_behind, v.offset);
+      }
+    }
+    auto check = [&](const LaneVehicle& v) {
+      if (feasible && !keeps_rss_distance(v.offset, v.speed, v.length, in.ego_speed, acceleration, time, p)) {
+        feasible = false;
+      }
+    };
+    for (const LaneVehicle& v : vehicles) {
+      if (v.offset >= 0.0 ? v.offset <= nearest_ahead + p.lane_order_margin
+                          : v.offset >= nearest_behind - p.lane_order_margin) {
+        check(v);
+      }
     }
     if (in.unseen) {
-      // An unseen vehicle stays behind (ahead of) the seen target-lane vehicle nearer the edge of
-      // the coverage: it matters only on a side of the ego where none is seen.
-      bool seen_ahead = false, seen_behind = false;
-      for (const LaneVehicle& v : vehicles) (v.offset >= 0.0 ? seen_ahead : seen_behind) = true;
       for (const LaneVehicle& v : *in.unseen) {
-        if (v.offset >= 0.0 ? seen_ahead : seen_behind) continue;
-        if (!keeps_rss_distance(v.offset, v.speed, v.length, in.ego_speed, acceleration, time, p)) feasible = false;
+        if (v.offset >= 0.0 ? !std::isfinite(nearest_ahead) : !std::isfinite(nearest_behind)) check(v);
       }
     }
   }

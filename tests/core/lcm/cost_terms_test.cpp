@@ -124,6 +124,20 @@ TEST(KeepsRssDistance, ChecksEveryInstantOfTheChange) {
   EXPECT_EQ(rss_min_safe_distance(25.0, 25.0, off), rss_min_safe_distance(25.0, 25.0, p));
 }
 
+TEST(KeepsRssDistance, AnEgoThatSpedUpFallsBackToItsCruiseSpeed) {
+  // 2 m/s^2 for 5 s from 20 m/s puts a 20 m/s car that was 30 m behind 55 m behind (50.35 m gap)
+  // at 30 m/s, where RSS wants 34.5 m; holding 30 m/s the gap only grows. Braking back to 20 m/s
+  // at 4 m/s^2 ends 62.85 m ahead of it at equal speeds, where RSS wants 65.75 m.
+  LcmParams holds;
+  holds.rss_other_accel = 0.0;
+  holds.rss_ego_change_accel = 0.0;
+  holds.rss_ego_return_decel = 0.0;
+  LcmParams returns = holds;
+  returns.rss_ego_return_decel = 4.0;
+  EXPECT_TRUE(keeps_rss_distance(-30.0, 20.0, 4.5, 20.0, 2.0, 5.0, holds));
+  EXPECT_FALSE(keeps_rss_distance(-30.0, 20.0, 4.5, 20.0, 2.0, 5.0, returns));
+}
+
 TEST(KeepsRssDistance, AssumesTheOtherAndTheEgoDriftTowardEachOther) {
   LcmParams still;
   still.rss_other_accel = 0.0;

@@ -57,6 +57,7 @@ LcmParams nominal() {
   p.observed_range_behind = 1000.0;
   p.rss_other_accel = 0.0;
   p.rss_ego_change_accel = 0.0;
+  p.rss_ego_return_decel = 0.0;
   return p;
 }
 

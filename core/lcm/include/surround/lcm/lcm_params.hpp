@@ -33,11 +33,13 @@ struct LcmParams {
   double rss_min_brake = 4.0;             // a_min,brake [m/s^2] the rear vehicle is sure to manage
   double rss_max_brake = 8.0;             // a_max,brake [m/s^2] the front vehicle might brake with
   double rss_lane_change_duration = 6.0;  // [s] start to end of the change (the simulator's 4-6 s, longest)
-  double rss_check_period = 0.25;         // [s] spacing of the instants checked during the change
+  double rss_check_period = 0.5;          // [s] spacing of the instants checked during the change
   double rss_other_accel = 0.3;           // [m/s^2] others: ahead brake, behind speed up, by this much
   double rss_ego_change_accel = 1.0;      // [m/s^2] the ego during the change: toward ahead / behind
+  double rss_ego_return_decel = 4.0;      // [m/s^2] ... and back to its speed before the manoeuvre
   double observed_range_ahead = 100.0;    // [m] from the ego's centre: the target lane is seen this far ahead
   double observed_range_behind = 80.0;    // [m] ... and this far behind (the default sensor suite's reach)
+  double lane_order_margin = 20.0;        // [m] target-lane vehicles this much beyond the nearest are checked too
   double unseen_closing_speed = 2.0;      // [m/s] an unseen vehicle's speed relative to the ego (toward it)
   // A vehicle of a neighbouring lane counts in that lane too when it moves toward it faster than
   // lane_entry_speed (relative to the lane's direction) or its side is within lane_entry_margin of it.
