@@ -268,7 +268,8 @@ int main(int argc, char** argv) {
       }
     }
     for (const int i : sp->validation) val_pos.push_back(to_window((*crops)[i].image, p.window_px));
-    std::cerr << "positives " << d << ": " << sp->train.size() << " train, " << sp->validation.size() << " validation\n";
+    std::cerr << "positives " << d << ": " << sp->train.size() << " train, " << sp->validation.size()
+              << " validation\n";
   }
   for (const std::string& spec : neg_dirs) {
     FolderOptions no = fo;
@@ -332,7 +333,9 @@ int main(int argc, char** argv) {
   if (!r->stop_reason.empty()) std::cout << "stopped early: " << r->stop_reason << "\n";
   const CascadeEvaluator ev(r->cascade);
   char line[256];
-  std::snprintf(line, sizeof line, "training positives accepted %.4f; validation: hit rate %.4f on %zu positives, false alarm %.5f on %zu negative crops\n",
+  std::snprintf(line, sizeof line,
+                "training positives accepted %.4f; validation: hit rate %.4f on %zu positives, false alarm %.5f on %zu "
+                "negative crops\n",
                 acceptance_rate(ev, train.positives), acceptance_rate(ev, val_pos), val_pos.size(),
                 acceptance_rate(ev, val_neg), val_neg.size());
   std::cout << line;

@@ -70,7 +70,8 @@ BinnedFeatures BinnedFeatures::build(int num_features, int num_samples, const Bl
         const int distinct_gaps = n_sub - 1;
         const int max_edges = 255;
         for (int q = 1; q <= std::min(max_edges, distinct_gaps); ++q) {
-          const int pos = distinct_gaps <= max_edges ? q : static_cast<int>(static_cast<long>(q) * n_sub / (max_edges + 1));
+          const int pos =
+              distinct_gaps <= max_edges ? q : static_cast<int>(static_cast<long>(q) * n_sub / (max_edges + 1));
           if (pos <= 0 || pos >= n_sub || !(sub[pos - 1] < sub[pos])) continue;
           float mid = 0.5f * (sub[pos - 1] + sub[pos]);
           if (!(mid > sub[pos - 1])) mid = sub[pos];
@@ -92,7 +93,8 @@ Status validate(const BoostParams& p) {
                             " is out of range: allowed (0, 1]");
   }
   if (p.num_threads < 1 || p.num_threads > 256) {
-    return invalid_argument("boost.num_threads = " + std::to_string(p.num_threads) + " is out of range: allowed [1, 256]");
+    return invalid_argument("boost.num_threads = " + std::to_string(p.num_threads) +
+                            " is out of range: allowed [1, 256]");
   }
   return {};
 }

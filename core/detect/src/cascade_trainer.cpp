@@ -139,7 +139,8 @@ ScanResult scan_negatives(const std::vector<NegativeImage>& images, const HaarCa
       }
       double s = 1.0;
       for (int level = 0; level < 64; ++level, s *= p.scan_scale_step) {
-        const cv::Size sz(static_cast<int>(std::lround(ni.grey.cols / s)), static_cast<int>(std::lround(ni.grey.rows / s)));
+        const cv::Size sz(static_cast<int>(std::lround(ni.grey.cols / s)),
+                          static_cast<int>(std::lround(ni.grey.rows / s)));
         if (sz.width < W.width || sz.height < W.height) break;
         cv::Mat scaled;
         if (level == 0) {
@@ -154,7 +155,8 @@ ScanResult scan_negatives(const std::vector<NegativeImage>& images, const HaarCa
           for (int x = 0; x + W.width <= sz.width; x += p.scan_stride_px) {
             if (!avoid.empty()) {
               const cv::Rect orig(static_cast<int>(std::lround(x * s)), static_cast<int>(std::lround(y * s)),
-                                  static_cast<int>(std::lround(W.width * s)), static_cast<int>(std::lround(W.height * s)));
+                                  static_cast<int>(std::lround(W.width * s)),
+                                  static_cast<int>(std::lround(W.height * s)));
               bool hit = false;
               for (const cv::Rect& a : avoid) hit = hit || (orig & a).area() > 0;
               if (hit) continue;
@@ -170,7 +172,8 @@ ScanResult scan_negatives(const std::vector<NegativeImage>& images, const HaarCa
             if (static_cast<int>(heap.size()) >= wanted && !(NegWindow{pr, id, {}} < heap.top())) continue;
             NegWindow nw{pr, id, std::vector<uint8_t>(static_cast<std::size_t>(W.area()))};
             for (int r = 0; r < W.height; ++r) {
-              std::copy_n(scaled.ptr<uint8_t>(y + r) + x, W.width, nw.patch.data() + static_cast<std::size_t>(r) * W.width);
+              std::copy_n(scaled.ptr<uint8_t>(y + r) + x, W.width,
+                          nw.patch.data() + static_cast<std::size_t>(r) * W.width);
             }
             heap.push(std::move(nw));
             if (static_cast<int>(heap.size()) > wanted) heap.pop();
@@ -298,7 +301,8 @@ Result<CascadeTrainingResult> train_cascade(const CascadeTrainingSet& data, cons
     }
   }
   for (const NegativeImage& n : data.negatives) {
-    if (n.grey.type() != CV_8UC1) return invalid_argument("train_cascade: negative image '" + n.name + "' is not 8-bit grey");
+    if (n.grey.type() != CV_8UC1)
+      return invalid_argument("train_cascade: negative image '" + n.name + "' is not 8-bit grey");
   }
 
   CascadeTrainingResult result;
@@ -353,8 +357,9 @@ Result<CascadeTrainingResult> train_cascade(const CascadeTrainingSet& data, cons
   for (const cv::Mat& m : data.positives) pos.add(m);
   for (int i = 0; i < pos.size(); ++i) result.positives_rejected_by_variance += pos.variance_ok[i] ? 0 : 1;
   say("window " + std::to_string(W.width) + "x" + std::to_string(W.height) + ", " + std::to_string(num_features) +
-      " features, " + std::to_string(pos.size()) + " positives (" + std::to_string(result.positives_rejected_by_variance) +
-      " too flat for OpenCV's std-dev > 10 test), " + std::to_string(data.negatives.size()) + " negative images");
+      " features, " + std::to_string(pos.size()) + " positives (" +
+      std::to_string(result.positives_rejected_by_variance) + " too flat for OpenCV's std-dev > 10 test), " +
+      std::to_string(data.negatives.size()) + " negative images");
 
   BoostParams bp;
   bp.type = p.boost_type;
@@ -382,12 +387,14 @@ Result<CascadeTrainingResult> train_cascade(const CascadeTrainingSet& data, cons
     rep.windows_scanned = neg.scanned;
     rep.windows_accepted = neg.accepted;
     const double far = neg.scanned > 0 ? static_cast<double>(neg.accepted) / neg.scanned : 0.0;
-    say("stage " + std::to_string(stage + 1) + "/" + std::to_string(p.num_stages) + ": " + std::to_string(pos_keep.size()) +
-        " positives, " + std::to_string(neg.selected.size()) + " negatives (the cascade so far accepts " +
-        std::to_string(neg.accepted) + " of " + std::to_string(neg.scanned) + " negative windows, " + fmt("%.3g", far) + ")");
+    say("stage " + std::to_string(stage + 1) + "/" + std::to_string(p.num_stages) + ": " +
+        std::to_string(pos_keep.size()) + " positives, " + std::to_string(neg.selected.size()) +
+        " negatives (the cascade so far accepts " + std::to_string(neg.accepted) + " of " +
+        std::to_string(neg.scanned) + " negative windows, " + fmt("%.3g", far) + ")");
     if (static_cast<int>(neg.selected.size()) < p.min_negatives) {
       result.stop_reason = "negatives exhausted: only " + std::to_string(neg.accepted) + " negative windows pass the " +
-                           std::to_string(stage) + "-stage cascade (min_negatives " + std::to_string(p.min_negatives) + ")";
+                           std::to_string(stage) + "-stage cascade (min_negatives " + std::to_string(p.min_negatives) +
+                           ")";
       say(result.stop_reason);
       break;
     }
@@ -416,7 +423,8 @@ Result<CascadeTrainingResult> train_cascade(const CascadeTrainingSet& data, cons
           for (int i = 0; i < n; ++i) {
             const int32_t* s = set.sum(i);
             const float f = set.factor[i];
-            for (int j = 0; j < count; ++j) values[static_cast<std::size_t>(j) * n + i] = compiled[first + j].raw(s) * f;
+            for (int j = 0; j < count; ++j)
+              values[static_cast<std::size_t>(j) * n + i] = compiled[first + j].raw(s) * f;
           }
         },
         p.num_threads);
@@ -433,7 +441,8 @@ Result<CascadeTrainingResult> train_cascade(const CascadeTrainingSet& data, cons
       std::nth_element(pos_scores.begin(), pos_scores.begin() + k, pos_scores.end());
       const double cand = pos_scores[k];
       float thr = static_cast<float>(cand);
-      while (static_cast<double>(thr - 1e-5f) > cand) thr = std::nextafter(thr, -std::numeric_limits<float>::infinity());
+      while (static_cast<double>(thr - 1e-5f) > cand)
+        thr = std::nextafter(thr, -std::numeric_limits<float>::infinity());
       const double eff = static_cast<double>(thr - 1e-5f);
       long hp = 0, fp = 0;
       for (int i = 0; i < n_pos; ++i) hp += sc[i] >= eff ? 1 : 0;
@@ -443,8 +452,8 @@ Result<CascadeTrainingResult> train_cascade(const CascadeTrainingSet& data, cons
       st.threshold = thr;
       const bool done = fa <= p.max_false_alarm;
       if (done || w % 5 == 4 || w + 1 == p.max_weak_per_stage) {
-        say("  stage " + std::to_string(stage + 1) + " weak " + std::to_string(w + 1) + ": hit rate " + fmt("%.4f", hit) +
-            ", false alarm " + fmt("%.4f", fa));
+        say("  stage " + std::to_string(stage + 1) + " weak " + std::to_string(w + 1) + ": hit rate " +
+            fmt("%.4f", hit) + ", false alarm " + fmt("%.4f", fa));
       }
       if (done) break;
     }

@@ -89,7 +89,8 @@ Result<HaarCascade> read_cascade_xml(const std::string& path) {
     cv::FileStorage fs(path, cv::FileStorage::READ);
     if (!fs.isOpened()) return bad("not an OpenCV XML/YAML file");
     const cv::FileNode root = fs.getFirstTopLevelNode();
-    if (static_cast<std::string>(root["stageType"]) != "BOOST" || static_cast<std::string>(root["featureType"]) != "HAAR") {
+    if (static_cast<std::string>(root["stageType"]) != "BOOST" ||
+        static_cast<std::string>(root["featureType"]) != "HAAR") {
       return bad("not a new-format BOOST/HAAR cascade (stageType, featureType)");
     }
     HaarCascade c;
@@ -139,7 +140,8 @@ Result<HaarCascade> read_cascade_xml(const std::string& path) {
         s.threshold = static_cast<float>(static_cast<double>(nodes[3]));
         s.left = static_cast<float>(static_cast<double>(leaves[0]));
         s.right = static_cast<float>(static_cast<double>(leaves[1]));
-        if (s.feature < 0 || s.feature >= static_cast<int>(c.features.size())) return bad("a stump names a missing feature");
+        if (s.feature < 0 || s.feature >= static_cast<int>(c.features.size()))
+          return bad("a stump names a missing feature");
         st.stumps.push_back(s);
       }
       if (st.stumps.empty()) return bad("a stage without weak classifiers");

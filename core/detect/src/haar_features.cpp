@@ -6,35 +6,51 @@ namespace surround::detect {
 
 namespace {
 constexpr HaarKind kAllKinds[kHaarKindCount] = {
-    HaarKind::kEdgeHorizontal,   HaarKind::kEdgeVertical,   HaarKind::kLine3Horizontal, HaarKind::kLine3Vertical,
-    HaarKind::kLine4Horizontal,  HaarKind::kLine4Vertical,  HaarKind::kCentreSurround,  HaarKind::kFourRectangle,
+    HaarKind::kEdgeHorizontal,  HaarKind::kEdgeVertical,  HaarKind::kLine3Horizontal, HaarKind::kLine3Vertical,
+    HaarKind::kLine4Horizontal, HaarKind::kLine4Vertical, HaarKind::kCentreSurround,  HaarKind::kFourRectangle,
 };
 }  // namespace
 
 const char* haar_kind_name(HaarKind kind) {
   switch (kind) {
-    case HaarKind::kEdgeHorizontal: return "edge_x2";
-    case HaarKind::kEdgeVertical: return "edge_y2";
-    case HaarKind::kLine3Horizontal: return "line_x3";
-    case HaarKind::kLine3Vertical: return "line_y3";
-    case HaarKind::kLine4Horizontal: return "line_x4";
-    case HaarKind::kLine4Vertical: return "line_y4";
-    case HaarKind::kCentreSurround: return "centre_surround";
-    case HaarKind::kFourRectangle: return "four_rect";
+    case HaarKind::kEdgeHorizontal:
+      return "edge_x2";
+    case HaarKind::kEdgeVertical:
+      return "edge_y2";
+    case HaarKind::kLine3Horizontal:
+      return "line_x3";
+    case HaarKind::kLine3Vertical:
+      return "line_y3";
+    case HaarKind::kLine4Horizontal:
+      return "line_x4";
+    case HaarKind::kLine4Vertical:
+      return "line_y4";
+    case HaarKind::kCentreSurround:
+      return "centre_surround";
+    case HaarKind::kFourRectangle:
+      return "four_rect";
   }
   return "?";
 }
 
 cv::Size haar_kind_cells(HaarKind kind) {
   switch (kind) {
-    case HaarKind::kEdgeHorizontal: return {2, 1};
-    case HaarKind::kEdgeVertical: return {1, 2};
-    case HaarKind::kLine3Horizontal: return {3, 1};
-    case HaarKind::kLine3Vertical: return {1, 3};
-    case HaarKind::kLine4Horizontal: return {4, 1};
-    case HaarKind::kLine4Vertical: return {1, 4};
-    case HaarKind::kCentreSurround: return {3, 3};
-    case HaarKind::kFourRectangle: return {2, 2};
+    case HaarKind::kEdgeHorizontal:
+      return {2, 1};
+    case HaarKind::kEdgeVertical:
+      return {1, 2};
+    case HaarKind::kLine3Horizontal:
+      return {3, 1};
+    case HaarKind::kLine3Vertical:
+      return {1, 3};
+    case HaarKind::kLine4Horizontal:
+      return {4, 1};
+    case HaarKind::kLine4Vertical:
+      return {1, 4};
+    case HaarKind::kCentreSurround:
+      return {3, 3};
+    case HaarKind::kFourRectangle:
+      return {2, 2};
   }
   return {1, 1};
 }
@@ -46,12 +62,24 @@ HaarFeature make_haar_feature(HaarKind kind, cv::Point o, cv::Size c) {
   f.rects[0] = {cv::Rect(o.x, o.y, c.width * cells.width, c.height * cells.height), -1.0f};
   f.num_rects = 2;
   switch (kind) {
-    case HaarKind::kEdgeHorizontal: f.rects[1] = {cv::Rect(o.x + c.width, o.y, c.width, c.height), 2.0f}; break;
-    case HaarKind::kEdgeVertical: f.rects[1] = {cv::Rect(o.x, o.y + c.height, c.width, c.height), 2.0f}; break;
-    case HaarKind::kLine3Horizontal: f.rects[1] = {cv::Rect(o.x + c.width, o.y, c.width, c.height), 3.0f}; break;
-    case HaarKind::kLine3Vertical: f.rects[1] = {cv::Rect(o.x, o.y + c.height, c.width, c.height), 3.0f}; break;
-    case HaarKind::kLine4Horizontal: f.rects[1] = {cv::Rect(o.x + c.width, o.y, 2 * c.width, c.height), 2.0f}; break;
-    case HaarKind::kLine4Vertical: f.rects[1] = {cv::Rect(o.x, o.y + c.height, c.width, 2 * c.height), 2.0f}; break;
+    case HaarKind::kEdgeHorizontal:
+      f.rects[1] = {cv::Rect(o.x + c.width, o.y, c.width, c.height), 2.0f};
+      break;
+    case HaarKind::kEdgeVertical:
+      f.rects[1] = {cv::Rect(o.x, o.y + c.height, c.width, c.height), 2.0f};
+      break;
+    case HaarKind::kLine3Horizontal:
+      f.rects[1] = {cv::Rect(o.x + c.width, o.y, c.width, c.height), 3.0f};
+      break;
+    case HaarKind::kLine3Vertical:
+      f.rects[1] = {cv::Rect(o.x, o.y + c.height, c.width, c.height), 3.0f};
+      break;
+    case HaarKind::kLine4Horizontal:
+      f.rects[1] = {cv::Rect(o.x + c.width, o.y, 2 * c.width, c.height), 2.0f};
+      break;
+    case HaarKind::kLine4Vertical:
+      f.rects[1] = {cv::Rect(o.x, o.y + c.height, c.width, 2 * c.height), 2.0f};
+      break;
     case HaarKind::kCentreSurround:
       f.rects[1] = {cv::Rect(o.x + c.width, o.y + c.height, c.width, c.height), 9.0f};
       break;

@@ -14,7 +14,8 @@ BinnedFeatures bins_of(const std::vector<float>& values, int nf, int n, int thre
   return BinnedFeatures::build(
       nf, n,
       [&](int first, int count, float* out) {
-        std::copy(values.begin() + static_cast<long>(first) * n, values.begin() + static_cast<long>(first + count) * n, out);
+        std::copy(values.begin() + static_cast<long>(first) * n, values.begin() + static_cast<long>(first + count) * n,
+                  out);
       },
       threads);
 }

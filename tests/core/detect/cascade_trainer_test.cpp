@@ -4,16 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 #include <random>
 #include <set>
 #include <sstream>
-#include <unistd.h>
 
 namespace surround::detect {
 namespace {
@@ -29,7 +29,8 @@ void draw_car(cv::Mat& img, cv::Rect r, std::mt19937& rng) {
   const auto sy = [&](double f) { return r.y + static_cast<int>(std::lround(f * r.height)); };
   cv::rectangle(img, cv::Point(sx(0.12), sy(0.15)), cv::Point(sx(0.88), sy(0.78)), cv::Scalar(body), cv::FILLED);
   cv::rectangle(img, cv::Point(sx(0.25), sy(0.2)), cv::Point(sx(0.75), sy(0.42)), cv::Scalar(body / 3), cv::FILLED);
-  cv::rectangle(img, cv::Point(sx(0.08), sy(0.75)), cv::Point(sx(0.92), sy(0.9)), cv::Scalar(15 + rng() % 25), cv::FILLED);
+  cv::rectangle(img, cv::Point(sx(0.08), sy(0.75)), cv::Point(sx(0.92), sy(0.9)), cv::Scalar(15 + rng() % 25),
+                cv::FILLED);
 }
 
 cv::Mat clutter(cv::Size size, std::mt19937& rng) {
@@ -198,8 +199,8 @@ TEST_F(CascadeTrainerTest, XmlLoadsInOpenCvAndDecidesLikeOurEvaluatorOnThousands
     EXPECT_EQ(cv_hits.size(), found.size());  // raw windows, no grouping
   }
   EXPECT_GT(windows, 2000);
-  EXPECT_GT(accepted, 10);            // the comparison covers accepted windows...
-  EXPECT_LT(accepted, windows / 2);   // ...and rejected ones
+  EXPECT_GT(accepted, 10);           // the comparison covers accepted windows...
+  EXPECT_LT(accepted, windows / 2);  // ...and rejected ones
   EXPECT_EQ(agree, windows);
   fs::remove(xml);
 }
@@ -215,7 +216,8 @@ TEST_F(CascadeTrainerTest, ResumingAfterTwoStagesGivesTheUninterruptedCascade) {
   p.num_stages = 3;
   p.num_threads = 2;
   std::vector<std::string> lines;
-  Result<CascadeTrainingResult> resumed = train_cascade(*set_, p, dir.string(), [&](const std::string& l) { lines.push_back(l); });
+  Result<CascadeTrainingResult> resumed =
+      train_cascade(*set_, p, dir.string(), [&](const std::string& l) { lines.push_back(l); });
   ASSERT_TRUE(resumed.ok()) << resumed.status().to_string();
   EXPECT_EQ(resumed->resumed_stages, 2);
   EXPECT_EQ(resumed->stages.size(), 1u);

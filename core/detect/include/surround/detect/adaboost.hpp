@@ -53,8 +53,9 @@ class BinnedFeatures {
 
 struct BoostParams {
   BoostType type = BoostType::kGentle;
-  double weight_trim_rate = 0.95;  // search each round over the heaviest samples holding this share of the weight; 1 = all
-  int num_threads = 2;             // workers for the stump search
+  double weight_trim_rate =
+      0.95;             // search each round over the heaviest samples holding this share of the weight; 1 = all
+  int num_threads = 2;  // workers for the stump search
 };
 
 Status validate(const BoostParams& params);

@@ -21,21 +21,21 @@
 namespace surround::detect {
 
 struct CascadeTrainerParams {
-  cv::Size window_px{24, 18};           // [px] training sample size (width, height), Table 4.8
-  int num_stages = 15;                  // stages to train, Table 4.8
-  double min_hit_rate = 0.995;          // per stage: share of its positives a stage must keep
-  double max_false_alarm = 0.5;         // per stage: largest share of its negatives it may pass, Table 4.8
+  cv::Size window_px{24, 18};    // [px] training sample size (width, height), Table 4.8
+  int num_stages = 15;           // stages to train, Table 4.8
+  double min_hit_rate = 0.995;   // per stage: share of its positives a stage must keep
+  double max_false_alarm = 0.5;  // per stage: largest share of its negatives it may pass, Table 4.8
   BoostType boost_type = BoostType::kGentle;
-  double weight_trim_rate = 0.95;       // AdaBoost weight trimming, (0, 1]
-  int max_weak_per_stage = 100;         // stumps per stage at most
-  int num_negatives = 0;                // negatives per stage; 0 = as many as positives
-  int min_negatives = 100;              // stop (cleanly) when fewer negative windows pass the cascade
-  int max_features = 0;                 // 0 = the whole feature pool; else a seeded random subset
-  int num_threads = 2;                  // std::thread workers (features, scanning)
-  unsigned seed = 1;                    // negative-window priorities and the feature subset
-  double scan_scale_step = 1.25;        // bootstrapping scan: window growth between scales, > 1
-  int scan_stride_px = 4;               // [px] step between windows, in the scaled image
-  double vehicle_margin_px = 4.0;       // [px] vehicle boxes grow by this before windows must avoid them
+  double weight_trim_rate = 0.95;  // AdaBoost weight trimming, (0, 1]
+  int max_weak_per_stage = 100;    // stumps per stage at most
+  int num_negatives = 0;           // negatives per stage; 0 = as many as positives
+  int min_negatives = 100;         // stop (cleanly) when fewer negative windows pass the cascade
+  int max_features = 0;            // 0 = the whole feature pool; else a seeded random subset
+  int num_threads = 2;             // std::thread workers (features, scanning)
+  unsigned seed = 1;               // negative-window priorities and the feature subset
+  double scan_scale_step = 1.25;   // bootstrapping scan: window growth between scales, > 1
+  int scan_stride_px = 4;          // [px] step between windows, in the scaled image
+  double vehicle_margin_px = 4.0;  // [px] vehicle boxes grow by this before windows must avoid them
 };
 
 // Every field; the message names the key ("cascade_trainer.<key>") and its range.
@@ -43,13 +43,13 @@ Status validate(const CascadeTrainerParams& params);
 
 // An image to cut negative windows from; windows touching a vehicle box are never used.
 struct NegativeImage {
-  cv::Mat grey;                        // 8-bit grey
-  std::vector<cv::Rect> vehicles_px;   // [px] boxes to avoid (empty for a negative-only image)
-  std::string name;                    // provenance, for messages
+  cv::Mat grey;                       // 8-bit grey
+  std::vector<cv::Rect> vehicles_px;  // [px] boxes to avoid (empty for a negative-only image)
+  std::string name;                   // provenance, for messages
 };
 
 struct CascadeTrainingSet {
-  std::vector<cv::Mat> positives;      // 8-bit grey, exactly window_px
+  std::vector<cv::Mat> positives;  // 8-bit grey, exactly window_px
   std::vector<NegativeImage> negatives;
 };
 
@@ -67,9 +67,9 @@ struct StageReport {
 
 struct CascadeTrainingResult {
   HaarCascade cascade;
-  std::vector<StageReport> stages;  // the stages trained in this call (not the resumed ones)
-  int resumed_stages = 0;           // stages read from the work directory
-  std::string stop_reason;          // "" when num_stages were trained
+  std::vector<StageReport> stages;         // the stages trained in this call (not the resumed ones)
+  int resumed_stages = 0;                  // stages read from the work directory
+  std::string stop_reason;                 // "" when num_stages were trained
   int positives_rejected_by_variance = 0;  // positives OpenCV could never accept (std-dev <= 10)
 };
 

@@ -25,7 +25,7 @@ struct CascadeStage {
 struct HaarCascade {
   cv::Size window_px{24, 18};  // [px] (width, height)
   BoostType boost_type = BoostType::kGentle;
-  double min_hit_rate = 0.995;   // training parameters, recorded in <stageParams>
+  double min_hit_rate = 0.995;  // training parameters, recorded in <stageParams>
   double max_false_alarm = 0.5;
   double weight_trim_rate = 0.95;
   int max_weak_count = 100;
@@ -49,11 +49,11 @@ class CascadeEvaluator {
   explicit CascadeEvaluator(HaarCascade cascade);
 
   struct Decision {
-    bool accepted = false;      // passed the variance test and every stage
-    bool variance_ok = false;   // OpenCV's low-contrast test (std-dev > 10 grey levels)
+    bool accepted = false;     // passed the variance test and every stage
+    bool variance_ok = false;  // OpenCV's low-contrast test (std-dev > 10 grey levels)
     int stages_passed = 0;
-    double last_sum = 0.0;      // boosted sum of the last stage evaluated (Eq. 4.2)
-    double last_margin = 0.0;   // last_sum minus that stage's effective threshold
+    double last_sum = 0.0;     // boosted sum of the last stage evaluated (Eq. 4.2)
+    double last_margin = 0.0;  // last_sum minus that stage's effective threshold
   };
 
   // The window of cascade().window_px with its top-left corner at origin (must lie inside ii).

@@ -22,14 +22,14 @@
 namespace surround::detect {
 
 enum class HaarKind {
-  kEdgeHorizontal,  // 2x1 cells: left vs right
-  kEdgeVertical,    // 1x2 cells: top vs bottom
-  kLine3Horizontal, // 3x1 cells
-  kLine3Vertical,   // 1x3 cells
-  kLine4Horizontal, // 4x1 cells, centre two cells
-  kLine4Vertical,   // 1x4 cells
-  kCentreSurround,  // 3x3 cells, centre cell
-  kFourRectangle,   // 2x2 cells, diagonal cells
+  kEdgeHorizontal,   // 2x1 cells: left vs right
+  kEdgeVertical,     // 1x2 cells: top vs bottom
+  kLine3Horizontal,  // 3x1 cells
+  kLine3Vertical,    // 1x3 cells
+  kLine4Horizontal,  // 4x1 cells, centre two cells
+  kLine4Vertical,    // 1x4 cells
+  kCentreSurround,   // 3x3 cells, centre cell
+  kFourRectangle,    // 2x2 cells, diagonal cells
 };
 constexpr int kHaarKindCount = 8;
 
@@ -84,7 +84,9 @@ struct CompiledHaarFeature {
   int offsets[3][4];  // per rectangle: top-left, top-right, bottom-left, bottom-right entries
   float weights[3];   // 0 for an unused third rectangle
   float raw(const int32_t* window_sum) const {
-    const auto rs = [window_sum](const int* o) { return window_sum[o[3]] - window_sum[o[2]] - window_sum[o[1]] + window_sum[o[0]]; };
+    const auto rs = [window_sum](const int* o) {
+      return window_sum[o[3]] - window_sum[o[2]] - window_sum[o[1]] + window_sum[o[0]];
+    };
     float v = weights[0] * static_cast<float>(rs(offsets[0])) + weights[1] * static_cast<float>(rs(offsets[1]));
     if (weights[2] != 0.0f) v += weights[2] * static_cast<float>(rs(offsets[2]));
     return v;

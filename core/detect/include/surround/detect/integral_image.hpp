@@ -19,8 +19,8 @@ class IntegralImage {
   // to 8.4 M pixels); errors: kInvalidArgument for an empty, non-8-bit-grey or too large image.
   static Result<IntegralImage> compute(const cv::Mat& grey);
 
-  int width() const { return width_; }    // [px] of the source image
-  int height() const { return height_; }  // [px] of the source image
+  int width() const { return width_; }       // [px] of the source image
+  int height() const { return height_; }     // [px] of the source image
   int stride() const { return width_ + 1; }  // entries per row of sum_data()
 
   // Sum of the pixels of r (r must lie inside the image).
