@@ -78,6 +78,8 @@ Result<ServerConfig> from_reader(ConfigReader& cfg, const std::string& path) {
     SURROUND_RETURN_IF_ERROR(lcfg->finish());
     out.pipeline.lanes = *lanes;
   }
+  // pipeline.detection_model, like the other files, is relative to this one.
+  if (!out.pipeline.detection_model.empty()) out.pipeline.detection_model = resolve(out.pipeline.detection_model);
   if (p.listen.find(':') == std::string::npos) {
     return invalid_argument(path + ": server.listen = '" + p.listen + "' must be HOST:PORT");
   }

@@ -21,3 +21,7 @@ pipeline:
   enable_map: true              # the drivability map (core/dpdm) and recommender (core/lcm)
   dpdm_config: dpdm.yaml        # map parameters, relative to this file (section `dpdm`)
   lcm_config: lcm.yaml          # recommender parameters, relative to this file (section `lcm`)
+  enable_detection: true        # camera vehicle detection (core/detect) on frames with an image
+  detection_model: ../../models/hog_svm_vehicle.yml  # relative to this file; any OpenCV Haar cascade works too
+  detection_score_threshold: 0.5  # [0, 1] detections scoring less are not reported
+  detection_min_width_px: 48    # [px] narrowest window searched; [8, 4096]

@@ -30,6 +30,7 @@ const cv::Scalar kTruthColor(255, 255, 255);
 const cv::Scalar kTextColor(240, 240, 240);
 const cv::Scalar kWarningColor(60, 60, 255);
 const cv::Scalar kValidRecommendationColor(80, 230, 80);
+const cv::Scalar kDetectionColor(0, 215, 255);  // amber: raw camera detections, before any tracking
 
 // The four ground corners of an oriented rectangle centred at (x, z) with heading h (CCW):
 // forward = (-sin h, cos h), right = (cos h, sin h).
@@ -145,6 +146,13 @@ void HudRenderer::draw_camera_view(cv::Mat& view, const PerceptionResult& result
     const bool ego_boundary = std::abs(static_cast<int>(lane.boundary.position)) == 1;
     detail::draw_marking(view, points, marking, kLaneMarkingColor, ego_boundary ? 2 : 1, kImageDashPx,
                          kImageDotSpacingPx);
+  }
+  // Camera detections (image pixels of the frame they came from): thin amber boxes with the score.
+  for (const ImageDetection& d : result.detections) {
+    const cv::Rect box(cvRound(d.left_px), cvRound(d.top_px), cvRound(d.width_px), cvRound(d.height_px));
+    cv::rectangle(view, box, kDetectionColor, 1, cv::LINE_8);
+    detail::draw_label(view, d.detector + format(" %.2f", d.score), {box.x, box.y + box.height + 12}, 0.35,
+                       kDetectionColor);
   }
   if (!camera_) return;
 

@@ -18,6 +18,10 @@ Result<PipelineParams> load_pipeline_params(const ConfigReader& root) {
   p.read("decode_camera", params.decode_camera);
   p.read("enable_lanes", params.enable_lanes);
   p.read("enable_map", params.enable_map);
+  p.read("enable_detection", params.enable_detection);
+  p.read("detection_model", params.detection_model);
+  p.read("detection_score_threshold", params.detection_score_threshold, 0.0, 1.0);
+  p.read("detection_min_width_px", params.detection_min_width_px, 8, 4096);
   std::string other_file;
   p.read("tracker_config", other_file);  // resolved by the caller that knows the file's folder
   p.read("lane_config", other_file);
@@ -140,6 +144,7 @@ class PipelineImpl final : public Pipeline {
     if (params.decode_camera) stages_.push_back(make_camera_decode_stage());
     stages_.push_back(make_ego_motion_stage(shared_));
     if (params.decode_camera && params.enable_lanes) stages_.push_back(make_lane_stage(shared_));
+    if (params.decode_camera && params.enable_detection) stages_.push_back(make_detection_stage(shared_));
     stages_.push_back(make_tracking_stage(shared_));
     if (params.enable_map) {
       stages_.push_back(make_map_stage(shared_));
@@ -171,6 +176,7 @@ class PipelineImpl final : public Pipeline {
   const cv::Mat& last_image() const override { return last_image_; }
   void set_lane_tracker(std::unique_ptr<lane::LaneTracker> t) { shared_->lanes = std::move(t); }
   void set_map(dpdm::DrivabilityMap map) { shared_->map = std::move(map); }
+  void set_detector(std::unique_ptr<detect::VehicleDetector> d) { shared_->detector = std::move(d); }
 
  private:
   std::shared_ptr<SharedState> shared_;
@@ -187,6 +193,14 @@ Result<std::unique_ptr<Pipeline>> Pipeline::create(const PipelineParams& params,
     auto lanes = lane::LaneTracker::create(params.lanes, camera);
     if (!lanes.ok()) return lanes.status().with_context("lane tracker");
     p->set_lane_tracker(std::move(lanes).value());
+  }
+  if (params.decode_camera && params.enable_detection) {
+    if (params.detection_model.empty()) {
+      return invalid_argument("pipeline.detection_model must name a model file when pipeline.enable_detection is true");
+    }
+    auto detector = detect::load_detector(params.detection_model);
+    if (!detector.ok()) return detector.status().with_context("pipeline.detection_model");
+    p->set_detector(std::move(detector).value());
   }
   if (params.enable_map) {
     auto map = dpdm::DrivabilityMap::create(params.map);

@@ -83,6 +83,36 @@ class LaneStage final : public Stage {
     if (!out.ok()) return out.status();
     context.result.lanes = out->lanes;
     context.result.lanes_valid = out->valid;
+    if (out->valid && std::isfinite(out->vanishing_point_px.y())) shared_->horizon_row_px = out->vanishing_point_px.y();
+    return Status::ok_status();
+  }
+
+ private:
+  std::shared_ptr<SharedState> shared_;
+};
+
+// Camera vehicle detection (chapters 3-4): the configured detector below the horizon.
+class DetectionStage final : public Stage {
+ public:
+  explicit DetectionStage(std::shared_ptr<SharedState> shared) : shared_(std::move(shared)) {}
+  const char* name() const override { return "vehicle_detection"; }
+  Status process(FrameContext& context) override {
+    if (!shared_->detector || context.image.empty()) return Status::ok_status();
+    detect::DetectOptions options;
+    options.min_width_px = shared_->params.detection_min_width_px;
+    options.score_threshold = shared_->params.detection_score_threshold;
+    std::optional<double> horizon = shared_->horizon_row_px;
+    if (!horizon && shared_->camera) horizon = shared_->camera->horizon_row_px();
+    if (horizon && *horizon > 0.0 && *horizon < context.image.rows - 1) {
+      // Vehicles stand on the road: their boxes reach at most a box height above the horizon;
+      // searching from a little above it keeps the whole of a near vehicle's box in the region.
+      const int top = std::max(0, static_cast<int>(*horizon) - context.image.rows / 10);
+      options.search_region = detect::below_horizon(top, context.image.size());
+    }
+    auto detections = shared_->detector->detect(context.image, options);
+    if (!detections.ok()) return detections.status();
+    context.result.detections = std::move(detections).value();
+    context.result.detections_valid = true;
     return Status::ok_status();
   }
 
@@ -129,6 +159,9 @@ class RecommenderStage final : public Stage {
 
 }  // namespace
 
+std::unique_ptr<Stage> make_detection_stage(std::shared_ptr<SharedState> s) {
+  return std::make_unique<DetectionStage>(std::move(s));
+}
 std::unique_ptr<Stage> make_map_stage(std::shared_ptr<SharedState> s) { return std::make_unique<MapStage>(std::move(s)); }
 std::unique_ptr<Stage> make_recommender_stage(std::shared_ptr<SharedState> s) {
   return std::make_unique<RecommenderStage>(std::move(s));

@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "surround/detect/vehicle_detector.hpp"
 #include "surround/ego/ego_motion_estimator.hpp"
 #include "surround/dpdm/drivability_map.hpp"
 #include "surround/lane/lane_tracker.hpp"
@@ -22,12 +23,15 @@ struct SharedState {
   tracking::MultiObjectTracker tracker;
   std::unique_ptr<lane::LaneTracker> lanes;  // null when lanes are disabled
   std::optional<dpdm::DrivabilityMap> map;   // empty when the map is disabled
+  std::unique_ptr<detect::VehicleDetector> detector;  // null when detection is disabled
+  std::optional<double> horizon_row_px;      // [px] from the lane tracker's last vanishing point
 };
 
 std::unique_ptr<Stage> make_camera_decode_stage();
 std::unique_ptr<Stage> make_ego_motion_stage(std::shared_ptr<SharedState> shared);
 std::unique_ptr<Stage> make_tracking_stage(std::shared_ptr<SharedState> shared);
 std::unique_ptr<Stage> make_lane_stage(std::shared_ptr<SharedState> shared);
+std::unique_ptr<Stage> make_detection_stage(std::shared_ptr<SharedState> shared);
 std::unique_ptr<Stage> make_map_stage(std::shared_ptr<SharedState> shared);
 std::unique_ptr<Stage> make_recommender_stage(std::shared_ptr<SharedState> shared);
 

@@ -110,6 +110,50 @@ TEST(Pipeline, UndecodableImageIsAnErrorAndThePipelineCarriesOn) {
   EXPECT_EQ((*p)->last_image().cols, 64);
 }
 
+TEST(Pipeline, DetectionStageRunsTheConfiguredModelOnFramesWithAnImage) {
+  PipelineParams params;
+  params.enable_detection = true;
+  params.detection_model = std::string(SURROUND_SOURCE_DIR) + "/models/hog_svm_vehicle.yml";
+  auto p = Pipeline::create(params, std::nullopt);
+  ASSERT_TRUE(p.ok()) << p.status().to_string();
+  // Without an image the stage has nothing to do and says so (detections not valid).
+  auto no_image = (*p)->process(frame_at(0, 1.0));
+  ASSERT_TRUE(no_image.ok()) << no_image.status().to_string();
+  EXPECT_FALSE(no_image->detections_valid);
+  cv::Mat img(480, 704, CV_8UC3);
+  cv::randu(img, cv::Scalar::all(0), cv::Scalar::all(255));
+  std::vector<std::uint8_t> jpeg;
+  cv::imencode(".jpg", img, jpeg);
+  auto f = frame_at(1, 1.1);
+  f.camera = CameraInput{"front", jpeg, {}};
+  auto r = (*p)->process(f);
+  ASSERT_TRUE(r.ok()) << r.status().to_string();
+  EXPECT_TRUE(r->detections_valid);
+  std::vector<std::string> names;
+  for (const auto& t : r->timings) names.push_back(t.stage);
+  EXPECT_EQ(names, (std::vector<std::string>{"camera_decode", "ego_motion", "lanes", "vehicle_detection", "tracking",
+                                             "drivability_map", "recommender"}));
+  for (const ImageDetection& d : r->detections) {
+    EXPECT_GE(d.score, params.detection_score_threshold);
+    EXPECT_GE(d.width_px, params.detection_min_width_px);
+    EXPECT_GE(d.left_px, -1.0);
+    EXPECT_LE(d.left_px + d.width_px, img.cols + 1.0);
+  }
+}
+
+TEST(Pipeline, AMissingOrUnnamedDetectionModelIsAClearError) {
+  PipelineParams params;
+  params.enable_detection = true;
+  auto unnamed = Pipeline::create(params, std::nullopt);
+  ASSERT_FALSE(unnamed.ok());
+  EXPECT_NE(unnamed.status().message().find("pipeline.detection_model"), std::string::npos);
+  params.detection_model = "/no/such/model.yml";
+  auto missing = Pipeline::create(params, std::nullopt);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.status().message().find("pipeline.detection_model"), std::string::npos);
+  EXPECT_NE(missing.status().message().find("/no/such/model.yml"), std::string::npos) << missing.status().to_string();
+}
+
 TEST(PipelineParams, LoadsFromConfigAndNamesBadKeys) {
   auto cfg = ConfigReader::from_string("pipeline:\n  nominal_lane_width: 9\n");
   ASSERT_TRUE(cfg.ok());

@@ -1,7 +1,8 @@
 // The per-session perception pipeline: a fixed sequence of stages run on every input frame.
 //
 // Stages in this version: camera_decode (decodes the frame's image, if any), ego_motion (CAN,
-// Eq. 7.4), lanes (camera lane tracker, chapter 5) and tracking (radar/lidar multi-object tracker,
+// Eq. 7.4), lanes (camera lane tracker, chapter 5), vehicle_detection (camera, chapters 3-4;
+// off unless enabled) and tracking (radar/lidar multi-object tracker,
 // Eq. 7.3, plus each track's lane index from the lanes, or from a nominal lane width),
 // drivability_map (Eq. 7.5-7.8) and recommender (Algorithm 2).
 // Later stages (lanes, camera detection, drivability map, recommendations) plug in as Stage
@@ -52,10 +53,19 @@ struct PipelineParams {
   bool enable_map = true;           // the drivability map and the lane-change/merge recommender
   double nominal_lane_width = 3.7;  // [m] lane width assumed for lane indices when no lanes are known
   bool decode_camera = true;        // decode images (needed by camera stages and HUD watchers)
+  // Camera vehicle detection (core/detect, chapters 3-4): the detector in `detection_model` (one of
+  // models/ or any OpenCV Haar cascade) on every frame with an image, below the horizon (from the
+  // lane tracker's vanishing point, else the calibrated camera; the whole image without either).
+  bool enable_detection = false;
+  std::string detection_model;      // path; required when enable_detection is true
+  double detection_score_threshold = 0.5;  // [0, 1] detections scoring less are not reported
+  int detection_min_width_px = 48;  // [px] narrowest window searched
 };
 
-// Reads the `pipeline` (nominal_lane_width, decode_camera, enable_lanes, enable_map), `tracker`,
-// `lane`, `dpdm` and `lcm` sections.
+// Reads the `pipeline` (nominal_lane_width, decode_camera, enable_lanes, enable_map,
+// enable_detection, detection_model, detection_score_threshold, detection_min_width_px), `tracker`,
+// `lane`, `dpdm` and `lcm` sections. detection_model is returned as written (a caller that knows
+// the config file's folder resolves a relative path).
 Result<PipelineParams> load_pipeline_params(const ConfigReader& root);
 
 // Sanity gate on one frame before it enters the pipeline: finite values, sensible ranges, and
