@@ -87,5 +87,25 @@ TEST(UdacityGt, HardNegativeWindowsTouchNoBox) {
   EXPECT_GT(windows, 1000);
 }
 
+TEST(UdacityGt, HardNegativeCropsKeepProvenanceAndAvoidEveryBox) {
+  const fs::path u = data_dir() / "udacity-clips";
+  if (!fs::is_regular_file(u / "gt" / "small1" / "gt.txt")) GTEST_SKIP() << "no " << u / "gt" << " (set SURROUND_DATA)";
+  auto gt = load_mot_annotations((u / "gt" / "small1" / "gt.txt").string());
+  ASSERT_TRUE(gt.ok()) << gt.status().message();
+  HardNegativeOptions o;
+  o.frames = {1, 11};
+  o.max_per_frame = 20;
+  o.windows.margin_px = 4;
+  auto crops = hard_negative_crops((u / "test_small1.mp4").string(), *gt, o);
+  ASSERT_TRUE(crops.ok()) << crops.status().message();
+  ASSERT_EQ(crops->size(), 40u);
+  for (const auto& c : *crops) {
+    EXPECT_EQ(c.label, -1);
+    EXPECT_TRUE(c.frame == 1 || c.frame == 11);
+    EXPECT_EQ(c.image.size(), c.box_px.size());
+    EXPECT_FALSE(overlaps_any(c.box_px, gt->frames.at(c.frame), 4.0)) << "frame " << c.frame;
+  }
+}
+
 }  // namespace
 }  // namespace surround::detect
