@@ -222,7 +222,10 @@ int run_kitti(const cli::Args& args) {
       {"all_measurement_rmse_m", number(measurement_rmse)},
   };
   if (auto png = args.get("map-png")) {
-    if (!picked) return fail("--map-png: frame " + std::to_string(pick_frame) + " of sequence " + pick_sequence + " was not run");
+    if (!picked) {
+      return fail("--map-png: sequence " + pick_sequence + " frame " + std::to_string(pick_frame) +
+                  " was not run (is the sequence in --sequences, the frame before its end?)");
+    }
     int inside = 0;
     for (std::size_t i = 0; i < drives.size(); ++i) {
       if ((*sequences)[i] == pick_sequence) {
@@ -321,7 +324,7 @@ int main(int argc, char** argv) {
                                {{"kitti"}, {"comma2k19"}, {"sequences"}, {"noise-sigma"}, {"seed"}, {"gate"},
                                 {"max-range"}, {"settle"}, {"tracker-config"}, {"out"}, {"map-png"}, {"map-sequence"},
                                 {"map-frame"}, {"no-radar-velocity", false}, {"help", false}});
-  if (!args.ok()) return fail(args.status().message() + " (see --help)");
+  if (!args.ok()) return fail(args.status().message());
   if (args->has("help")) {
     std::cout << kUsage;
     return 0;

@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   auto args = cli::Args::parse(argc, argv,
                                {{"route"}, {"out"}, {"radar-forward-offset"}, {"no-radar-velocity", false},
                                 {"steering-ratio"}, {"help", false}});
-  if (!args.ok()) return fail(args.status().message() + " (see --help)");
+  if (!args.ok()) return fail(args.status().message());
   if (args->has("help")) {
     std::cout << kUsage;
     return 0;

@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   auto args = cli::Args::parse(argc, argv,
                                {{"kitti"}, {"sequence"}, {"out"}, {"noise-sigma"}, {"noise-sigma-x"}, {"noise-sigma-z"},
                                 {"seed"}, {"no-covariance", false}, {"help", false}});
-  if (!args.ok()) return fail(args.status().message() + " (see --help)");
+  if (!args.ok()) return fail(args.status().message());
   if (args->has("help")) {
     std::cout << kUsage;
     return 0;
