@@ -268,6 +268,18 @@ TEST(HogSvmModelFile, MalformedModelIsDataLossNamingTheKey) {
   EXPECT_NE(nan_box.message().find("box calibration"), std::string::npos) << nan_box.message();
 }
 
+TEST(LoadDetector, DispatchesOnContentNotExtension) {
+  HogSvmModel m;
+  m.svm.weights.assign(static_cast<std::size_t>(hog_descriptor_size(m.hog)), 0.0f);
+  const fs::path p = temp_path("our_model_as.xml");  // FileStorage writes XML for .xml
+  ASSERT_TRUE(save_hog_svm_model(m, p.string()).ok());
+  EXPECT_TRUE(is_hog_svm_model_file(p.string()));
+  auto d = load_detector(p.string());
+  fs::remove(p);
+  ASSERT_TRUE(d.ok()) << d.status().message();
+  EXPECT_EQ((*d)->name(), "hog-svm");
+}
+
 TEST(HogSvmModelFile, MissingFileIsNotFound) {
   EXPECT_EQ(load_hog_svm_model("/nonexistent/model.yml").status().code(), StatusCode::kNotFound);
 }
