@@ -499,6 +499,136 @@ int main(int argc, char** argv) {
   if (const Status st = load_data(o, d); !st.ok()) return fail(st.message());
   for (const auto& [k, v] : d.counts) std::cerr << "  " << k << ": " << v << "\n";
 
+  // Writes results.json, tables.md and the plots for the rows so far; returns the tables.
+  auto write_outputs = [&](const std::vector<Row>& rows) {
+  // results.json
+    json out;
+    out["command"] = [&] {
+      std::string c;
+      for (int i = 0; i < argc; ++i) c += std::string(i ? " " : "") + argv[i];
+      return c;
+    }();
+    out["data_counts"] = d.counts;
+    out["time_model"] = {{"corpus_label_s", d.oracle.time_model().corpus_label}, {"click_s", d.oracle.time_model().click},
+                         {"draw_box_s", d.oracle.time_model().draw_box},     {"frame_look_s", d.oracle.time_model().frame_look},
+                         {"crop_decision_s", d.oracle.time_model().crop_decision}, {"mark_crop_s", d.oracle.time_model().mark_crop}};
+    for (const auto& r : rows) {
+      json j;
+      j["family"] = r.family;
+      j["method"] = query_method_name(r.method);
+      j["samples"] = r.samples;
+      j["positives"] = r.result.positives;
+      j["negatives"] = r.result.negatives;
+      j["initial_size"] = r.result.initial_size;
+      j["total_data"] = r.total_data;
+      j["corpus_labelling_time_s"] = r.result.corpus_labelling_time;
+      j["query_labelling_time_s"] = r.result.query_labelling_time;
+      j["train_seconds"] = r.train_seconds;
+      for (const auto& rr : r.result.rounds) {
+        j["rounds"].push_back({{"round", rr.round}, {"candidates", rr.candidates}, {"positives", rr.positives},
+                               {"negatives", rr.negatives}, {"topped_up", rr.topped_up}, {"tp", rr.true_positives},
+                               {"fp", rr.false_positives}, {"missed", rr.missed}, {"labelling_time_s", rr.labelling_time},
+                               {"effective_epsilon", rr.effective_epsilon}});
+      }
+      j["eval"] = {{"all", counts_json(r.eval.all)}, {"p_at_least_0_5", counts_json(r.eval.decision)}, {"shadow", counts_json(r.eval.shadow)}, {"small1", counts_json(r.eval.small1)},
+                   {"ms_per_frame", r.eval.ms_per_frame}};
+      for (const auto& p : r.eval.curve) {
+        j["eval"]["curve"].push_back({{"score_threshold", p.score_threshold}, {"tpr", p.counts.tpr()}, {"fdr", p.counts.fdr()},
+                                      {"fp_per_frame", p.counts.fp_per_frame()}});
+      }
+      out["rows"].push_back(j);
+    }
+  
+    // tables.md and plots
+    std::ostringstream md;
+    md << "# surround-al results\n\n`" << out["command"].get<std::string>() << "`\n\n";
+    md << "Evaluation: udacity-clips/gt shadow + small1, " << d.eval_images.size()
+       << " annotated frames, rows >= " << o.horizon << " px, windows >= " << o.min_width << " px wide, pyramid step "
+       << o.scale_factor << "; TPR, FDR, FP/frame, TP/frame at p >= 0.5 (the classifier's decision), the last two columns at p >= 0 (every detection). Labelling time: "
+          "passive and corpus samples projected at " << d.oracle.time_model().corpus_label
+       << " s a sample (seed Table 4.7); queried samples charged by the ground-truth oracle's time model.\n";
+    for (const auto& family : o.families) {
+      for (const std::size_t size : o.sizes) {
+        md << "\n## " << family << ", " << size << " samples\n\n";
+        md << "| Method | Data samples (pos/neg) | Total data | Labelling time | Total time | Indep. samples? | TPR | FDR | "
+              "FP/frame | TP/frame | TPR (p >= 0) | FP/frame (p >= 0) |\n";
+        md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        std::vector<al::Series> roc, fppf;
+        double fp_max = 0.5;
+        const Row* passive = nullptr;
+        const Row* qbm = nullptr;
+        for (const auto& r : rows) {
+          if (r.family != family || r.samples != size) continue;
+          if (r.method == QueryMethod::kPassive) passive = &r;
+          if (r.method == QueryMethod::kMisclassification) qbm = &r;
+          const bool independent = r.method == QueryMethod::kConfidenceUnlabelled || r.method == QueryMethod::kMisclassification;
+          const double labelling = r.method == QueryMethod::kPassive ? r.result.corpus_labelling_time : r.result.query_labelling_time;
+          char cells[256];
+          std::snprintf(cells, sizeof cells, "%.3f | %.3f | %.3f | %.3f | %.3f | %.2f", r.eval.decision.tpr(),
+                        r.eval.decision.fdr(), r.eval.decision.fp_per_frame(), r.eval.decision.tp_per_frame(),
+                        r.eval.all.tpr(), r.eval.all.fp_per_frame());
+          md << "| " << pretty(r.method) << " | " << r.samples << " (" << r.result.positives << "/" << r.result.negatives
+             << ") | " << r.total_data << " | " << hours(labelling) << (r.method == QueryMethod::kPassive ? " [projected]" : "")
+             << " | " << hours(r.result.corpus_labelling_time + r.result.query_labelling_time) << " | "
+             << (independent ? "Yes" : "No") << " | " << cells << " |\n";
+          al::Series a{legend(r.method), colour(r.method), {}}, b = a;
+          for (auto it = r.eval.curve.rbegin(); it != r.eval.curve.rend(); ++it) {
+            a.points.emplace_back(it->counts.fdr(), it->counts.tpr());
+            b.points.emplace_back(it->counts.fp_per_frame(), it->counts.tpr());
+            fp_max = std::max(fp_max, it->counts.fp_per_frame());
+          }
+          roc.push_back(std::move(a));
+          fppf.push_back(std::move(b));
+        }
+        if (passive && qbm) {
+        // FP/frame of each method at equal TPR (the lowest FP/frame of its curve among the points
+        // with at least that TPR), and the passive / misclassification ratio (issue 5 target: >= 3x).
+        const double levels[] = {0.25, 0.5, 0.6, 0.7, 0.75};
+        md << "\nFP/frame at equal TPR (lowest FP/frame of the score-threshold curve with at least that TPR; - = "
+              "never reached):\n\n| Method |";
+        for (const double t : levels) md << " TPR " << t << " |";
+        md << "\n|---|";
+        for (std::size_t k = 0; k < std::size(levels); ++k) md << "---|";
+        md << "\n";
+        auto cell = [](double v) {
+          char b[32];
+          if (std::isnan(v)) return std::string("-");
+          std::snprintf(b, sizeof b, "%.2f", v);
+          return std::string(b);
+        };
+        for (const auto& r : rows) {
+          if (r.family != family || r.samples != size) continue;
+          md << "| " << pretty(r.method) << " |";
+          for (const double t : levels) md << " " << cell(fp_per_frame_at(r.eval.curve, t)) << " |";
+          md << "\n";
+        }
+        md << "| ratio passive / misclassification |";
+        for (const double t : levels) {
+          const double fp_p = fp_per_frame_at(passive->eval.curve, t), fp_q = fp_per_frame_at(qbm->eval.curve, t);
+          if (std::isnan(fp_p) || std::isnan(fp_q)) md << " - |";
+          else if (fp_q <= 0) md << " inf (QBM 0) |";
+          else md << " " << cell(fp_p / fp_q) << "x |";
+        }
+        md << "\n";
+      }
+      const std::string stem = "al_" + family + "_" + std::to_string(size);
+        const std::string title = family + ", " + std::to_string(size) + " samples, udacity-clips gt";
+        cv::imwrite((o.out / (stem + "_roc.png")).string(),
+                    al::draw_plot({"Recall vs 1-precision: " + title, "1 - precision (FDR)", "recall (TPR)", 1.0, 1.0}, roc));
+        // The region that matters (the seed's target is 0.32 FP/frame): the axis is cut at 5 FP/frame;
+        // curves beyond it run along the right edge.
+        const double fp_axis = std::min(5.0, std::ceil(fp_max * 2) / 2);
+        cv::imwrite((o.out / (stem + "_fppf.png")).string(),
+                    al::draw_plot({"Recall vs FP/frame: " + title, "false positives per frame (axis cut at 5)",
+                                   "recall (TPR)", fp_axis, 1.0},
+                                  fppf));
+      }
+    }
+    std::ofstream(o.out / "results.json") << out.dump(1) << "\n";
+    std::ofstream(o.out / "tables.md") << md.str();
+    return md.str();
+  };
+
   std::vector<Row> rows;
   for (const auto& family : o.families) {
     for (const std::size_t size : o.sizes) {
@@ -553,116 +683,12 @@ int main(int argc, char** argv) {
                   << row.eval.all.fdr() << "  (" << row.train_seconds << " s training, " << row.eval.ms_per_frame
                   << " ms/frame)\n";
         rows.push_back(std::move(row));
+        write_outputs(rows);  // a long study keeps every finished row on disk
       }
     }
   }
 
-  // results.json
-  json out;
-  out["command"] = [&] {
-    std::string c;
-    for (int i = 0; i < argc; ++i) c += std::string(i ? " " : "") + argv[i];
-    return c;
-  }();
-  out["data_counts"] = d.counts;
-  out["time_model"] = {{"corpus_label_s", d.oracle.time_model().corpus_label}, {"click_s", d.oracle.time_model().click},
-                       {"draw_box_s", d.oracle.time_model().draw_box},     {"frame_look_s", d.oracle.time_model().frame_look},
-                       {"crop_decision_s", d.oracle.time_model().crop_decision}, {"mark_crop_s", d.oracle.time_model().mark_crop}};
-  for (const auto& r : rows) {
-    json j;
-    j["family"] = r.family;
-    j["method"] = query_method_name(r.method);
-    j["samples"] = r.samples;
-    j["positives"] = r.result.positives;
-    j["negatives"] = r.result.negatives;
-    j["initial_size"] = r.result.initial_size;
-    j["total_data"] = r.total_data;
-    j["corpus_labelling_time_s"] = r.result.corpus_labelling_time;
-    j["query_labelling_time_s"] = r.result.query_labelling_time;
-    j["train_seconds"] = r.train_seconds;
-    for (const auto& rr : r.result.rounds) {
-      j["rounds"].push_back({{"round", rr.round}, {"candidates", rr.candidates}, {"positives", rr.positives},
-                             {"negatives", rr.negatives}, {"topped_up", rr.topped_up}, {"tp", rr.true_positives},
-                             {"fp", rr.false_positives}, {"missed", rr.missed}, {"labelling_time_s", rr.labelling_time},
-                             {"effective_epsilon", rr.effective_epsilon}});
-    }
-    j["eval"] = {{"all", counts_json(r.eval.all)}, {"p_at_least_0_5", counts_json(r.eval.decision)}, {"shadow", counts_json(r.eval.shadow)}, {"small1", counts_json(r.eval.small1)},
-                 {"ms_per_frame", r.eval.ms_per_frame}};
-    for (const auto& p : r.eval.curve) {
-      j["eval"]["curve"].push_back({{"score_threshold", p.score_threshold}, {"tpr", p.counts.tpr()}, {"fdr", p.counts.fdr()},
-                                    {"fp_per_frame", p.counts.fp_per_frame()}});
-    }
-    out["rows"].push_back(j);
-  }
-
-  // tables.md and plots
-  std::ostringstream md;
-  md << "# surround-al results\n\n`" << out["command"].get<std::string>() << "`\n\n";
-  md << "Evaluation: udacity-clips/gt shadow + small1, " << d.eval_images.size()
-     << " annotated frames, rows >= " << o.horizon << " px, windows >= " << o.min_width << " px wide, pyramid step "
-     << o.scale_factor << "; TPR, FDR, FP/frame, TP/frame at p >= 0.5 (the classifier's decision), the last two columns at p >= 0 (every detection). Labelling time: "
-        "passive and corpus samples projected at " << d.oracle.time_model().corpus_label
-     << " s a sample (seed Table 4.7); queried samples charged by the ground-truth oracle's time model.\n";
-  for (const auto& family : o.families) {
-    for (const std::size_t size : o.sizes) {
-      md << "\n## " << family << ", " << size << " samples\n\n";
-      md << "| Method | Data samples (pos/neg) | Total data | Labelling time | Total time | Indep. samples? | TPR | FDR | "
-            "FP/frame | TP/frame | TPR (p >= 0) | FP/frame (p >= 0) |\n";
-      md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-      std::vector<al::Series> roc, fppf;
-      double fp_max = 0.5;
-      const Row* passive = nullptr;
-      const Row* qbm = nullptr;
-      for (const auto& r : rows) {
-        if (r.family != family || r.samples != size) continue;
-        if (r.method == QueryMethod::kPassive) passive = &r;
-        if (r.method == QueryMethod::kMisclassification) qbm = &r;
-        const bool independent = r.method == QueryMethod::kConfidenceUnlabelled || r.method == QueryMethod::kMisclassification;
-        const double labelling = r.method == QueryMethod::kPassive ? r.result.corpus_labelling_time : r.result.query_labelling_time;
-        char cells[256];
-        std::snprintf(cells, sizeof cells, "%.3f | %.3f | %.3f | %.3f | %.3f | %.2f", r.eval.decision.tpr(),
-                      r.eval.decision.fdr(), r.eval.decision.fp_per_frame(), r.eval.decision.tp_per_frame(),
-                      r.eval.all.tpr(), r.eval.all.fp_per_frame());
-        md << "| " << pretty(r.method) << " | " << r.samples << " (" << r.result.positives << "/" << r.result.negatives
-           << ") | " << r.total_data << " | " << hours(labelling) << (r.method == QueryMethod::kPassive ? " [projected]" : "")
-           << " | " << hours(r.result.corpus_labelling_time + r.result.query_labelling_time) << " | "
-           << (independent ? "Yes" : "No") << " | " << cells << " |\n";
-        al::Series a{legend(r.method), colour(r.method), {}}, b = a;
-        for (auto it = r.eval.curve.rbegin(); it != r.eval.curve.rend(); ++it) {
-          a.points.emplace_back(it->counts.fdr(), it->counts.tpr());
-          b.points.emplace_back(it->counts.fp_per_frame(), it->counts.tpr());
-          fp_max = std::max(fp_max, it->counts.fp_per_frame());
-        }
-        roc.push_back(std::move(a));
-        fppf.push_back(std::move(b));
-      }
-      if (passive && qbm) {
-        const double t = std::min(max_tpr(passive->eval.curve), max_tpr(qbm->eval.curve));
-        const double fp_p = fp_per_frame_at(passive->eval.curve, t), fp_q = fp_per_frame_at(qbm->eval.curve, t);
-        char line[256];
-        if (t > 0) {
-          std::snprintf(line, sizeof line,
-                        "\nAt equal TPR %.3f (the highest both reach): passive %.3f FP/frame, query by misclassification "
-                        "%.3f FP/frame, ratio %.2fx (target >= 3x).\n",
-                        t, fp_p, fp_q, fp_q > 0 ? fp_p / fp_q : INFINITY);
-        } else {
-          std::snprintf(line, sizeof line, "\nNo equal-TPR comparison: passive or query by misclassification finds no vehicle.\n");
-        }
-        md << line;
-      }
-      const std::string stem = "al_" + family + "_" + std::to_string(size);
-      const std::string title = family + ", " + std::to_string(size) + " samples, udacity-clips gt";
-      cv::imwrite((o.out / (stem + "_roc.png")).string(),
-                  al::draw_plot({"Recall vs 1-precision: " + title, "1 - precision (FDR)", "recall (TPR)", 1.0, 1.0}, roc));
-      cv::imwrite((o.out / (stem + "_fppf.png")).string(),
-                  al::draw_plot({"Recall vs FP/frame: " + title, "false positives per frame", "recall (TPR)",
-                                 std::ceil(fp_max * 2) / 2, 1.0},
-                                fppf));
-    }
-  }
-  std::ofstream(o.out / "results.json") << out.dump(1) << "\n";
-  std::ofstream(o.out / "tables.md") << md.str();
-  std::cout << md.str();
+  std::cout << write_outputs(rows);
   std::cerr << "surround-al: wrote " << (o.out / "results.json") << ", " << (o.out / "tables.md") << " and the plots\n";
   return 0;
 }
