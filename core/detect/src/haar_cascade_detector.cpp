@@ -3,6 +3,8 @@
 // it passed the cascade), so every reported window scores >= 0.5.
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <string>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
@@ -101,6 +103,14 @@ Result<std::unique_ptr<VehicleDetector>> load_detector(const std::string& model_
     }
   } catch (const cv::Exception&) {
     // Not XML/YAML/JSON at all: reported below.
+  }
+  if (!has_format_tag) {
+    // A model of ours that FileStorage cannot parse (e.g. no "%YAML:1.0" line): say so, not "no cascade".
+    std::ifstream in(model_path);
+    std::string head(4096, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    has_format_tag = head.find("surround-hog-svm") != std::string::npos;
   }
   if (has_format_tag) {
     auto model = load_hog_svm_model(model_path);

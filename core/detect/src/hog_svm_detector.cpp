@@ -417,7 +417,8 @@ Result<HogSvmModel> load_hog_svm_model(const std::string& path) {
     if (const Status st = check_model(m); !st.ok()) return data_loss(where + st.message());
     return m;
   } catch (const cv::Exception& e) {
-    return data_loss(where + "cannot be parsed: " + e.what());
+    return data_loss(where + "cannot be parsed as OpenCV FileStorage YAML/XML (a YAML model starts with "
+                     "'%YAML:1.0'): " + e.msg);
   }
 }
 
