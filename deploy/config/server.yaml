@@ -23,5 +23,5 @@ pipeline:
   lcm_config: lcm.yaml          # recommender parameters, relative to this file (section `lcm`)
   enable_detection: true        # camera vehicle detection (core/detect) on frames with an image
   detection_model: ../../models/hog_svm_vehicle.yml  # relative to this file; any OpenCV Haar cascade works too
-  detection_score_threshold: 0.5  # [0, 1] detections scoring less are not reported
+  detection_score_threshold: 0.86  # [0, 1] below this not reported; 0.86 is the HOG-SVM card's operating point
   detection_min_width_px: 48    # [px] narrowest window searched; [8, 4096]
