@@ -75,7 +75,7 @@ constexpr const char* kUsage =
     "  --haar-max-weak N     stumps per stage at most, default 50\n"
     "  --threads N           trainer threads, default 2\n"
     "  --seed N              default 1\n"
-    "  --quick               smoke test: sizes 40,80, initial 40, small corpora, 4 stages, 3 frames per\n"
+    "  --quick               smoke test: size 60, initial 40, small corpora, 4 stages, 3 frames per\n"
     "                        clip, --min-width 96 --scale-factor 1.3\n"
     "  --help                this text\n";
 
@@ -223,7 +223,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
   }
   if (o.families.empty()) o.families = kFamilies;
   if (o.quick) {
-    if (!given.count("--sizes")) o.sizes = {40, 80};
+    if (!given.count("--sizes")) o.sizes = {60};
     if (!given.count("--initial")) o.initial = 40;
     if (!given.count("--haar-stages")) o.haar_stages = 4;
     if (!given.count("--min-width")) o.min_width = 96;

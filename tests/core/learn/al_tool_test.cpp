@@ -69,7 +69,7 @@ TEST(SurroundAl, QuickRunWritesEveryRowTablesAndPlots) {
   std::string err;
   ASSERT_EQ(run_al("--quick --data " + data.string() + " --out " + (dir / "out").string(), dir, &err), 0) << err;
   const auto results = nlohmann::json::parse(read(dir / "out" / "results.json"));
-  ASSERT_EQ(results["rows"].size(), 16u);  // {hog, haar} x 4 methods x sizes 40, 80
+  ASSERT_EQ(results["rows"].size(), 8u);  // {hog, haar} x 4 methods x size 60
   for (const auto& row : results["rows"]) {
     EXPECT_EQ(row["positives"].get<int>() + row["negatives"].get<int>(), row["samples"].get<int>()) << row.dump();
     const double tpr = row["eval"]["all"]["tpr"];
@@ -85,12 +85,12 @@ TEST(SurroundAl, QuickRunWritesEveryRowTablesAndPlots) {
   const std::string tables = read(dir / "out" / "tables.md");
   EXPECT_NE(tables.find("Query by misclassification"), std::string::npos);
   EXPECT_NE(tables.find("Labelling time"), std::string::npos);
-  for (const char* png : {"al_haar_40_roc.png", "al_haar_80_fppf.png", "al_hog_40_fppf.png", "al_hog_80_roc.png"}) {
+  for (const char* png : {"al_haar_60_roc.png", "al_haar_60_fppf.png", "al_hog_60_fppf.png", "al_hog_60_roc.png"}) {
     const cv::Mat img = cv::imread((dir / "out" / png).string());
     ASSERT_FALSE(img.empty()) << png;
     EXPECT_EQ(img.cols, 940);
   }
-  EXPECT_TRUE(fs::exists(dir / "out" / "archive" / "haar-misclassification-80" / "index.jsonl"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "archive" / "haar-misclassification-60" / "index.jsonl"));
   fs::remove_all(dir);
 }
 #endif
