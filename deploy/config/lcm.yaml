@@ -11,6 +11,9 @@ lcm:
   max_acceleration: 3.0        # [m/s^2] larger |a| (Eq. 7.10 or 7.12) is infeasible, [0.1, 10]
   min_closing_speed: 0.1       # [m/s] below this a vehicle is not closing (TTC infinite), [0.001, 5]
   infeasible_cost: 1000.0      # cost of a cell no bounded acceleration makes safe, [1, 1e9]
+  wait_step: 1.0               # [s] waits before changing into the cell beside the ego; 0 = none, [0, 10]
+  max_wait_time: 4.0           # [s] the longest wait tried, [0, 20]
+  wait_cost: 2.0               # cost per second waited, [0, 1e4]
   max_valid_cost: 60.0         # a recommendation costing more is invalid; below infeasible_cost, [0, 1e9]
   # RSS feasibility (longitudinal, Shalev-Shwartz et al. 2017; same values as core/lcm_eval's judge):
   # a target-lane cell is infeasible when a target-lane gap falls below the RSS distance at any
@@ -25,6 +28,7 @@ lcm:
   rss_check_period: 0.5        # [s] instants checked during the change, [0.01, 2]
   rss_other_accel: 0.3         # [m/s^2] others' adversarial acceleration toward the ego, [0, 5]
   rss_ego_change_accel: 1.0    # [m/s^2] the ego's own speed change during the change, toward the other, [0, 5]
+  rss_ego_speed_margin: 50.0   # [m/s] speeding up, the ego stays below its earlier speed plus this; 50 = uncapped, [0, 50]
   rss_ego_return_decel: 4.0    # [m/s^2] an ego that sped up falls back to its earlier speed this hard, [0, 10]
   observed_range_ahead: 100.0  # [m] the sensors see the target lane this far ahead (front lidar), [0, 1000]
   observed_range_behind: 80.0  # [m] ... and this far behind (rear radars), [0, 1000]

@@ -88,14 +88,20 @@ void advance_to(double& v, double& travel, double a, double dt, double v_limit) 
 
 bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_ego, double acceleration, double time,
                         const LcmParams& params) {
-  const bool ahead = x_o >= 0.0;
   const double half_lengths = 0.5 * (params.ego_length + other_length);  // [m]
+  // Preparation: the ego holds `acceleration` for `time`. Passing the other vehicle meanwhile (in
+  // its own lane) is fine; what counts is which of the two leads when the change starts, judged
+  // at nominal speeds.
+  double ego_speed = v_ego, ego_travel = 0.0, other_speed = std::max(v_o, 0.0), other_travel = 0.0;
+  advance(ego_speed, ego_travel, acceleration, time);
+  advance(other_speed, other_travel, 0.0, time);
+  const bool ahead = x_o + other_travel - ego_travel >= 0.0;
   // The other vehicle brakes (ahead) or speeds up (behind) at rss_other_accel from now on.
   const double a_other = ahead ? -params.rss_other_accel : params.rss_other_accel;  // [m/s^2]
-  double ego_speed = v_ego, ego_travel = 0.0, other_speed = std::max(v_o, 0.0), other_travel = 0.0;
-  // Preparation: the ego holds `acceleration` for `time`.
-  advance(ego_speed, ego_travel, acceleration, time);
+  other_speed = std::max(v_o, 0.0);
+  other_travel = 0.0;
   advance(other_speed, other_travel, a_other, time);
+  const double cruise_cap = std::max(v_ego, ego_speed) + params.rss_ego_speed_margin;  // [m/s]
   // The change, checked every rss_check_period. The driver drifts toward the other vehicle at
   // rss_ego_change_accel; one who sped up beyond the speed held before the manoeuvre first falls
   // back to it at rss_ego_return_decel (a car-following driver braking toward its cruise speed).
@@ -111,7 +117,7 @@ bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_eg
     if (gap < d_min) return false;
     if (k == steps) return true;
     if (ahead) {
-      advance(ego_speed, ego_travel, params.rss_ego_change_accel, dt);
+      advance_to(ego_speed, ego_travel, params.rss_ego_change_accel, dt, cruise_cap);
     } else if (ego_speed > v_ego && params.rss_ego_return_decel > 0.0) {
       advance_to(ego_speed, ego_travel, -params.rss_ego_return_decel, dt, v_ego);
     } else {

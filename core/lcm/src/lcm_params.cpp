@@ -28,6 +28,9 @@ void visit(LcmParams& p, ParamCheck& c) {
   c.real("min_closing_speed", p.min_closing_speed, 0.001, 5.0);
   c.real("infeasible_cost", p.infeasible_cost, 1.0, 1e9);
   c.real("max_valid_cost", p.max_valid_cost, 0.0, 1e9);
+  c.real("wait_step", p.wait_step, 0.0, 10.0);
+  c.real("max_wait_time", p.max_wait_time, 0.0, 20.0);
+  c.real("wait_cost", p.wait_cost, 0.0, 1e4);
   c.flag("rss_enabled", p.rss_enabled);
   c.real("rss_response_time", p.rss_response_time, 0.0, 5.0);
   c.real("rss_max_accel", p.rss_max_accel, 0.0, 10.0);
@@ -38,6 +41,7 @@ void visit(LcmParams& p, ParamCheck& c) {
   c.real("rss_other_accel", p.rss_other_accel, 0.0, 5.0);
   c.real("rss_ego_change_accel", p.rss_ego_change_accel, 0.0, 5.0);
   c.real("rss_ego_return_decel", p.rss_ego_return_decel, 0.0, 10.0);
+  c.real("rss_ego_speed_margin", p.rss_ego_speed_margin, 0.0, 50.0);
   c.real("observed_range_ahead", p.observed_range_ahead, 0.0, 1000.0);
   c.real("observed_range_behind", p.observed_range_behind, 0.0, 1000.0);
   c.real("lane_order_margin", p.lane_order_margin, 0.0, 1000.0);

@@ -32,7 +32,8 @@ struct DirectionInput {
 };
 
 // Algorithm 2's loop body for cell (i, j): spatial + distance + dynamics cost.
-CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j) {
+// `wait` [s]: for j = 0, hold the current speed this long before changing (0: change now).
+CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, double wait = 0.0) {
   const dpdm::DrivabilityMap& map = *in.map;
   const LcmParams& p = *in.params;
   const int lane = in_target_lane ? in.target_lane_index : 0;
@@ -43,14 +44,17 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j) {
   if (!in_target_lane && j == 0) return c;  // the ego's own cell: where it is, no cost
 
   double probability = map.cell(row, lane).probability_drivable;
+  // After a wait the cell's occupants have moved on: its vehicles are judged by the predictions
+  // below (Eq. 7.12, RSS), its legality by P(D | L).
+  if (wait > 0.0) probability = map.cell(row, lane).probability_given_lanes;
   // A merge: the ego lane does not go on past its end.
   if (!in_target_lane && map.row_start_z(row + 1) > in.context->ego_lane_end) probability = 0.0;
   c.spatial = spatial_cost(probability, p.spatial_cost_gain);  // Eq. 7.9
 
   // Eq. 7.10-7.11: reach the cell j cells ahead (or behind) of constant speed within t; the cell
-  // beside the ego needs no preparation (a constant-velocity change now).
+  // beside the ego needs no preparation (a constant-velocity change, now or after `wait`).
   const double distance = in.direction * j * map.cell_length();  // [m] D_j in the moving frame
-  c.preparation_time = j == 0 ? 0.0 : p.preparation_time;
+  c.preparation_time = j == 0 ? wait : p.preparation_time;
   c.preparation_acceleration = j == 0 ? 0.0 : distance_acceleration(distance, p.preparation_time);
   c.distance = distance_cost(c.preparation_acceleration, distance);
   bool feasible = std::abs(c.preparation_acceleration) <= p.max_acceleration;
@@ -125,6 +129,24 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j) {
   return c;
 }
 
+// The target-lane cell beside the ego: a change now, or, when that is infeasible, the first wait
+// of wait_step, 2 wait_step, ... <= max_wait_time at constant speed that makes it feasible (a
+// faster car passes first, a gap opens). Waiting costs wait_cost per second. An extension of
+// Algorithm 2, whose cells are otherwise reached in a fixed preparation time.
+CellCost evaluate_target_beside(const DirectionInput& in) {
+  const LcmParams& p = *in.params;
+  CellCost now = evaluate_cell(in, true, 0);
+  if (now.feasible || !now.available || p.wait_step <= 0.0) return now;
+  for (double wait = p.wait_step; wait <= p.max_wait_time + 1e-9; wait += p.wait_step) {
+    CellCost later = evaluate_cell(in, true, 0, wait);
+    if (!later.feasible) continue;
+    later.distance += p.wait_cost * wait;
+    later.local += p.wait_cost * wait;
+    return later;
+  }
+  return now;
+}
+
 ManeuverPlan plan_direction(const DirectionInput& in, bool side_usable) {
   const LcmParams& p = *in.params;
   const int n = p.search_cells;
@@ -144,7 +166,7 @@ ManeuverPlan plan_direction(const DirectionInput& in, bool side_usable) {
   // Algorithm 2. cost(0, 0): the ego's cell; cost(1, 0): change lanes right beside it.
   plan.cells[0][0] = evaluate_cell(in, false, 0);
   plan.cumulative[0][0] = 0.0;
-  plan.cells[1][0] = evaluate_cell(in, true, 0);
+  plan.cells[1][0] = evaluate_target_beside(in);
   if (plan.cells[1][0].available) {
     plan.cumulative[1][0] = plan.cells[1][0].local;
     switched_here[0] = true;

@@ -148,6 +148,10 @@ TEST(KeepsRssDistance, AssumesTheOtherAndTheEgoDriftTowardEachOther) {
   EXPECT_TRUE(keeps_rss_distance(150.0, 25.0, 4.5, 25.0, 0.0, 0.0, still));
   EXPECT_FALSE(keeps_rss_distance(150.0, 25.0, 4.5, 25.0, 0.0, 0.0, drifting));
   EXPECT_TRUE(keeps_rss_distance(250.0, 25.0, 4.5, 25.0, 0.0, 0.0, drifting));
+  // Capped at its cruise speed + 2 m/s, the ego reaches 27 m/s, not 31: 150 m is enough.
+  LcmParams capped = drifting;
+  capped.rss_ego_speed_margin = 2.0;
+  EXPECT_TRUE(keeps_rss_distance(150.0, 25.0, 4.5, 25.0, 0.0, 0.0, capped));
   // The same behind: the follower speeds up, the ego slows down.
   EXPECT_TRUE(keeps_rss_distance(-135.0, 25.0, 4.5, 25.0, 0.0, 0.0, still));
   EXPECT_FALSE(keeps_rss_distance(-135.0, 25.0, 4.5, 25.0, 0.0, 0.0, drifting));

@@ -386,6 +386,26 @@ TEST(Recommender, AVehicleDriftingIntoTheTargetLaneCountsThere) {
   EXPECT_TRUE(drifting[0].best.valid);  // the left side does not care
 }
 
+TEST(Recommender, WaitsForAFasterCarAlongsideToPassBeforeChanging) {
+  // A car 8 m/s faster right beside the ego in the left lane at 12 m/s: changing now is infeasible;
+  // after it has passed (a few seconds at constant speed) the change beside the ego is. With
+  // waiting disabled the cell beside the ego stays infeasible.
+  Scene scene;
+  scene.ego_speed = 12.0;
+  LcmParams p = nominal();
+  scene.objects = {make_car(1, -3.7, p.ego_centre_z - 2.0, 20.0)};
+  const dpdm::DrivabilityMap map = settled_map(scene);
+  const auto waits = plan_maneuvers(map, 12.0, p);
+  const CellCost& beside = waits[0].forward.cells[1][0];
+  EXPECT_TRUE(beside.feasible) << describe(waits[0].forward);
+  EXPECT_GT(beside.preparation_time, 0.0);
+  EXPECT_LE(beside.preparation_time, p.max_wait_time);
+  EXPECT_EQ(beside.preparation_acceleration, 0.0);
+  p.wait_step = 0.0;
+  const auto now_only = plan_maneuvers(map, 12.0, p);
+  EXPECT_FALSE(now_only[0].forward.cells[1][0].feasible);
+}
+
 TEST(Recommender, ALaneThatEndsAheadIsNoTarget) {
   const dpdm::DrivabilityMap map = settled_map(Scene{.ego_speed = 12.0});
   ManeuverContext context;

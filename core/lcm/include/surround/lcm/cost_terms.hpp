@@ -61,7 +61,8 @@ inline double rss_min_safe_distance(double rear_speed, double front_speed, const
 // at every instant of the change: the ego accelerates at `acceleration` [m/s^2] for `time` [s]
 // (speed floored at 0), then changes lanes over rss_lane_change_duration with its speed drifting
 // toward the other vehicle at rss_ego_change_accel, checked
-// every rss_check_period. From now on the other vehicle brakes (ahead) or speeds up (behind) at
+// every rss_check_period. "Ahead" and "behind" are as the change starts (passing it during the
+// preparation is fine). From now on the other vehicle brakes (ahead) or speeds up (behind) at
 // rss_other_accel, the worst a prediction error can plausibly do; passing it during the change is
 // unsafe. The ego is the rear car for a vehicle ahead, the vehicle for one behind.
 bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_ego, double acceleration, double time,

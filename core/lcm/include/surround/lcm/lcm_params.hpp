@@ -19,6 +19,11 @@ struct LcmParams {
   double min_closing_speed = 0.1;      // [m/s] below this a vehicle is not closing (TTC infinite)
   double infeasible_cost = 1000.0;     // cost of a cell no bounded acceleration makes safe
   double max_valid_cost = 60.0;        // a recommendation costing more is invalid (Sec. 7.4.2)
+  // Waiting at constant speed before changing into the cell beside the ego, when changing now is
+  // infeasible: waits of wait_step, 2 wait_step, ... up to max_wait_time; 0 = no waiting.
+  double wait_step = 1.0;              // [s]
+  double max_wait_time = 4.0;          // [s]
+  double wait_cost = 2.0;              // cost per second waited (dimensionless per s)
 
   // RSS feasibility (Shalev-Shwartz et al. 2017, longitudinal): a target-lane cell is infeasible
   // when the gap to a target-lane vehicle falls below rss_min_safe_distance at any instant of the
@@ -37,6 +42,10 @@ struct LcmParams {
   double rss_other_accel = 0.3;           // [m/s^2] others: ahead brake, behind speed up, by this much
   double rss_ego_change_accel = 1.0;      // [m/s^2] the ego during the change: toward ahead / behind
   double rss_ego_return_decel = 4.0;      // [m/s^2] ... and back to its speed before the manoeuvre
+  // [m/s] speeding up during the change, the ego stays below its speed before or after the
+  // preparation (the higher) plus this. The default, 50, leaves it uncapped: 2 m/s made every
+  // held-out free-flow recommendation of surround-eval-lcm unsafe (docs/lcm_eval.md).
+  double rss_ego_speed_margin = 50.0;
   double observed_range_ahead = 100.0;    // [m] from the ego's centre: the target lane is seen this far ahead
   double observed_range_behind = 80.0;    // [m] ... and this far behind (the default sensor suite's reach)
   double lane_order_margin = 20.0;        // [m] target-lane vehicles this much beyond the nearest are checked too
