@@ -430,12 +430,6 @@ double fp_per_frame_at(const std::vector<detect::CurvePoint>& curve, double tpr)
   return best;
 }
 
-double max_tpr(const std::vector<detect::CurvePoint>& curve) {
-  double m = 0;
-  for (const auto& p : curve) m = std::max(m, p.counts.tpr());
-  return m;
-}
-
 struct Row {
   std::string family;
   QueryMethod method;

@@ -192,7 +192,9 @@ TEST_F(CascadeTrainerTest, XmlLoadsInOpenCvAndDecidesLikeOurEvaluatorOnThousands
         // OpenCV skips the next window of the row after one its first stage rejects (runAt == 0).
         if (d.variance_ok && d.stages_passed == 0) {
           x += 2;
-          if (x + kWin.width <= img.cols) EXPECT_EQ(cv_hits.count({x, y}), 0u);
+          if (x + kWin.width <= img.cols) {
+            EXPECT_EQ(cv_hits.count({x, y}), 0u);
+          }
         }
       }
     }
