@@ -8,15 +8,14 @@
 #include "surround/datasets/kitti_evaluation.hpp"
 #include "surround/datasets/pipeline_frames.hpp"
 
+#include "support/real_data.hpp"
+
 namespace surround::datasets {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path data_dir() {
-  if (const char* env = std::getenv("SURROUND_DATA")) return env;
-  return fs::path(SURROUND_SOURCE_DIR) / ".." / "shared" / "data";
-}
+fs::path data_dir() { return test_support::real_data_dir(); }
 
 TEST(KittiRealData, Sequence0000IsTrackedWithinTheMeasuredBounds) {
   const fs::path root = data_dir() / "kitti-tracking";

@@ -15,6 +15,8 @@
 #include <set>
 #include <sstream>
 
+#include "support/real_data.hpp"
+
 namespace surround::detect {
 namespace {
 
@@ -308,8 +310,7 @@ namespace {
 
 TEST(ShippedCascade, LoadsInOpenCvAndDecidesLikeOurEvaluatorOnARealFrame) {
   const fs::path model = fs::path(SURROUND_SOURCE_DIR) / "models" / "haar_vehicle.xml";
-  const char* env = std::getenv("SURROUND_DATA");
-  const fs::path data = env ? fs::path(env) : fs::path(SURROUND_SOURCE_DIR) / ".." / "shared" / "data";
+  const fs::path data = test_support::real_data_dir();
   const fs::path frame = data / "udacity-clips" / "test_images" / "test4.jpg";
   if (!fs::exists(frame)) GTEST_SKIP() << "no " << frame << " (set SURROUND_DATA)";
   ASSERT_TRUE(fs::exists(model)) << model;

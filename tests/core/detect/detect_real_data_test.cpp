@@ -11,15 +11,14 @@
 #include "surround/detect/training_samples.hpp"
 #include "surround/detect/vehicle_detector.hpp"
 
+#include "support/real_data.hpp"
+
 namespace surround::detect {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path data_dir() {
-  if (const char* env = std::getenv("SURROUND_DATA")) return env;
-  return fs::path(SURROUND_SOURCE_DIR) / ".." / "shared" / "data";
-}
+fs::path data_dir() { return test_support::real_data_dir(); }
 
 fs::path shipped_model() { return fs::path(SURROUND_SOURCE_DIR) / "models" / "hog_svm_vehicle.yml"; }
 

@@ -12,15 +12,14 @@
 #include <opencv2/videoio.hpp>
 #include <unistd.h>
 
+#include "support/real_data.hpp"
+
 namespace surround::detect {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path data_dir() {
-  if (const char* env = std::getenv("SURROUND_DATA")) return env;
-  return fs::path(SURROUND_SOURCE_DIR) / ".." / "shared" / "data";
-}
+fs::path data_dir() { return test_support::real_data_dir(); }
 
 ImageDetection box(double l, double t, double w, double h, double score = 1.0) {
   ImageDetection d;

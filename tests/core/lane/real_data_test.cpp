@@ -10,15 +10,14 @@
 #include "surround/lane/lane_metrics.hpp"
 #include "surround/lane/lane_tracker.hpp"
 
+#include "support/real_data.hpp"
+
 namespace surround::lane {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path data_dir() {
-  if (const char* env = std::getenv("SURROUND_DATA")) return env;
-  return fs::path(SURROUND_SOURCE_DIR) / ".." / "shared" / "data";
-}
+fs::path data_dir() { return test_support::real_data_dir(); }
 
 std::vector<fs::path> culane_images(const fs::path& dir) {
   std::vector<fs::path> images;

@@ -11,14 +11,13 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "support/real_data.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path data_dir() {
-  if (const char* env = std::getenv("SURROUND_DATA")) return env;
-  return fs::path(SURROUND_SOURCE_DIR) / ".." / "shared" / "data";
-}
+fs::path data_dir() { return surround::test_support::real_data_dir(); }
 
 std::string read(const fs::path& p) {
   std::ifstream in(p);
