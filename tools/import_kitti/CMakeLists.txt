@@ -1,4 +1,2 @@
-# cli_args.cpp is plain C++ (no gRPC), compiled in so the tool builds without the service too.
-add_executable(surround-import-kitti main.cpp ${CMAKE_SOURCE_DIR}/client/common/cli_args.cpp)
-target_include_directories(surround-import-kitti PRIVATE ${CMAKE_SOURCE_DIR}/client/common)
-target_link_libraries(surround-import-kitti PRIVATE surround::datasets)
+add_executable(surround-import-kitti main.cpp)
+target_link_libraries(surround-import-kitti PRIVATE surround_cli surround::datasets)
