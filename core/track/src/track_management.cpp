@@ -1,0 +1,111 @@
+#include "track_management.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace surround::track {
+
+double box_iou(double left_a, double top_a, double width_a, double height_a, double left_b, double top_b,
+               double width_b, double height_b) {
+  const double overlap_w = std::min(left_a + width_a, left_b + width_b) - std::max(left_a, left_b);
+  const double overlap_h = std::min(top_a + height_a, top_b + height_b) - std::max(top_a, top_b);
+  if (overlap_w <= 0 || overlap_h <= 0) return 0.0;
+  const double intersection = overlap_w * overlap_h;
+  const double union_area = width_a * height_a + width_b * height_b - intersection;
+  return union_area > 0 ? intersection / union_area : 0.0;
+}
+
+namespace internal {
+
+TrackLifecycle start_lifecycle(std::int32_t id, double score, int confirm_frames) {
+  TrackLifecycle track;
+  track.id = id;
+  track.age_frames = 1;
+  track.consecutive_hits = 1;
+  track.score = score;
+  track.confirmed = confirm_frames <= 1;
+  return track;
+}
+
+void record_hit(TrackLifecycle& track, double score, int confirm_frames) {
+  ++track.age_frames;
+  ++track.consecutive_hits;
+  track.missed_frames = 0;
+  track.score = score;
+  if (track.consecutive_hits >= confirm_frames) track.confirmed = true;
+}
+
+bool record_miss(TrackLifecycle& track, int max_missed_frames) {
+  ++track.age_frames;
+  track.consecutive_hits = 0;
+  ++track.missed_frames;
+  if (!track.confirmed) return false;
+  return track.missed_frames < max_missed_frames;
+}
+
+std::vector<Match> associate(const std::vector<Box>& predicted_tracks, const std::vector<Box>& detections,
+                             double gate_min_iou, double gate_max_center_distance_px) {
+  struct Candidate {
+    int track_index;
+    int detection_index;
+    double iou;
+    double center_distance_px;
+  };
+  std::vector<Candidate> candidates;
+  for (int t = 0; t < static_cast<int>(predicted_tracks.size()); ++t) {
+    const Box& a = predicted_tracks[t];
+    for (int d = 0; d < static_cast<int>(detections.size()); ++d) {
+      const Box& b = detections[d];
+      const double iou = box_iou(a.left_px, a.top_px, a.width_px, a.height_px, b.left_px, b.top_px, b.width_px,
+                                 b.height_px);
+      const double distance = std::hypot(a.center_u() - b.center_u(), a.center_v() - b.center_v());
+      if (iou >= gate_min_iou || distance <= gate_max_center_distance_px) {
+        // Pairs that pass only the distance gate rank below every pair that passes the IoU gate.
+        candidates.push_back({t, d, iou >= gate_min_iou ? iou : -1.0, distance});
+      }
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+    if (x.iou != y.iou) return x.iou > y.iou;
+    if (x.center_distance_px != y.center_distance_px) return x.center_distance_px < y.center_distance_px;
+    if (x.track_index != y.track_index) return x.track_index < y.track_index;
+    return x.detection_index < y.detection_index;
+  });
+  std::vector<bool> track_used(predicted_tracks.size(), false), detection_used(detections.size(), false);
+  std::vector<Match> matches;
+  for (const Candidate& c : candidates) {
+    if (track_used[c.track_index] || detection_used[c.detection_index]) continue;
+    track_used[c.track_index] = true;
+    detection_used[c.detection_index] = true;
+    matches.push_back({c.track_index, c.detection_index});
+  }
+  return matches;
+}
+
+Status check_frame(const std::vector<ImageDetection>& detections, double timestamp_s, bool has_previous,
+                   double previous_timestamp_s) {
+  if (!std::isfinite(timestamp_s)) return invalid_argument("timestamp_s must be finite");
+  if (has_previous && !(timestamp_s > previous_timestamp_s)) {
+    return out_of_range("timestamp_s " + std::to_string(timestamp_s) + " must be greater than the previous " +
+                        std::to_string(previous_timestamp_s));
+  }
+  for (std::size_t i = 0; i < detections.size(); ++i) {
+    const ImageDetection& d = detections[i];
+    if (!std::isfinite(d.left_px) || !std::isfinite(d.top_px) || !std::isfinite(d.width_px) ||
+        !std::isfinite(d.height_px) || !std::isfinite(d.score)) {
+      return invalid_argument("detection " + std::to_string(i) + " has a non-finite value");
+    }
+    if (d.width_px <= 0 || d.height_px <= 0) {
+      return invalid_argument("detection " + std::to_string(i) + " width_px and height_px must be > 0");
+    }
+  }
+  return Status::ok_status();
+}
+
+Box box_of(const ImageDetection& detection) {
+  return {detection.left_px, detection.top_px, detection.width_px, detection.height_px};
+}
+
+}  // namespace internal
+}  // namespace surround::track

@@ -1,0 +1,53 @@
+// Shared by both trackers: lifecycle bookkeeping (seed section 5.3.2) and gated greedy-best
+// IoU association. Private to core/track.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "surround/common/perception_result.hpp"
+#include "surround/common/status.hpp"
+#include "surround/track/image_tracker.hpp"
+
+namespace surround::track::internal {
+
+struct Box {
+  double left_px = 0, top_px = 0, width_px = 0, height_px = 0;
+  double center_u() const { return left_px + 0.5 * width_px; }
+  double center_v() const { return top_px + 0.5 * height_px; }
+};
+
+struct TrackLifecycle {
+  std::int32_t id = -1;
+  int age_frames = 0;
+  int consecutive_hits = 0;
+  int missed_frames = 0;
+  bool confirmed = false;
+  double score = 0;
+};
+
+// Starts a track on the frame of its first detection.
+TrackLifecycle start_lifecycle(std::int32_t id, double score, int confirm_frames);
+// A frame in which the track was matched. Confirms on the confirm_frames-th consecutive hit.
+void record_hit(TrackLifecycle& track, double score, int confirm_frames);
+// A frame without a match. Returns false when the track must be dropped: a tentative track on
+// its first miss (its hits are no longer consecutive), a confirmed one after max_missed_frames.
+bool record_miss(TrackLifecycle& track, int max_missed_frames);
+
+// Pairs (track index, detection index): greedy-best on IoU (highest first), then on centre
+// distance (closest first) for pairs that pass only the distance gate. Each index used once.
+struct Match {
+  int track_index = -1;
+  int detection_index = -1;
+};
+std::vector<Match> associate(const std::vector<Box>& predicted_tracks, const std::vector<Box>& detections,
+                             double gate_min_iou, double gate_max_center_distance_px);
+
+// INVALID_ARGUMENT for a non-finite timestamp / box or a non-positive size; OUT_OF_RANGE for
+// a timestamp that does not increase.
+Status check_frame(const std::vector<ImageDetection>& detections, double timestamp_s, bool has_previous,
+                   double previous_timestamp_s);
+
+Box box_of(const ImageDetection& detection);
+
+}  // namespace surround::track::internal
