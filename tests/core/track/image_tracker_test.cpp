@@ -90,7 +90,9 @@ TEST_P(BothTrackers, FollowsAMovingCarWithAStableIdAndVelocity) {
   EXPECT_NEAR(last[0].left_px, true_left, 4.0);
   EXPECT_NEAR(last[0].top_px, 200.0, 4.0);
   EXPECT_NEAR(last[0].width_px, 80.0, 4.0);
-  EXPECT_NEAR(last[0].velocity_u_px_per_s, 60.0, 30.0);
+  // The Kalman filter estimates the rate directly; the particle filter only through diffusion.
+  EXPECT_NEAR(last[0].velocity_u_px_per_s, 60.0, GetParam() == "kalman" ? 10.0 : 30.0);
+  EXPECT_NEAR(last[0].velocity_v_px_per_s, 0.0, GetParam() == "kalman" ? 10.0 : 30.0);
   EXPECT_TRUE(last[0].confirmed);
 }
 
@@ -178,6 +180,32 @@ TEST_P(BothTrackers, TwoCarsFarApartKeepTwoDistinctConfirmedTracks) {
   const ImageTrack& right = first_is_left ? last[1] : last[0];
   EXPECT_NEAR(left.left_px, 100 + 60.0 * 29 * kFrameStepS, 4.0);
   EXPECT_NEAR(right.left_px, 900 + 60.0 * 29 * kFrameStepS, 4.0);
+}
+
+TEST_P(BothTrackers, ANewCarGetsANewIdAndIdsAreNeverReused) {
+  ImageTrackerParams p = params();
+  p.max_missed_frames = 2;
+  auto tracker = make(p);
+  ASSERT_NE(tracker, nullptr);
+  SyntheticCar first(18, 100, 200), second(19, 700, 300);
+  std::vector<std::int32_t> ids_seen;
+  std::int32_t first_id = -1;
+  for (int frame = 0; frame < 30; ++frame) {
+    std::vector<ImageDetection> detections;
+    if (frame < 15) detections.push_back(first.at(frame));  // leaves at frame 15
+    if (frame >= 10) detections.push_back(second.at(frame));  // enters at frame 10
+    auto tracks = tracker->update(detections, frame * kFrameStepS);
+    ASSERT_TRUE(tracks.ok()) << tracks.status().to_string();
+    for (const ImageTrack& t : *tracks) {
+      if (frame == 0) first_id = t.id;
+      if (t.age_frames == 1) ids_seen.push_back(t.id);
+      if (frame > 0 && frame < 15 && t.left_px < 400) {
+        EXPECT_EQ(t.id, first_id) << "frame " << frame;
+      }
+    }
+  }
+  ASSERT_EQ(ids_seen.size(), 2u);
+  EXPECT_NE(ids_seen[0], ids_seen[1]);
 }
 
 TEST_P(BothTrackers, RejectsTimestampsThatDoNotIncreaseAndBadBoxes) {
