@@ -80,6 +80,10 @@ Result<ServerConfig> from_reader(ConfigReader& cfg, const std::string& path) {
   }
   // pipeline.detection_model, like the other files, is relative to this one.
   if (!out.pipeline.detection_model.empty()) out.pipeline.detection_model = resolve(out.pipeline.detection_model);
+  if (out.pipeline.enable_detection && !std::filesystem::is_regular_file(out.pipeline.detection_model)) {
+    return not_found(path + ": pipeline.detection_model = '" + out.pipeline.detection_model +
+                     "' is not a file (a path relative to this config file, or set enable_detection: false)");
+  }
   if (p.listen.find(':') == std::string::npos) {
     return invalid_argument(path + ": server.listen = '" + p.listen + "' must be HOST:PORT");
   }

@@ -25,3 +25,5 @@ pipeline:
   detection_model: ../../models/hog_svm_vehicle.yml  # relative to this file; any OpenCV Haar cascade works too
   detection_score_threshold: 0.86  # [0, 1] below this not reported; 0.86 is the HOG-SVM card's operating point
   detection_min_width_px: 48    # [px] narrowest window searched; [8, 4096]
+  enable_image_tracking: true   # image-plane tracks of the detections (core/track); ids on the detections
+  image_tracker_method: kalman  # kalman (Eq. 6.6-6.7) or particle (Condensation, Eq. 3.2-3.4)

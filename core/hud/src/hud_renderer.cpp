@@ -151,7 +151,8 @@ void HudRenderer::draw_camera_view(cv::Mat& view, const PerceptionResult& result
   for (const ImageDetection& d : result.detections) {
     const cv::Rect box(cvRound(d.left_px), cvRound(d.top_px), cvRound(d.width_px), cvRound(d.height_px));
     cv::rectangle(view, box, kDetectionColor, 1, cv::LINE_8);
-    detail::draw_label(view, d.detector + format(" %.2f", d.score), {box.x, box.y + box.height + 12}, 0.35,
+    const std::string track = d.track_id >= 0 ? " #" + std::to_string(d.track_id) : "";
+    detail::draw_label(view, d.detector + track + format(" %.2f", d.score), {box.x, box.y + box.height + 12}, 0.35,
                        kDetectionColor);
   }
   if (!camera_) return;

@@ -22,6 +22,8 @@ Result<PipelineParams> load_pipeline_params(const ConfigReader& root) {
   p.read("detection_model", params.detection_model);
   p.read("detection_score_threshold", params.detection_score_threshold, 0.0, 1.0);
   p.read("detection_min_width_px", params.detection_min_width_px, 8, 4096);
+  p.read("enable_image_tracking", params.enable_image_tracking);
+  p.read("image_tracker_method", params.image_tracker.method);
   std::string other_file;
   p.read("tracker_config", other_file);  // resolved by the caller that knows the file's folder
   p.read("lane_config", other_file);
@@ -40,6 +42,12 @@ Result<PipelineParams> load_pipeline_params(const ConfigReader& root) {
   if (!recommender.ok()) return recommender.status();
   params.recommender = *recommender;
   SURROUND_RETURN_IF_ERROR(root.status());
+  if (const Status s = track::validate_image_tracker_params(params.image_tracker); !s.ok()) {
+    return invalid_argument("pipeline.image_tracker_method: " + s.message());
+  }
+  if (params.enable_detection && params.detection_model.empty()) {
+    return invalid_argument("pipeline.detection_model must name a model file when pipeline.enable_detection is true");
+  }
   return params;
 }
 
@@ -144,7 +152,10 @@ class PipelineImpl final : public Pipeline {
     if (params.decode_camera) stages_.push_back(make_camera_decode_stage());
     stages_.push_back(make_ego_motion_stage(shared_));
     if (params.decode_camera && params.enable_lanes) stages_.push_back(make_lane_stage(shared_));
-    if (params.decode_camera && params.enable_detection) stages_.push_back(make_detection_stage(shared_));
+    if (params.decode_camera && params.enable_detection) {
+      stages_.push_back(make_detection_stage(shared_));
+      if (params.enable_image_tracking) stages_.push_back(make_image_tracking_stage(shared_));
+    }
     stages_.push_back(make_tracking_stage(shared_));
     if (params.enable_map) {
       stages_.push_back(make_map_stage(shared_));
@@ -177,6 +188,7 @@ class PipelineImpl final : public Pipeline {
   void set_lane_tracker(std::unique_ptr<lane::LaneTracker> t) { shared_->lanes = std::move(t); }
   void set_map(dpdm::DrivabilityMap map) { shared_->map = std::move(map); }
   void set_detector(std::unique_ptr<detect::VehicleDetector> d) { shared_->detector = std::move(d); }
+  void set_image_tracker(std::unique_ptr<track::ImageTracker> t) { shared_->image_tracker = std::move(t); }
 
  private:
   std::shared_ptr<SharedState> shared_;
@@ -201,6 +213,11 @@ Result<std::unique_ptr<Pipeline>> Pipeline::create(const PipelineParams& params,
     auto detector = detect::load_detector(params.detection_model);
     if (!detector.ok()) return detector.status().with_context("pipeline.detection_model");
     p->set_detector(std::move(detector).value());
+    if (params.enable_image_tracking) {
+      auto image_tracker = track::create_image_tracker(params.image_tracker);
+      if (!image_tracker.ok()) return image_tracker.status().with_context("pipeline.image_tracker");
+      p->set_image_tracker(std::move(image_tracker).value());
+    }
   }
   if (params.enable_map) {
     auto map = dpdm::DrivabilityMap::create(params.map);

@@ -120,6 +120,38 @@ class DetectionStage final : public Stage {
   std::shared_ptr<SharedState> shared_;
 };
 
+// Image-plane tracks of this frame's detections: each detection on a confirmed track gets its id.
+class ImageTrackingStage final : public Stage {
+ public:
+  explicit ImageTrackingStage(std::shared_ptr<SharedState> shared) : shared_(std::move(shared)) {}
+  const char* name() const override { return "image_tracking"; }
+  Status process(FrameContext& context) override {
+    if (!shared_->image_tracker || !context.result.detections_valid) return Status::ok_status();
+    const TimestampNs t = context.input->timestamp_ns;
+    // The tracker wants strictly increasing times; a repeated timestamp is the same instant.
+    if (shared_->last_image_track_ns && t <= *shared_->last_image_track_ns) return Status::ok_status();
+    auto tracks = shared_->image_tracker->update(context.result.detections, ns_to_seconds(t));
+    if (!tracks.ok()) return tracks.status();
+    shared_->last_image_track_ns = t;
+    for (ImageDetection& d : context.result.detections) {
+      double best = 0.5;
+      for (const track::ImageTrack& tr : *tracks) {
+        if (!tr.confirmed) continue;
+        const double iou = track::box_iou(d.left_px, d.top_px, d.width_px, d.height_px, tr.left_px, tr.top_px,
+                                          tr.width_px, tr.height_px);
+        if (iou > best) {
+          best = iou;
+          d.track_id = tr.id;
+        }
+      }
+    }
+    return Status::ok_status();
+  }
+
+ private:
+  std::shared_ptr<SharedState> shared_;
+};
+
 // The Dynamic Probabilistic Drivability Map (Sec. 7.3) from this frame's lanes and tracks.
 class MapStage final : public Stage {
  public:
@@ -161,6 +193,9 @@ class RecommenderStage final : public Stage {
 
 std::unique_ptr<Stage> make_detection_stage(std::shared_ptr<SharedState> s) {
   return std::make_unique<DetectionStage>(std::move(s));
+}
+std::unique_ptr<Stage> make_image_tracking_stage(std::shared_ptr<SharedState> s) {
+  return std::make_unique<ImageTrackingStage>(std::move(s));
 }
 std::unique_ptr<Stage> make_map_stage(std::shared_ptr<SharedState> s) { return std::make_unique<MapStage>(std::move(s)); }
 std::unique_ptr<Stage> make_recommender_stage(std::shared_ptr<SharedState> s) {

@@ -25,6 +25,8 @@ struct SharedState {
   std::optional<dpdm::DrivabilityMap> map;   // empty when the map is disabled
   std::unique_ptr<detect::VehicleDetector> detector;  // null when detection is disabled
   std::optional<double> horizon_row_px;      // [px] from the lane tracker's last vanishing point
+  std::unique_ptr<track::ImageTracker> image_tracker;  // null when image tracking is disabled
+  std::optional<TimestampNs> last_image_track_ns;      // [ns] the image tracker's last update
 };
 
 std::unique_ptr<Stage> make_camera_decode_stage();
@@ -32,6 +34,7 @@ std::unique_ptr<Stage> make_ego_motion_stage(std::shared_ptr<SharedState> shared
 std::unique_ptr<Stage> make_tracking_stage(std::shared_ptr<SharedState> shared);
 std::unique_ptr<Stage> make_lane_stage(std::shared_ptr<SharedState> shared);
 std::unique_ptr<Stage> make_detection_stage(std::shared_ptr<SharedState> shared);
+std::unique_ptr<Stage> make_image_tracking_stage(std::shared_ptr<SharedState> shared);
 std::unique_ptr<Stage> make_map_stage(std::shared_ptr<SharedState> shared);
 std::unique_ptr<Stage> make_recommender_stage(std::shared_ptr<SharedState> shared);
 

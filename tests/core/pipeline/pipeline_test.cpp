@@ -131,8 +131,8 @@ TEST(Pipeline, DetectionStageRunsTheConfiguredModelOnFramesWithAnImage) {
   EXPECT_TRUE(r->detections_valid);
   std::vector<std::string> names;
   for (const auto& t : r->timings) names.push_back(t.stage);
-  EXPECT_EQ(names, (std::vector<std::string>{"camera_decode", "ego_motion", "lanes", "vehicle_detection", "tracking",
-                                             "drivability_map", "recommender"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"camera_decode", "ego_motion", "lanes", "vehicle_detection",
+                                             "image_tracking", "tracking", "drivability_map", "recommender"}));
   for (const ImageDetection& d : r->detections) {
     EXPECT_GE(d.score, params.detection_score_threshold);
     EXPECT_GE(d.width_px, params.detection_min_width_px);
@@ -152,6 +152,19 @@ TEST(Pipeline, AMissingOrUnnamedDetectionModelIsAClearError) {
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.status().message().find("pipeline.detection_model"), std::string::npos);
   EXPECT_NE(missing.status().message().find("/no/such/model.yml"), std::string::npos) << missing.status().to_string();
+}
+
+TEST(Pipeline, AnUnknownImageTrackerMethodIsAClearError) {
+  PipelineParams params;
+  params.enable_detection = true;
+  params.detection_model = std::string(SURROUND_SOURCE_DIR) + "/models/hog_svm_vehicle.yml";
+  params.image_tracker.method = "magic";
+  auto p = Pipeline::create(params, std::nullopt);
+  ASSERT_FALSE(p.ok());
+  EXPECT_NE(p.status().message().find("pipeline.image_tracker"), std::string::npos) << p.status().to_string();
+  EXPECT_NE(p.status().message().find("magic"), std::string::npos) << p.status().to_string();
+  params.enable_image_tracking = false;  // not built, so not checked
+  EXPECT_TRUE(Pipeline::create(params, std::nullopt).ok());
 }
 
 TEST(PipelineParams, LoadsFromConfigAndNamesBadKeys) {

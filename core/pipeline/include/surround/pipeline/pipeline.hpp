@@ -2,7 +2,7 @@
 //
 // Stages in this version: camera_decode (decodes the frame's image, if any), ego_motion (CAN,
 // Eq. 7.4), lanes (camera lane tracker, chapter 5), vehicle_detection (camera, chapters 3-4;
-// off unless enabled) and tracking (radar/lidar multi-object tracker,
+// off unless enabled), image_tracking (the detections' image tracks) and tracking (radar/lidar multi-object tracker,
 // Eq. 7.3, plus each track's lane index from the lanes, or from a nominal lane width),
 // drivability_map (Eq. 7.5-7.8) and recommender (Algorithm 2).
 // Later stages (lanes, camera detection, drivability map, recommendations) plug in as Stage
@@ -24,6 +24,7 @@
 #include "surround/dpdm/dpdm_params.hpp"
 #include "surround/lane/lane_params.hpp"
 #include "surround/lcm/lcm_params.hpp"
+#include "surround/track/image_tracker.hpp"
 #include "surround/tracking/multi_object_tracker.hpp"
 
 namespace surround::pipeline {
@@ -60,10 +61,15 @@ struct PipelineParams {
   std::string detection_model;      // path; required when enable_detection is true
   double detection_score_threshold = 0.5;  // [0, 1] detections scoring less are not reported
   int detection_min_width_px = 48;  // [px] narrowest window searched
+  // Image-plane tracking of the detections (core/track, seed 3.6 / 6.3.3): with detection on, every
+  // detection that overlaps a confirmed image track (IoU > 0.5) carries that track's id.
+  bool enable_image_tracking = true;
+  track::ImageTrackerParams image_tracker;  // method kalman (Eq. 6.6-6.7) or particle (Eq. 3.2-3.4)
 };
 
 // Reads the `pipeline` (nominal_lane_width, decode_camera, enable_lanes, enable_map,
-// enable_detection, detection_model, detection_score_threshold, detection_min_width_px), `tracker`,
+// enable_detection, detection_model, detection_score_threshold, detection_min_width_px,
+// enable_image_tracking, image_tracker_method), `tracker`,
 // `lane`, `dpdm` and `lcm` sections. detection_model is returned as written (a caller that knows
 // the config file's folder resolves a relative path).
 Result<PipelineParams> load_pipeline_params(const ConfigReader& root);
