@@ -44,11 +44,9 @@ class KalmanImageTracker final : public ImageTracker {
 
   Result<std::vector<ImageTrack>> update(const std::vector<ImageDetection>& detections,
                                          double timestamp_s) override {
-    SURROUND_RETURN_IF_ERROR(
-        internal::check_frame(detections, timestamp_s, has_previous_timestamp_, previous_timestamp_s_));
-    const double dt_s = has_previous_timestamp_ ? timestamp_s - previous_timestamp_s_ : 0.0;
-    has_previous_timestamp_ = true;
-    previous_timestamp_s_ = timestamp_s;
+    const Result<double> dt = clock_.advance(detections, timestamp_s);
+    if (!dt.ok()) return dt.status();
+    const double dt_s = *dt;
 
     // Predict every track to this frame.
     const StateMatrix A = transition(dt_s);
@@ -159,8 +157,7 @@ class KalmanImageTracker final : public ImageTracker {
   MeasurementCovariance R_;  // covariance of xi_k
   std::vector<KalmanTrack> tracks_;
   std::int32_t next_id_ = 0;
-  bool has_previous_timestamp_ = false;
-  double previous_timestamp_s_ = 0;
+  internal::FrameClock clock_;
 };
 
 }  // namespace

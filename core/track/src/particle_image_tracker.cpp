@@ -51,11 +51,9 @@ class CondensationImageTracker final : public ParticleImageTracker {
 
   Result<std::vector<ImageTrack>> update(const std::vector<ImageDetection>& detections,
                                          double timestamp_s) override {
-    SURROUND_RETURN_IF_ERROR(
-        internal::check_frame(detections, timestamp_s, has_previous_timestamp_, previous_timestamp_s_));
-    const double dt_s = has_previous_timestamp_ ? timestamp_s - previous_timestamp_s_ : 0.0;
-    has_previous_timestamp_ = true;
-    previous_timestamp_s_ = timestamp_s;
+    const Result<double> dt = clock_.advance(detections, timestamp_s);
+    if (!dt.ok()) return dt.status();
+    const double dt_s = *dt;
 
     draw_sample_set();          // step 1
     predict_particles(dt_s);    // step 2
@@ -298,8 +296,7 @@ class CondensationImageTracker final : public ParticleImageTracker {
   std::vector<VehicleEstimate> vehicles_;
   std::vector<LabelledDetection> previous_detections_;  // z_{t-1}, each with its vehicle's id
   std::int32_t next_id_ = 0;
-  bool has_previous_timestamp_ = false;
-  double previous_timestamp_s_ = 0;
+  internal::FrameClock clock_;
 };
 
 }  // namespace

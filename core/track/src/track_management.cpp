@@ -103,6 +103,13 @@ Status check_frame(const std::vector<ImageDetection>& detections, double timesta
   return Status::ok_status();
 }
 
+Result<double> FrameClock::advance(const std::vector<ImageDetection>& detections, double timestamp_s) {
+  SURROUND_RETURN_IF_ERROR(check_frame(detections, timestamp_s, previous_s_.has_value(), previous_s_.value_or(0.0)));
+  const double dt_s = previous_s_ ? timestamp_s - *previous_s_ : 0.0;
+  previous_s_ = timestamp_s;
+  return dt_s;
+}
+
 Box box_of(const ImageDetection& detection) {
   return {detection.left_px, detection.top_px, detection.width_px, detection.height_px};
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "surround/common/perception_result.hpp"
@@ -47,6 +48,16 @@ std::vector<Match> associate(const std::vector<Box>& predicted_tracks, const std
 // a timestamp that does not increase.
 Status check_frame(const std::vector<ImageDetection>& detections, double timestamp_s, bool has_previous,
                    double previous_timestamp_s);
+
+// The trackers' frame times: check_frame on every frame, then the time since the previous one.
+class FrameClock {
+ public:
+  // dt [s] since the previous frame (0 on the first); a frame check_frame rejects leaves the clock as it was.
+  Result<double> advance(const std::vector<ImageDetection>& detections, double timestamp_s);
+
+ private:
+  std::optional<double> previous_s_;  // [s]
+};
 
 Box box_of(const ImageDetection& detection);
 
