@@ -19,6 +19,20 @@ struct ImageDetection {
   std::int32_t track_id = -1;                                    // image track, -1 if none
 };
 
+// A vehicle tracked in the camera image and placed on the road (issue 6: image_tracking and
+// integration stages, seed sections 5.4.2-5.4.3). Only confirmed image tracks (seen in
+// confirm_frames consecutive frames) that stand on the ground are reported.
+struct ImageVehicle {
+  std::int32_t track_id = -1;  // image track id, stable for the track's life, never reused in a session
+  double left_px = 0, top_px = 0, width_px = 0, height_px = 0;  // [px] tracked box (i, j, w, h of Eq. 5.9)
+  double score = 0;            // detector score of the last matched detection
+  int missed_frames = 0;       // [frames] 0 = detected in this frame, > 0 = coasting on the prediction
+  bool has_ground_position = false;       // the bottom-edge centre (Eq. 5.10) hits the ground
+  Eigen::Vector2d ground_position{0, 0};  // [m] (x, z) in the ego frame of that point
+  int lane_index = kLaneUnknown;          // xi of Eq. 5.9 extended to -2..2 (0 ego lane, -1 left), or kLaneUnknown
+  std::int64_t fused_track_id = -1;       // id of the radar/lidar track in PerceptionResult::tracks it was fused with, -1 none
+};
+
 // A lane boundary with its image polyline, as the lane stage reports it.
 struct LaneEstimate {
   LaneBoundary boundary;                       // clothoid in the ego frame
@@ -60,6 +74,7 @@ struct PerceptionResult {
   std::vector<TrackedObject> tracks;
   std::vector<LaneEstimate> lanes;
   std::vector<ImageDetection> detections;
+  std::vector<ImageVehicle> vehicles;  // camera-tracked vehicles (issue 6)
   std::vector<DrivabilityCell> cells;
   std::vector<Recommendation> recommendations;
   std::vector<StageTiming> timings;
@@ -68,6 +83,8 @@ struct PerceptionResult {
   bool tracks_valid = false;
   bool lanes_valid = false;
   bool detections_valid = false;
+  bool vehicles_valid = false;
+  double horizon_row_px = -1;  // [px] horizon used to gate detections (from the lanes' vanishing point), -1 unknown
   bool map_valid = false;
   bool recommendations_valid = false;
   double ego_speed = 0.0;     // [m/s] used for this frame
