@@ -20,6 +20,8 @@ foreach(d ${_core_test_dirs})
     add_subdirectory(${d})
   endif()
 endforeach()
+# The command-line tools' shared parser (no gRPC needed).
+add_subdirectory(tools)
 foreach(d server e2e)
   if(NOT SURROUND_BUILD_SERVICE)
     break()

@@ -2,8 +2,19 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 namespace surround::cli {
+namespace {
+
+// The shortest text of a range bound ("0.5", "100", "1e+06"), not std::to_string's "0.500000".
+std::string bound_text(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+}  // namespace
 
 Result<Args> Args::parse(int argc, char** argv, const std::vector<OptionSpec>& specs) {
   Args args;
@@ -57,8 +68,8 @@ Result<double> Args::number_or(const std::string& name, double fallback, double 
     return invalid_argument("--" + name + " must be a number, got '" + *v + "'");
   }
   if (d < min || d > max) {
-    return invalid_argument("--" + name + " = " + *v + " is out of range [" + std::to_string(min) + ", " +
-                            std::to_string(max) + "]");
+    return invalid_argument("--" + name + " = " + *v + " is out of range [" + bound_text(min) + ", " +
+                            bound_text(max) + "]");
   }
   return d;
 }
@@ -74,6 +85,22 @@ Result<long long> Args::integer_or(const std::string& name, long long fallback, 
                             std::to_string(max) + "]");
   }
   return d;
+}
+
+Result<std::vector<std::string>> Args::list_or(const std::string& name,
+                                               const std::vector<std::string>& fallback) const {
+  auto v = get(name);
+  if (!v) return fallback;
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = v->find(',', start);
+    items.push_back(v->substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (items.back().empty()) return invalid_argument("--" + name + " '" + *v + "' has an empty item (use a,b,c)");
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return items;
 }
 
 }  // namespace surround::cli

@@ -30,6 +30,9 @@ class Args {
   // Numbers within [min, max]; error names the option and the range.
   Result<double> number_or(const std::string& name, double fallback, double min, double max) const;
   Result<long long> integer_or(const std::string& name, long long fallback, long long min, long long max) const;
+  // A comma-separated list ("a,b,c"); the fallback when absent. An empty list or an empty item
+  // ("a,,b") is an error naming the option.
+  Result<std::vector<std::string>> list_or(const std::string& name, const std::vector<std::string>& fallback) const;
 
  private:
   std::map<std::string, std::string> values_;
