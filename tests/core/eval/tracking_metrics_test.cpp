@@ -118,6 +118,22 @@ TEST(EvaluateTracking, RegionOfInterestExcludesTruthAndIgnoresUnmatchedTracksOut
   EXPECT_EQ(all.false_positives, 4);
 }
 
+TEST(EvaluateTracking, IdentityMetricsCreditEachTruthObjectToOneTrackId) {
+  // Ids swap at frame 10 of 20: each truth object is covered by its assigned track for 10 frames.
+  auto frames = two_lane_truth(20);
+  for (int k = 0; k < 20; ++k) {
+    const bool swapped = k >= 10;
+    frames[k].tracks = {{swapped ? 2 : 1, frames[k].truth[0].position}, {swapped ? 1 : 2, frames[k].truth[1].position}};
+  }
+  const TrackingMetrics m = evaluate_tracking(frames, {});
+  EXPECT_EQ(m.identity.true_positives, 20);
+  EXPECT_NEAR(m.identity.idf1, 0.5, 1e-12);
+  EXPECT_NEAR(m.identity.idp, 0.5, 1e-12);
+  EXPECT_NEAR(m.identity.idr, 0.5, 1e-12);
+  for (auto& f : frames) f.tracks = {{1, f.truth[0].position}, {2, f.truth[1].position}};
+  EXPECT_EQ(evaluate_tracking(frames, {}).identity.idf1, 1.0);
+}
+
 TEST(EvaluateTracking, RatiosAreNanWithoutGroundTruth) {
   std::vector<EvalFrame> frames(3);
   const TrackingMetrics m = evaluate_tracking(frames, {});

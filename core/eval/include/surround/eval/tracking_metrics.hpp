@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "surround/common/types.hpp"
+#include "surround/eval/clear_mot.hpp"
 
 namespace surround::eval {
 
@@ -46,12 +47,17 @@ struct TrackingMetrics {
   int misses = 0;              // truth objects without a match
   int false_positives = 0;     // tracks without a match (unmatched tracks outside the region are ignored)
   int ground_truth_count = 0;  // truth objects in the region of interest, summed over frames
+  IdentityMetrics identity;    // IDF1 / IDP / IDR: a pair may match when within match_gate
 };
 
 // CLEAR-MOT per frame: a truth object keeps its match of the previous frame while that track is
 // still within the gate; the remaining objects are matched by an optimal assignment on Euclidean
 // distance with the gate. Ratios with a zero denominator are NaN (e.g. MOTA without ground truth).
 TrackingMetrics evaluate_tracking(const std::vector<EvalFrame>& frames, const EvalParams& params);
+
+// The frames as pairwise distances [m] (NaN beyond the gate; truth outside the region left out,
+// tracks outside it ignored when unmatched), the input of evaluate_distances.
+std::vector<DistanceFrame> distance_frames(const std::vector<EvalFrame>& frames, const EvalParams& params);
 
 // An EvalFrame from the tracker's output (ids and positions) and the truth.
 EvalFrame make_eval_frame(TimestampNs timestamp_ns, const std::vector<TrackedObject>& tracks,
