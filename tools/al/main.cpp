@@ -8,7 +8,6 @@
 //   surround-al --out out/al                  # full study, defaults below
 //   surround-al --out /tmp/al-smoke --quick   # a smoke test on tiny sizes
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -25,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_args.hpp"
 #include "plots.hpp"
 #include "surround/detect/detection_metrics.hpp"
 #include "surround/detect/training_samples.hpp"
@@ -84,34 +84,6 @@ int fail(const std::string& m) {
   return 2;
 }
 
-std::optional<long> parse_long(const std::string& t) {
-  if (t.empty()) return std::nullopt;
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(t.c_str(), &end, 10);
-  if (errno != 0 || end != t.c_str() + t.size()) return std::nullopt;
-  return v;
-}
-
-std::optional<double> parse_double(const std::string& t) {
-  if (t.empty()) return std::nullopt;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(t.c_str(), &end);
-  if (errno != 0 || end != t.c_str() + t.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
-
 struct Options {
   fs::path out, data;
   std::vector<std::string> families;
@@ -133,104 +105,92 @@ struct Options {
 
 const std::vector<std::string> kFamilies = {"hog", "haar"};
 
+// Reads the flags into o; a value to return from main on --help or an error, else nullopt.
 std::optional<int> parse_args(int argc, char** argv, Options& o) {
-  std::set<std::string> given;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (a == "--quick") {
-      o.quick = true;
-      continue;
-    }
-    if (i + 1 >= argc) return fail("unknown flag or missing value for '" + a + "' (see --help)");
-    const std::string v = argv[++i];
-    given.insert(a);
-    auto integer = [&](long lo, long hi, auto& out) -> bool {
-      const auto n = parse_long(v);
-      if (!n || *n < lo || *n > hi) return false;
-      out = static_cast<std::remove_reference_t<decltype(out)>>(*n);
-      return true;
-    };
-    bool ok = true;
-    std::string range;
-    if (a == "--out") o.out = v;
-    else if (a == "--data") o.data = v;
-    else if (a == "--families") {
-      o.families = split_list(v);
-      ok = !o.families.empty();
-      for (const auto& f : o.families) ok = ok && std::count(kFamilies.begin(), kFamilies.end(), f) > 0;
-      range = "a comma-separated list of: hog, haar";
-    } else if (a == "--methods") {
-      o.methods.clear();
-      for (const auto& m : split_list(v)) {
-        auto parsed = parse_query_method(m);
-        if (!parsed.ok()) return fail("--methods: " + parsed.status().message());
-        o.methods.push_back(*parsed);
-      }
-      ok = !o.methods.empty();
-      range = "a comma-separated list of query methods";
-    } else if (a == "--sizes") {
-      o.sizes.clear();
-      for (const auto& s : split_list(v)) {
-        const auto n = parse_long(s);
-        if (!n || *n < 2 || *n > 1000000) return fail("--sizes: '" + s + "' is not a training-set size in [2, 1000000]");
-        o.sizes.push_back(std::size_t(*n));
-      }
-      ok = !o.sizes.empty();
-      range = "a comma-separated list of sizes";
-    } else if (a == "--initial") { ok = integer(2, 1000000, o.initial); range = "in [2, 1000000]"; }
-    else if (a == "--rounds") { ok = integer(1, 100, o.rounds); range = "in [1, 100]"; }
-    else if (a == "--frame-windows") { ok = integer(0, 100000, o.frame_windows); range = "in [0, 100000]"; }
-    else if (a == "--horizon") { ok = integer(0, 100000, o.horizon); range = "a row >= 0 [px]"; }
-    else if (a == "--min-width") { ok = integer(1, 100000, o.min_width); range = "in [1, 100000] [px]"; }
-    else if (a == "--scale-factor") {
-      const auto d = parse_double(v);
-      ok = d && *d > 1 && *d <= 4;
-      if (ok) o.scale_factor = *d;
-      range = "in (1, 4]";
-    } else if (a == "--haar-stages") { ok = integer(1, 50, o.haar_stages); range = "in [1, 50]"; }
-    else if (a == "--haar-features") { ok = integer(0, 10000000, o.haar_features); range = ">= 0"; }
-    else if (a == "--haar-max-weak") { ok = integer(1, 10000, o.haar_max_weak); range = "in [1, 10000]"; }
-    else if (a == "--threads") { ok = integer(1, 64, o.threads); range = "in [1, 64]"; }
-    else if (a == "--seed") { ok = integer(0, 2147483647L, o.seed); range = "an integer >= 0"; }
-    else if (a == "--epsilon") {
-      const auto d = parse_double(v);
-      ok = d && *d > 0 && *d <= 0.5;
-      if (ok) o.epsilon = *d;
-      range = "in (0, 0.5]";
-    } else if (a == "--hog-c") {
-      const auto d = parse_double(v);
-      ok = d && *d > 0;
-      if (ok) o.hog_c = *d;
-      range = "a number > 0";
-    } else if (a == "--tau") {
-      const auto d = parse_double(v);
-      ok = d && *d >= 0 && *d < 1;
-      if (ok) o.tau = *d;
-      range = "in [0, 1)";
-    } else {
-      return fail("unknown flag '" + a + "' (see --help)");
-    }
-    if (!ok) return fail(a + ": '" + v + "' is not valid; it must be " + range);
+  auto args = cli::Args::parse(
+      argc, argv,
+      {{"out"}, {"data"}, {"families"}, {"methods"}, {"sizes"}, {"initial"}, {"rounds"}, {"epsilon"}, {"tau"},
+       {"frame-windows"}, {"horizon"}, {"min-width"}, {"scale-factor"}, {"hog-c"}, {"haar-stages"},
+       {"haar-features"}, {"haar-max-weak"}, {"threads"}, {"seed"}, {"quick", false}, {"help", false}});
+  if (!args.ok()) return fail(args.status().message());
+  if (args->has("help")) {
+    std::cout << kUsage;
+    return 0;
   }
-  if (o.out.empty()) return fail("--out DIR is required (see --help)");
-  if (o.data.empty()) {
+  o.quick = args->has("quick");
+  // --quick shrinks every size-like default that was not given explicitly.
+  const auto quick_or = [&](long long full, long long quick) { return o.quick ? quick : full; };
+  auto out = args->require("out");
+  auto families = args->list_or("families", kFamilies);
+  auto methods = args->list_or("methods", {"passive", "confidence-labelled", "confidence-unlabelled", "misclassification"});
+  auto sizes = args->list_or("sizes", o.quick ? std::vector<std::string>{"60"} : std::vector<std::string>{"1000", "2500", "5000"});
+  auto initial = args->integer_or("initial", quick_or(1000, 40), 2, 1000000);
+  auto rounds = args->integer_or("rounds", o.rounds, 1, 100);
+  auto frame_windows = args->integer_or("frame-windows", quick_or(o.frame_windows, 20), 0, 100000);
+  auto horizon = args->integer_or("horizon", o.horizon, 0, 100000);
+  auto min_width = args->integer_or("min-width", quick_or(o.min_width, 96), 1, 100000);
+  auto haar_stages = args->integer_or("haar-stages", quick_or(o.haar_stages, 4), 1, 50);
+  auto haar_features = args->integer_or("haar-features", quick_or(o.haar_features, 300), 0, 10000000);
+  auto haar_max_weak = args->integer_or("haar-max-weak", quick_or(o.haar_max_weak, 10), 1, 10000);
+  auto threads = args->integer_or("threads", o.threads, 1, 64);
+  auto seed = args->integer_or("seed", static_cast<long long>(o.seed), 0, 2147483647LL);
+  auto scale_factor = args->number_or("scale-factor", o.quick ? 1.3 : o.scale_factor, 1.0, 4.0);
+  auto epsilon = args->number_or("epsilon", o.epsilon, 0.0, 0.5);
+  auto tau = args->number_or("tau", o.tau, 0.0, 1.0);
+  auto hog_c = args->number_or("hog-c", o.hog_c, 0.0, 1e9);
+  for (const Status& st :
+       {out.status(), families.status(), methods.status(), sizes.status(), initial.status(), rounds.status(),
+        frame_windows.status(), horizon.status(), min_width.status(), haar_stages.status(), haar_features.status(),
+        haar_max_weak.status(), threads.status(), seed.status(), scale_factor.status(), epsilon.status(),
+        tau.status(), hog_c.status()}) {
+    if (!st.ok()) return fail(st.message());
+  }
+  // Open ends of the ranges (number_or's ranges are closed).
+  if (*scale_factor <= 1.0) return fail("--scale-factor must be > 1, got " + args->get_or("scale-factor", ""));
+  if (*epsilon <= 0.0) return fail("--epsilon must be in (0, 0.5], got " + args->get_or("epsilon", ""));
+  if (*tau >= 1.0) return fail("--tau must be in [0, 1), got " + args->get_or("tau", ""));
+  if (*hog_c <= 0.0) return fail("--hog-c must be > 0, got " + args->get_or("hog-c", ""));
+  for (const auto& f : *families) {
+    if (std::count(kFamilies.begin(), kFamilies.end(), f) == 0) {
+      return fail("--families: unknown family '" + f + "' (use hog, haar)");
+    }
+  }
+  o.methods.clear();
+  for (const auto& m : *methods) {
+    auto parsed = parse_query_method(m);
+    if (!parsed.ok()) return fail("--methods: " + parsed.status().message());
+    o.methods.push_back(*parsed);
+  }
+  o.sizes.clear();
+  for (const auto& text : *sizes) {
+    char* end = nullptr;
+    const long long n = std::strtoll(text.c_str(), &end, 10);
+    if (*end != '\0' || n < 2 || n > 1000000) {
+      return fail("--sizes: '" + text + "' is not a training-set size in [2, 1000000]");
+    }
+    o.sizes.push_back(static_cast<std::size_t>(n));
+  }
+  o.out = *out;
+  o.families = *families;
+  o.initial = static_cast<std::size_t>(*initial);
+  o.rounds = static_cast<int>(*rounds);
+  o.frame_windows = static_cast<int>(*frame_windows);
+  o.horizon = static_cast<int>(*horizon);
+  o.min_width = static_cast<int>(*min_width);
+  o.haar_stages = static_cast<int>(*haar_stages);
+  o.haar_features = static_cast<int>(*haar_features);
+  o.haar_max_weak = static_cast<int>(*haar_max_weak);
+  o.threads = static_cast<int>(*threads);
+  o.seed = static_cast<std::uint64_t>(*seed);
+  o.scale_factor = *scale_factor;
+  o.epsilon = *epsilon;
+  o.tau = *tau;
+  o.hog_c = *hog_c;
+  if (auto data = args->get("data")) {
+    o.data = *data;
+  } else {
     const char* env = std::getenv("SURROUND_DATA");
     o.data = env ? fs::path(env) : fs::path("../shared/data");
-  }
-  if (o.families.empty()) o.families = kFamilies;
-  if (o.quick) {
-    if (!given.count("--sizes")) o.sizes = {60};
-    if (!given.count("--initial")) o.initial = 40;
-    if (!given.count("--haar-stages")) o.haar_stages = 4;
-    if (!given.count("--min-width")) o.min_width = 96;
-    if (!given.count("--scale-factor")) o.scale_factor = 1.3;
-    if (!given.count("--haar-features")) o.haar_features = 300;
-    if (!given.count("--haar-max-weak")) o.haar_max_weak = 10;
-    if (!given.count("--frame-windows")) o.frame_windows = 20;
   }
   return std::nullopt;
 }
@@ -268,9 +228,11 @@ Result<std::map<int, std::vector<detect::TruthBox>>> read_uiuc_truth(const fs::p
     ++n;
     const auto colon = line.find(':');
     if (colon == std::string::npos) continue;
-    const auto id = parse_long(line.substr(0, colon));
-    if (!id) return data_loss(path.string() + " line " + std::to_string(n) + ": no image number");
-    auto& boxes = truth[int(*id)];
+    const std::string number = line.substr(0, colon);
+    char* end = nullptr;
+    const long id = std::strtol(number.c_str(), &end, 10);
+    if (number.empty() || *end != '\0') return data_loss(path.string() + " line " + std::to_string(n) + ": no image number");
+    auto& boxes = truth[int(id)];
     for (std::sregex_iterator it(line.begin() + long(colon), line.end(), box), end; it != end; ++it) {
       const double row = std::stod((*it)[1]), col = std::stod((*it)[2]), w = std::stod((*it)[3]);
       boxes.push_back({col, row, w, w * 0.4, true});
