@@ -1,0 +1,59 @@
+// Parameters of the lane/vehicle integration and the camera/radar fusion (core/fusion),
+// loaded from the `fusion` section of deploy/config/server.yaml.
+#pragma once
+
+#include "surround/common/config.hpp"
+#include "surround/common/status.hpp"
+
+namespace surround::fusion {
+
+struct FusionParams {
+  // Horizon gate (seed 5.4.2): a box whose bottom edge (Eq. 5.10) is not at least this far below
+  // the horizon row is not a vehicle on the road.
+  double horizon_margin_px = 2.0;  // [px] in [0, 200]
+
+  // Size gate (our extension beyond the seed): the box's bottom edge measured on the ground at
+  // the placed distance must be a plausible vehicle width. The upper bound leaves room for trucks
+  // (2.55 m), mirrors and the margin detector windows keep around a vehicle.
+  bool enable_size_gate = true;
+  double min_vehicle_width = 1.2;  // [m] in [0.1, 10]
+  double max_vehicle_width = 3.5;  // [m] in [0.1, 10], >= min_vehicle_width
+
+  // Lane-level localization (seed 5.4.3, xi of Eq. 5.9 extended to -2..2).
+  double nominal_lane_width = 3.7;  // [m] in [2, 6]; lane width when only one boundary is tracked
+  int max_extrapolated_lanes = 1;   // [lanes] in [0, 2]; lanes beyond the outermost tracked boundary
+  double max_lane_range = 80.0;     // [m] in [1, 300]; farther vehicles get kLaneUnknown
+  double min_lane_width = 2.0;      // [m] in [0.5, 10]; narrower tracked lanes are not trusted
+  double max_lane_width = 6.0;      // [m] in [0.5, 20], > min_lane_width
+  int lane_hold_frames = 3;         // [frames] in [1, 100]; a new lane must hold this long ...
+  double lane_switch_margin = 0.5;  // [m] in [0, 5]; ... unless the point is this far inside it
+
+  // Fusion with the radar/lidar tracks of PerceptionResult::tracks.
+  bool enable_fusion = true;
+  // Association gate around a camera vehicle at range z [m]:
+  //   lateral |dx| <= gate_lateral
+  //   longitudinal |dz| <= gate_longitudinal + gate_longitudinal_per_m z
+  //                        + bottom_edge_error_px z^2 / (fy height)   (monocular range error)
+  double gate_lateral = 1.5;             // [m] in [0.1, 10]
+  double gate_longitudinal = 2.0;        // [m] in [0.1, 50]
+  double gate_longitudinal_per_m = 0.1;  // [m/m] in [0, 1]
+  double bottom_edge_error_px = 1.0;     // [px] in [0, 20]
+  bool fused_track_takes_camera_lane = true;  // a fused radar track reports the camera lane index
+  // Confirmed camera vehicles with a ground position and no radar/lidar match become camera-only
+  // TrackedObjects (ids kCameraTrackIdBase + image track id).
+  bool publish_camera_tracks = true;
+  double camera_track_length = 4.5;          // [m] in [0.5, 30]; centre = bottom-edge point + length / 2
+  double camera_track_width = 1.8;           // [m] in [0.3, 5]; used when the size gate is off
+  double camera_track_min_position_sigma = 0.3;  // [m] in [0.01, 10]; floor of the position std
+  double camera_track_velocity_sigma = 3.0;  // [m/s] in [0.01, 50]
+  double velocity_smoothing = 0.3;           // [-] in (0, 1]; weight of the newest velocity sample
+};
+
+// OK, or INVALID_ARGUMENT "fusion.<key> = <value> is out of range: allowed [lo, hi]".
+Status validate(const FusionParams& params);
+
+// Reads the keys above from `section` (e.g. cfg.section("fusion")) over the defaults; errors name
+// the key. Call finish() on the root reader afterwards to catch unknown keys.
+Result<FusionParams> load_fusion_params(ConfigReader section);
+
+}  // namespace surround::fusion

@@ -1,0 +1,59 @@
+#include "surround/fusion/fusion_params.hpp"
+
+#include <gtest/gtest.h>
+
+#include "surround/fusion/vehicle_fusion.hpp"
+
+namespace surround::fusion {
+namespace {
+
+TEST(FusionParams, DefaultsAreValid) { EXPECT_TRUE(validate(FusionParams{}).ok()); }
+
+TEST(FusionParams, BadValuesAreInvalidArgumentNamingTheKey) {
+  FusionParams p;
+  p.gate_lateral = -1.0;
+  Status s = validate(p);
+  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(s.message().find("fusion.gate_lateral"), std::string::npos) << s.message();
+  auto created = VehicleFusion::create(p);
+  ASSERT_FALSE(created.ok());
+  EXPECT_NE(created.status().message().find("fusion.gate_lateral"), std::string::npos);
+
+  p = {};
+  p.max_vehicle_width = 1.0;  // below min_vehicle_width
+  s = validate(p);
+  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(s.message().find("fusion.max_vehicle_width"), std::string::npos) << s.message();
+
+  p = {};
+  p.velocity_smoothing = std::nan("");
+  EXPECT_NE(validate(p).message().find("fusion.velocity_smoothing"), std::string::npos);
+}
+
+TEST(FusionParams, LoadsFromConfigAndNamesBadOrUnknownKeys) {
+  auto cfg = ConfigReader::from_string("fusion:\n  gate_lateral: 2.5\n  lane_hold_frames: 4\n  enable_fusion: false\n");
+  ASSERT_TRUE(cfg.ok());
+  auto p = load_fusion_params(cfg->section("fusion"));
+  ASSERT_TRUE(p.ok()) << p.status().to_string();
+  EXPECT_DOUBLE_EQ(p->gate_lateral, 2.5);
+  EXPECT_EQ(p->lane_hold_frames, 4);
+  EXPECT_FALSE(p->enable_fusion);
+  EXPECT_TRUE(cfg->finish().ok());
+
+  auto bad = ConfigReader::from_string("fusion:\n  lane_hold_frames: 0\n");
+  ASSERT_TRUE(bad.ok());
+  auto q = load_fusion_params(bad->section("fusion"));
+  ASSERT_FALSE(q.ok());
+  EXPECT_EQ(q.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(q.status().message().find("fusion.lane_hold_frames"), std::string::npos) << q.status().message();
+
+  auto typo = ConfigReader::from_string("fusion:\n  gate_lateal: 2.0\n");
+  ASSERT_TRUE(typo.ok());
+  ASSERT_TRUE(load_fusion_params(typo->section("fusion")).ok());
+  const Status unknown = typo->finish();
+  EXPECT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.message().find("gate_lateal"), std::string::npos) << unknown.message();
+}
+
+}  // namespace
+}  // namespace surround::fusion
