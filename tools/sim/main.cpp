@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "surround/common/config.hpp"
+#include "surround/drive/mot_ground_truth.hpp"
 #include "surround/sim/drive_export.hpp"
 #include "surround/sim/scenario.hpp"
 
@@ -21,7 +22,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: surround-sim --preset NAME --seed S --duration SECONDS --out DIR\n"
-    "                    [--no-camera] [--camera-fps F] [--can-hz H] [--config FILE.yaml] [--help]\n"
+    "                    [--no-camera] [--camera-fps F] [--can-hz H] [--config FILE.yaml] [--mot-gt FILE] [--help]\n"
     "\n"
     "Writes a deterministic synthetic drive: the same preset, seed and duration give identical files.\n"
     "  --preset NAME      free-flow | dense | merge | urban\n"
@@ -31,7 +32,10 @@ constexpr const char* kUsage =
     "  --no-camera        skip rendering camera frames (ground truth stays at 25 Hz)\n"
     "  --camera-fps F     camera frame rate [Hz], [1, 120], default 25\n"
     "  --can-hz H         CAN sample rate [Hz], [1, 1000], default 50\n"
-    "  --config FILE      YAML overrides (sections road, traffic, ego, can, camera_render)\n";
+    "  --config FILE      YAML overrides (sections road, traffic, ego, can, camera_render)\n"
+    "  --mot-gt FILE      also write the vehicles' image boxes as MOTChallenge-17 ground truth\n"
+    "                     'frame,id,left,top,width,height,flag,class,visibility' (frame 1 = camera/000000.jpg;\n"
+    "                     flag 1 when visibility >= 0.5 and height >= 20 px; class 3) and frames.txt beside it\n";
 
 struct Options {
   std::string preset;
@@ -42,6 +46,7 @@ struct Options {
   std::optional<double> camera_fps;
   std::optional<double> can_hz;
   std::string config;
+  std::string mot_gt;
 };
 
 int fail(const std::string& message) {
@@ -101,7 +106,8 @@ int main(int argc, char** argv) {
       continue;
     }
     const bool takes_value = flag == "--preset" || flag == "--seed" || flag == "--duration" || flag == "--out" ||
-                             flag == "--camera-fps" || flag == "--can-hz" || flag == "--config";
+                             flag == "--camera-fps" || flag == "--can-hz" || flag == "--config" ||
+                             flag == "--mot-gt";
     if (!takes_value) return fail("unknown argument '" + flag + "'");
     if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0) return fail(flag + " needs a value");
     const std::string& value = args[++i];
@@ -126,12 +132,15 @@ int main(int argc, char** argv) {
       if (*o.can_hz < 1.0 || *o.can_hz > 1000.0) return fail("--can-hz " + value + " is out of range: allowed [1, 1000] Hz");
     } else if (flag == "--config") {
       o.config = value;
+    } else if (flag == "--mot-gt") {
+      o.mot_gt = value;
     }
   }
   if (o.preset.empty()) return fail("--preset is required");
   if (!o.seed) return fail("--seed is required");
   if (!o.duration) return fail("--duration is required");
   if (o.out.empty()) return fail("--out is required");
+  if (!o.mot_gt.empty() && !o.camera) return fail("--mot-gt needs the camera (image boxes); drop --no-camera");
 
   Result<sim::ScenarioConfig> config = sim::preset(o.preset, *o.seed);
   if (!config.ok()) return fail(config.status().message());
@@ -158,6 +167,11 @@ int main(int argc, char** argv) {
   };
   Result<sim::DriveSummary> summary = sim::write_drive(*config, options, o.out, progress);
   if (!summary.ok()) return fail(summary.status().message());
+  if (!o.mot_gt.empty()) {
+    Result<drive::Drive> written = drive::read_drive(o.out);
+    if (!written.ok()) return fail(written.status().message());
+    if (Status st = drive::write_mot_ground_truth(*written, o.mot_gt); !st.ok()) return fail("--mot-gt: " + st.message());
+  }
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::cout << "surround-sim: wrote " << summary->duration << " s of preset " << o.preset << " seed " << *o.seed << " to "
             << std::filesystem::absolute(o.out).string() << ": " << summary->camera_frames << " camera frames, "

@@ -137,7 +137,15 @@ class DirectoryDriveWriter final : public DriveWriter {
   Status add_ground_truth(const GroundTruthFrame& frame) override {
     SURROUND_RETURN_IF_ERROR(check_open());
     if (!ground_truth_.is_open()) SURROUND_RETURN_IF_ERROR(ground_truth_.open());  // recorded drives have none
-    return ground_truth_.append(detail::to_json(frame), frame.timestamp_ns);
+    const nlohmann::json record = detail::to_json(frame);
+    try {
+      // The reader's rules beyond finiteness (e.g. image_box ranges), so what is written reads back.
+      detail::require_finite(record);
+      detail::parse_ground_truth(record);
+    } catch (const detail::RecordError& e) {
+      return invalid_argument("ground_truth.jsonl: '" + e.key + "' " + e.message + "; the record was not written");
+    }
+    return ground_truth_.append(record, frame.timestamp_ns);
   }
 
   Status close(double duration) override {

@@ -42,6 +42,21 @@ int to_int(const JsonFields& f, const std::string& key, std::int64_t v) {
   return static_cast<int>(v);
 }
 
+ImageBoxTruth parse_image_box(const JsonFields& f) {
+  ImageBoxTruth b;
+  b.left_px = f.number("left_px");
+  b.top_px = f.number("top_px");
+  b.width_px = f.number("width_px");
+  b.height_px = f.number("height_px");
+  b.visible_fraction = f.number("visible_fraction");
+  if (b.width_px <= 0) fail(f.key_path("width_px"), "= " + format_double(b.width_px) + " must be positive");
+  if (b.height_px <= 0) fail(f.key_path("height_px"), "= " + format_double(b.height_px) + " must be positive");
+  if (b.visible_fraction < 0 || b.visible_fraction > 1) {
+    fail(f.key_path("visible_fraction"), "= " + format_double(b.visible_fraction) + " is out of range: allowed [0, 1]");
+  }
+  return b;
+}
+
 }  // namespace
 
 const char* turn_signal_name(TurnSignal s) {
@@ -134,17 +149,26 @@ nlohmann::json to_json(const GroundTruthFrame& frame) {
                         {"lateral_in_lane", e.lateral_in_lane}};
   nlohmann::json vehicles = nlohmann::json::array();
   for (const VehicleTruth& v : frame.vehicles) {
-    vehicles.push_back({{"id", v.id},
-                        {"x", v.position.x()},
-                        {"z", v.position.y()},
-                        {"vx", v.velocity.x()},
-                        {"vz", v.velocity.y()},
-                        {"width", v.width},
-                        {"length", v.length},
-                        {"heading", v.heading},
-                        {"accel", v.acceleration},
-                        {"lane_index", v.lane_index},
-                        {"class", object_class_name(v.object_class)}});
+    nlohmann::json vehicle = {{"id", v.id},
+                              {"x", v.position.x()},
+                              {"z", v.position.y()},
+                              {"vx", v.velocity.x()},
+                              {"vz", v.velocity.y()},
+                              {"width", v.width},
+                              {"length", v.length},
+                              {"heading", v.heading},
+                              {"accel", v.acceleration},
+                              {"lane_index", v.lane_index},
+                              {"class", object_class_name(v.object_class)}};
+    if (v.image_box) {
+      const ImageBoxTruth& b = *v.image_box;
+      vehicle["image_box"] = {{"left_px", b.left_px},
+                              {"top_px", b.top_px},
+                              {"width_px", b.width_px},
+                              {"height_px", b.height_px},
+                              {"visible_fraction", b.visible_fraction}};
+    }
+    vehicles.push_back(std::move(vehicle));
   }
   nlohmann::json boundaries = nlohmann::json::array();
   for (const LaneBoundary& b : frame.boundaries) {
@@ -267,6 +291,7 @@ GroundTruthFrame parse_ground_truth(const nlohmann::json& j) {
     t.acceleration = v.number("accel");
     t.lane_index = to_int(v, "lane_index", v.integer("lane_index"));
     t.object_class = parse_class(v, "class");
+    if (v.has("image_box")) t.image_box = parse_image_box(JsonFields(v.object("image_box"), v.key_path("image_box.")));
     frame.vehicles.push_back(std::move(t));
   }
   const nlohmann::json& boundaries = f.array("boundaries");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include <opencv2/imgproc.hpp>
 
@@ -124,7 +125,9 @@ Result<CameraRenderer> CameraRenderer::create(const camera::PinholeCamera& camer
   return CameraRenderer(camera, params, seed);
 }
 
-cv::Mat CameraRenderer::render(const World& world) {
+cv::Mat CameraRenderer::render(const World& world) { return render(world, nullptr); }
+
+cv::Mat CameraRenderer::render(const World& world, std::vector<RenderedVehicle>* rendered) {
   const Road& road = *world.road;
   const Vehicle& ego = world.ego();
   const camera::Extrinsics& ex = camera_.extrinsics();
@@ -221,7 +224,21 @@ cv::Mat CameraRenderer::render(const World& world) {
     return da != db ? da > db : a.id < b.id;
   });
   const Point3 camera_position(ex.lateral_offset, ex.forward_offset, ex.height);
-  for (const EgoFrameVehicle& v : vehicles) {
+  // Image boxes: label mask (0 = no vehicle, k + 1 = vehicles[k]) and a scratch silhouette mask.
+  cv::Mat labels, silhouette;
+  std::optional<Painter> label_painter, silhouette_painter;
+  std::vector<std::optional<RenderedVehicle>> boxes;
+  if (rendered) {
+    rendered->clear();
+    labels = cv::Mat::zeros(image.size(), CV_16UC1);
+    silhouette = cv::Mat::zeros(image.size(), CV_8UC1);
+    label_painter.emplace(labels, camera_, z_near);
+    silhouette_painter.emplace(silhouette, camera_, z_near);
+    boxes.resize(vehicles.size());
+  }
+  const cv::Rect image_rect(0, 0, image.cols, image.rows);
+  for (std::size_t index = 0; index < vehicles.size(); ++index) {
+    const EgoFrameVehicle& v = vehicles[index];
     const Eigen::Vector2d f(-std::sin(v.heading), std::cos(v.heading));  // forward in (x, z)
     const Eigen::Vector2d r(std::cos(v.heading), std::sin(v.heading));   // right in (x, z)
     auto corner = [&](double along, double across, double height) {
@@ -229,9 +246,10 @@ cv::Mat CameraRenderer::render(const World& world) {
       return Point3(p.x(), p.y(), height);
     };
     const double hl = 0.5 * v.length, hw = 0.5 * v.width, h = v.height;
-    painter.fill({corner(-hl - 0.3, -hw - 0.2, 0), corner(-hl - 0.3, hw + 0.2, 0), corner(hl + 0.3, hw + 0.2, 0),
-                  corner(hl + 0.3, -hw - 0.2, 0)},
-                 grey(35));
+    const std::vector<Point3> shadow_patch{corner(-hl - 0.3, -hw - 0.2, 0), corner(-hl - 0.3, hw + 0.2, 0),
+                                           corner(hl + 0.3, hw + 0.2, 0), corner(hl + 0.3, -hw - 0.2, 0)};
+    painter.fill(shadow_patch, grey(35));
+    if (rendered) label_painter->fill(shadow_patch, cv::Scalar(0));
     const bool truck = v.object_class == ObjectClass::kTruck;
     const cv::Scalar body = truck ? grey(unit(mix(v.id, 9)) < 0.5 ? 225 : 185)
                                   : kCarColours[static_cast<std::size_t>(mix(v.id, 8) % kCarColours.size())];
@@ -255,6 +273,10 @@ cv::Mat CameraRenderer::render(const World& world) {
       centre /= 4.0;
       if (face.normal.dot(camera_position - centre) <= 0.0) continue;  // faces away from the camera
       painter.fill(face.corners, scaled(body, face.shade));
+      if (rendered) {
+        label_painter->fill(face.corners, cv::Scalar(static_cast<double>(index + 1)));
+        silhouette_painter->fill(face.corners, cv::Scalar(255));
+      }
       if (k != 0) continue;
       // Rear details: bumper, rear window (cars), tail lights.
       auto on_rear = [&](double u0, double u1, double t0, double t1) {
@@ -267,6 +289,59 @@ cv::Mat CameraRenderer::render(const World& world) {
       const cv::Scalar light(40, 30, 210);
       painter.fill(on_rear(0.04, 0.2, truck ? 0.12 : 0.42, truck ? 0.2 : 0.54), light);
       painter.fill(on_rear(0.8, 0.96, truck ? 0.12 : 0.42, truck ? 0.2 : 0.54), light);
+    }
+    if (!rendered) continue;
+    // The box: every vertex of the six faces clipped in front of the camera, projected.
+    double u_min = 1e9, u_max = -1e9, v_min = 1e9, v_max = -1e9;
+    bool any = false;
+    const std::array<std::vector<Point3>, 2> caps{
+        std::vector<Point3>{corner(-hl, -hw, 0), corner(-hl, hw, 0), corner(hl, hw, 0), corner(hl, -hw, 0)},
+        std::vector<Point3>{corner(-hl, -hw, h), corner(-hl, hw, h), corner(hl, hw, h), corner(hl, -hw, h)}};
+    auto extend = [&](const std::vector<Point3>& polygon) {
+      for (const Point3& p : clip_near(polygon, z_near)) {
+        const auto uv = camera_.project(p.x(), p.y(), p.z());
+        if (!uv) continue;
+        any = true;
+        u_min = std::min(u_min, uv->x());
+        u_max = std::max(u_max, uv->x());
+        v_min = std::min(v_min, uv->y());
+        v_max = std::max(v_max, uv->y());
+      }
+    };
+    for (const Face& face : faces) extend(face.corners);
+    for (const auto& cap : caps) extend(cap);
+    if (!any) continue;
+    const double box_left = std::max(u_min, 0.0), box_right = std::min(u_max, static_cast<double>(image.cols));
+    const double box_top = std::max(v_min, 0.0), box_bottom = std::min(v_max, static_cast<double>(image.rows));
+    if (box_right <= box_left || box_bottom <= box_top) continue;
+    RenderedVehicle out;
+    out.id = v.id;
+    out.box.left_px = box_left;
+    out.box.top_px = box_top;
+    out.box.width_px = box_right - box_left;
+    out.box.height_px = box_bottom - box_top;
+    // Rasterised pixels may reach one pixel past the exact outline; count a slightly wider window.
+    const cv::Rect window = cv::Rect(cv::Point(static_cast<int>(std::floor(box_left)) - 2, static_cast<int>(std::floor(box_top)) - 2),
+                                     cv::Point(static_cast<int>(std::ceil(box_right)) + 2, static_cast<int>(std::ceil(box_bottom)) + 2)) &
+                            image_rect;
+    cv::Mat area = silhouette(window);
+    out.silhouette_pixels = cv::countNonZero(area);
+    area.setTo(0);
+    boxes[index] = out;
+  }
+
+  if (rendered) {
+    std::vector<int> visible(vehicles.size() + 1, 0);
+    for (int row = 0; row < labels.rows; ++row) {
+      const std::uint16_t* p = labels.ptr<std::uint16_t>(row);
+      for (int col = 0; col < labels.cols; ++col) ++visible[p[col]];
+    }
+    for (std::size_t index = 0; index < boxes.size(); ++index) {
+      if (!boxes[index]) continue;
+      RenderedVehicle& r = *boxes[index];
+      r.box.visible_fraction =
+          r.silhouette_pixels > 0 ? std::min(1.0, static_cast<double>(visible[index + 1]) / r.silhouette_pixels) : 0.0;
+      rendered->push_back(r);
     }
   }
 

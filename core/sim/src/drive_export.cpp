@@ -67,6 +67,7 @@ Result<DriveSummary> write_drive(const ScenarioConfig& config, const DriveOption
   summary.duration = options.duration;
   std::vector<CanSample> can;
   std::vector<ObjectScan> scans;
+  std::vector<RenderedVehicle> rendered;
   for (std::int64_t i = 0; i <= steps; ++i) {
     const World& world = sim.world();
     can.clear();
@@ -77,11 +78,13 @@ Result<DriveSummary> write_drive(const ScenarioConfig& config, const DriveOption
     summary.can_samples += static_cast<int>(can.size());
     summary.scans += static_cast<int>(scans.size());
     if (world.time_ns >= next_frame) {
+      drive::GroundTruthFrame truth = ground_truth(world, options.ground_truth);
       if (renderer) {
-        SURROUND_RETURN_IF_ERROR(writer.add_camera_frame(world.time_ns, renderer->render(world)));
+        SURROUND_RETURN_IF_ERROR(writer.add_camera_frame(world.time_ns, renderer->render(world, &rendered)));
+        attach_image_boxes(rendered, truth);
         ++summary.camera_frames;
       }
-      SURROUND_RETURN_IF_ERROR(writer.add_ground_truth(ground_truth(world, options.ground_truth)));
+      SURROUND_RETURN_IF_ERROR(writer.add_ground_truth(truth));
       ++summary.ground_truth_frames;
       while (next_frame <= world.time_ns) next_frame += frame_period;
     }

@@ -1,6 +1,7 @@
 #include "surround/sim/ground_truth.hpp"
 
 #include <cmath>
+#include <unordered_map>
 
 #include <Eigen/QR>
 
@@ -96,6 +97,15 @@ drive::GroundTruthFrame ground_truth(const World& world, const GroundTruthParams
   }
   frame.boundaries = lane_boundaries(world, params);
   return frame;
+}
+
+void attach_image_boxes(const std::vector<RenderedVehicle>& rendered, drive::GroundTruthFrame& frame) {
+  std::unordered_map<std::int32_t, const drive::ImageBoxTruth*> by_id;
+  for (const RenderedVehicle& r : rendered) by_id.emplace(r.id, &r.box);
+  for (drive::VehicleTruth& v : frame.vehicles) {
+    const auto it = by_id.find(v.id);
+    v.image_box = it == by_id.end() ? std::nullopt : std::optional<drive::ImageBoxTruth>(*it->second);
+  }
 }
 
 }  // namespace surround::sim

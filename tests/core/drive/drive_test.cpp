@@ -1,4 +1,5 @@
 #include "surround/drive/drive.hpp"
+#include "surround/drive/mot_ground_truth.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -146,7 +147,9 @@ std::vector<GroundTruthFrame> sample_ground_truth() {
     v.acceleration = -0.5;
     v.lane_index = 1;
     v.object_class = ObjectClass::kCar;
+    v.image_box = ImageBoxTruth{101.25 + i, 55.5, 1.0 / 3.0 + 30.0, 22.75, 0.8125};
     VehicleTruth truck = v;
+    truck.image_box.reset();  // behind the camera: no image box
     truck.id = 12;
     truck.position = {-3.6, -15.0};
     truck.lane_index = -1;
@@ -306,6 +309,15 @@ TEST_F(DriveTest, WrittenDriveReadsBackEqual) {
       EXPECT_EQ(a.vehicles[k].acceleration, b.vehicles[k].acceleration);
       EXPECT_EQ(a.vehicles[k].lane_index, b.vehicles[k].lane_index);
       EXPECT_EQ(a.vehicles[k].object_class, b.vehicles[k].object_class);
+      ASSERT_EQ(a.vehicles[k].image_box.has_value(), b.vehicles[k].image_box.has_value());
+      if (b.vehicles[k].image_box) {
+        const ImageBoxTruth &ba = *a.vehicles[k].image_box, &bb = *b.vehicles[k].image_box;
+        EXPECT_EQ(ba.left_px, bb.left_px);
+        EXPECT_EQ(ba.top_px, bb.top_px);
+        EXPECT_EQ(ba.width_px, bb.width_px);
+        EXPECT_EQ(ba.height_px, bb.height_px);
+        EXPECT_EQ(ba.visible_fraction, bb.visible_fraction);
+      }
     }
     ASSERT_EQ(a.boundaries.size(), b.boundaries.size());
     for (std::size_t k = 0; k < b.boundaries.size(); ++k) {
@@ -326,6 +338,77 @@ TEST_F(DriveTest, OptionalFieldsAreAbsentFromTheFileWhenUnset) {
   ASSERT_EQ(lines.size(), 3u);
   // The bare radar object has only id, x, z and class.
   EXPECT_NE(lines[0].find(R"({"class":"unknown","id":-1,"x":-3.5,"z":-20.0})"), std::string::npos) << lines[0];
+}
+
+TEST_F(DriveTest, GroundTruthWithoutImageBoxesFromAnOlderWriterStillReads) {
+  write_sample_drive();
+  // Drop every image_box object, as a writer before the key existed would have.
+  std::vector<std::string> lines = read_lines(dir_ / "ground_truth.jsonl");
+  for (std::string& line : lines) {
+    for (std::size_t at; (at = line.find(",\"image_box\":{")) != std::string::npos;) {
+      line.erase(at, line.find('}', at) - at + 1);
+    }
+    ASSERT_EQ(line.find("image_box"), std::string::npos) << line;
+  }
+  write_lines(dir_ / "ground_truth.jsonl", lines);
+  auto drive = read_drive(dir_.string());
+  ASSERT_TRUE(drive.ok()) << drive.status().to_string();
+  ASSERT_EQ(drive->ground_truth.size(), 2u);
+  for (const GroundTruthFrame& f : drive->ground_truth) {
+    ASSERT_EQ(f.vehicles.size(), 2u);
+    for (const VehicleTruth& v : f.vehicles) EXPECT_FALSE(v.image_box.has_value());
+  }
+}
+
+TEST_F(DriveTest, ImageBoxOutOfRangeIsNamedAndRefusedByTheWriter) {
+  write_sample_drive();
+  std::vector<std::string> lines = read_lines(dir_ / "ground_truth.jsonl");
+  const std::size_t at = lines[1].find("\"visible_fraction\":0.8125");
+  ASSERT_NE(at, std::string::npos) << lines[1];
+  lines[1].replace(at, std::string("\"visible_fraction\":0.8125").size(), "\"visible_fraction\":1.5");
+  write_lines(dir_ / "ground_truth.jsonl", lines);
+  expect_error(StatusCode::kDataLoss, {"ground_truth.jsonl line 2", "'vehicles[0].image_box.visible_fraction' = 1.5",
+                                       "allowed [0, 1]"});
+
+  const fs::path other = dir_.string() + "_writer";
+  fs::remove_all(other);
+  auto writer = DriveWriter::create(other.string(), sample_info(), std::nullopt);
+  ASSERT_TRUE(writer.ok()) << writer.status().to_string();
+  GroundTruthFrame frame = sample_ground_truth().front();
+  frame.vehicles[0].image_box->width_px = 0.0;
+  const Status st = (*writer)->add_ground_truth(frame);
+  EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(st.message().find("'vehicles[0].image_box.width_px' = 0 must be positive"), std::string::npos)
+      << st.message();
+  fs::remove_all(other);
+}
+
+TEST_F(DriveTest, MotGroundTruthHasOneLinePerImageBoxWithFlagsFromVisibilityAndHeight) {
+  write_sample_drive();
+  auto drive = read_drive(dir_.string());
+  ASSERT_TRUE(drive.ok()) << drive.status().to_string();
+  // The sample car is 22.75 px tall and 81 % visible: must be detected at the defaults.
+  auto lines = mot_ground_truth(*drive);
+  ASSERT_TRUE(lines.ok()) << lines.status().to_string();
+  ASSERT_EQ(lines->size(), 2u);  // two truth frames, one boxed vehicle each (the truck has none)
+  EXPECT_EQ((*lines)[0].frame, 1);
+  EXPECT_EQ((*lines)[1].frame, 2);
+  EXPECT_EQ((*lines)[0].id, 11);
+  EXPECT_TRUE((*lines)[0].must_detect);
+  EXPECT_EQ(mot_ground_truth_text({(*lines)[0]}), "1,11,101.25,55.50,30.33,22.75,1,3,0.812\n");
+  MotGroundTruthParams taller;
+  taller.min_height_px = 24.0;
+  EXPECT_FALSE(mot_ground_truth(*drive, taller)->front().must_detect);
+  MotGroundTruthParams more_visible;
+  more_visible.min_visible_fraction = 0.9;
+  EXPECT_FALSE(mot_ground_truth(*drive, more_visible)->front().must_detect);
+  more_visible.min_visible_fraction = 1.5;
+  EXPECT_EQ(mot_ground_truth(*drive, more_visible).status().code(), StatusCode::kInvalidArgument);
+
+  const fs::path gt = dir_ / "mot" / "gt.txt";
+  ASSERT_TRUE(write_mot_ground_truth(*drive, gt.string()).ok());
+  EXPECT_EQ(read_lines(gt).size(), 2u);
+  EXPECT_EQ(read_lines(dir_ / "mot" / "frames.txt"), (std::vector<std::string>{"1", "2", "3"}));
 }
 
 TEST_F(DriveTest, RecordedDriveWithoutGroundTruthOrCalibrationReads) {

@@ -7,4 +7,5 @@ surround_test(sim_test
     ground_truth_test.cpp
     camera_renderer_test.cpp
     drive_export_test.cpp
+    image_box_test.cpp
   DEPS surround::sim)

@@ -34,6 +34,17 @@ struct CameraFrame {
   int video_frame_index = -1;    // index of the frame in the video at image_path, from 0; -1 = a still image
 };
 
+// Where a vehicle appears in the camera image as rendered (synthetic drives with a camera): the
+// projection of its 3D box, clipped in front of the camera and to the image, and the share of its
+// silhouette's pixels that nearer vehicles do not cover.
+struct ImageBoxTruth {
+  double left_px = 0.0;           // [px] column of the box's left edge, 0 = the image's left edge
+  double top_px = 0.0;            // [px] row of the box's top edge, 0 = the image's top edge
+  double width_px = 0.0;          // [px] > 0
+  double height_px = 0.0;         // [px] > 0
+  double visible_fraction = 1.0;  // [-] in [0, 1]; 0 = hidden behind nearer vehicles
+};
+
 // One vehicle of the ground truth, in the ego frame at the frame's timestamp.
 struct VehicleTruth {
   std::int32_t id = 0;             // stable over the drive
@@ -45,6 +56,8 @@ struct VehicleTruth {
   double acceleration = 0.0;       // [m/s^2] along its heading
   int lane_index = 0;              // relative to the ego lane: 0 same, -1 left, +1 right
   ObjectClass object_class = ObjectClass::kCar;
+  // Set only for vehicles at least partly in the image and in front of the camera.
+  std::optional<ImageBoxTruth> image_box;
 };
 
 struct EgoTruth {

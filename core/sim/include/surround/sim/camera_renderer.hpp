@@ -5,11 +5,13 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "surround/camera/pinhole_camera.hpp"
 #include "surround/common/status.hpp"
+#include "surround/drive/drive.hpp"
 #include "surround/sim/world.hpp"
 
 namespace surround::sim {
@@ -29,12 +31,25 @@ struct CameraRenderParams {
 
 Status validate(const CameraRenderParams& params);
 
+// A vehicle as drawn in one frame. The box is the projection of the vehicle's 3D box (clipped in
+// front of the camera) clipped to the image; visible_fraction counts, with a per-vehicle label
+// mask drawn in the same painter's order, the pixels of its silhouette that nearer vehicles (and
+// their shadow patches) do not cover.
+struct RenderedVehicle {
+  std::int32_t id = 0;
+  drive::ImageBoxTruth box;
+  int silhouette_pixels = 0;  // [px^2] of the unoccluded silhouette inside the image
+};
+
 class CameraRenderer {
  public:
   static Result<CameraRenderer> create(const camera::PinholeCamera& camera, const CameraRenderParams& params,
                                        std::uint64_t seed);
   // A BGR 8-bit image of intrinsics().width_px x height_px. Advances the noise stream.
   cv::Mat render(const World& world);
+  // The same image; also fills *rendered (when not null) with every vehicle whose box is at least
+  // partly in the image, far to near.
+  cv::Mat render(const World& world, std::vector<RenderedVehicle>* rendered);
   const camera::PinholeCamera& camera() const { return camera_; }
   const CameraRenderParams& params() const { return params_; }
 

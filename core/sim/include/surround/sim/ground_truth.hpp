@@ -9,6 +9,7 @@
 
 #include "surround/common/types.hpp"
 #include "surround/drive/drive.hpp"
+#include "surround/sim/camera_renderer.hpp"
 #include "surround/sim/world.hpp"
 
 namespace surround::sim {
@@ -35,5 +36,9 @@ double clothoid_x(const LaneBoundary& boundary, double z);
 drive::EgoTruth ego_truth(const World& world);
 std::vector<LaneBoundary> lane_boundaries(const World& world, const GroundTruthParams& params = {});
 drive::GroundTruthFrame ground_truth(const World& world, const GroundTruthParams& params = {});
+
+// Sets image_box of every vehicle of frame that the renderer drew (matched by id); the others
+// keep nullopt.
+void attach_image_boxes(const std::vector<RenderedVehicle>& rendered, drive::GroundTruthFrame& frame);
 
 }  // namespace surround::sim
