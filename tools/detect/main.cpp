@@ -26,6 +26,7 @@
 #include "surround/detect/detection_metrics.hpp"
 #include "surround/detect/vehicle_detector.hpp"
 #include "surround/eval/motchallenge.hpp"
+#include "tool_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace surround;
@@ -66,34 +67,6 @@ int fail(const std::string& m) {
   return 2;
 }
 
-constexpr const char* kDefaultModel = "hog_svm_vehicle.yml";
-
-// The shipped default model: $SURROUND_MODELS/, then models/ two levels above the executable
-// (build/bin/ -> the repository), then the source tree's models/ (compile definition).
-Result<std::string> default_model_path(const char* argv0) {
-  std::vector<fs::path> tried;
-  if (const char* env = std::getenv("SURROUND_MODELS"); env && *env) {
-    const fs::path p = fs::path(env) / kDefaultModel;
-    if (fs::is_regular_file(p)) return p.string();
-    return not_found("no default model " + p.string() + " (SURROUND_MODELS is set to '" + env +
-                     "'; unset it or give --model FILE)");
-  }
-  std::error_code ec;
-  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) exe = fs::absolute(argv0, ec);
-  if (!exe.empty()) tried.push_back(exe.parent_path().parent_path().parent_path() / "models" / kDefaultModel);
-#ifdef SURROUND_MODELS_DIR
-  tried.push_back(fs::path(SURROUND_MODELS_DIR) / kDefaultModel);
-#endif
-  std::string list;
-  for (const auto& p : tried) {
-    if (fs::is_regular_file(p)) return p.lexically_normal().string();
-    list += (list.empty() ? "" : ", ") + p.lexically_normal().string();
-  }
-  return not_found("no --model given and the default model is not at " + list +
-                   " (set SURROUND_MODELS to the folder holding " + kDefaultModel + ", or give --model FILE)");
-}
-
 std::optional<double> parse_double(const std::string& t) {
   if (t.empty()) return std::nullopt;
   char* end = nullptr;
@@ -110,41 +83,6 @@ std::optional<long> parse_long(const std::string& t) {
   const long v = std::strtol(t.c_str(), &end, 10);
   if (errno != 0 || end != t.c_str() + t.size()) return std::nullopt;
   return v;
-}
-
-// Frame numbers from a file (one a line, blank lines skipped) or from "1,11,21".
-Result<std::set<int>> read_frame_list(const std::string& arg) {
-  std::string text;
-  std::string origin = "--frames";
-  if (fs::is_regular_file(arg)) {
-    std::ifstream in(arg);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    text = ss.str();
-    origin = arg;
-  } else if (arg.find_first_not_of("0123456789, ") == std::string::npos) {
-    text = arg;
-  } else {
-    return not_found("--frames: no file '" + arg + "' (give a file or a list like 1,11,21)");
-  }
-  std::replace(text.begin(), text.end(), ',', '\n');
-  std::set<int> frames;
-  std::istringstream lines(text);
-  std::string line;
-  int n = 0;
-  while (std::getline(lines, line)) {
-    ++n;
-    line.erase(0, line.find_first_not_of(" \t\r"));
-    line.erase(line.find_last_not_of(" \t\r") + 1);
-    if (line.empty()) continue;
-    const auto v = parse_long(line);
-    if (!v || *v < 1 || *v > 100000000) {
-      return invalid_argument(origin + " entry " + std::to_string(n) + ": '" + line + "' is not a frame number >= 1");
-    }
-    frames.insert(static_cast<int>(*v));
-  }
-  if (frames.empty()) return invalid_argument(origin + " lists no frames");
-  return frames;
 }
 
 struct Options {
@@ -255,7 +193,7 @@ int main(int argc, char** argv) {
   if (const auto code = parse_args(argc, argv, o)) return *code;
 
   if (o.model.empty()) {
-    auto path = default_model_path(argv[0]);
+    auto path = tools::default_model_path(argv[0]);
     if (!path.ok()) return fail(path.status().message());
     o.model = *path;
   }
@@ -264,7 +202,7 @@ int main(int argc, char** argv) {
 
   std::optional<std::set<int>> wanted;
   if (!o.frames.empty()) {
-    auto list = read_frame_list(o.frames);
+    auto list = tools::read_frame_list(o.frames);
     if (!list.ok()) return fail(list.status().message());
     wanted = *list;
   }
@@ -282,7 +220,7 @@ int main(int argc, char** argv) {
     if (wanted) {
       eval_frames = *wanted;
     } else if (fs::is_regular_file(frames_txt)) {
-      auto list = read_frame_list(frames_txt.string());
+      auto list = tools::read_frame_list(frames_txt.string());
       if (!list.ok()) return fail(list.status().message());
       eval_frames = *list;
     } else {
