@@ -22,7 +22,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: surround-sim --preset NAME --seed S --duration SECONDS --out DIR\n"
-    "                    [--no-camera] [--camera-fps F] [--can-hz H] [--config FILE.yaml] [--mot-gt FILE] [--help]\n"
+    "                    [--no-camera] [--camera-fps F] [--can-hz H] [--config FILE.yaml] [--mot-gt FILE [--mot-min-visible F] [--mot-min-height PX]] [--help]\n"
     "\n"
     "Writes a deterministic synthetic drive: the same preset, seed and duration give identical files.\n"
     "  --preset NAME      free-flow | dense | merge | urban\n"
@@ -35,7 +35,9 @@ constexpr const char* kUsage =
     "  --config FILE      YAML overrides (sections road, traffic, ego, can, camera_render)\n"
     "  --mot-gt FILE      also write the vehicles' image boxes as MOTChallenge-17 ground truth\n"
     "                     'frame,id,left,top,width,height,flag,class,visibility' (frame 1 = camera/000000.jpg;\n"
-    "                     flag 1 when visibility >= 0.5 and height >= 20 px; class 3) and frames.txt beside it\n";
+    "                     flag 1 when visibility >= 0.5 and height >= 20 px; class 3) and frames.txt beside it\n"
+    "  --mot-min-visible F  with --mot-gt: visible fraction a flag-1 box needs, [0, 1], default 0.5\n"
+    "  --mot-min-height PX  with --mot-gt: height [px] a flag-1 box needs, >= 0, default 20\n";
 
 struct Options {
   std::string preset;
@@ -47,6 +49,7 @@ struct Options {
   std::optional<double> can_hz;
   std::string config;
   std::string mot_gt;
+  surround::drive::MotGroundTruthParams mot;
 };
 
 int fail(const std::string& message) {
@@ -107,7 +110,7 @@ int main(int argc, char** argv) {
     }
     const bool takes_value = flag == "--preset" || flag == "--seed" || flag == "--duration" || flag == "--out" ||
                              flag == "--camera-fps" || flag == "--can-hz" || flag == "--config" ||
-                             flag == "--mot-gt";
+                             flag == "--mot-gt" || flag == "--mot-min-visible" || flag == "--mot-min-height";
     if (!takes_value) return fail("unknown argument '" + flag + "'");
     if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0) return fail(flag + " needs a value");
     const std::string& value = args[++i];
@@ -134,6 +137,11 @@ int main(int argc, char** argv) {
       o.config = value;
     } else if (flag == "--mot-gt") {
       o.mot_gt = value;
+    } else if (flag == "--mot-min-visible" || flag == "--mot-min-height") {
+      const std::optional<double> v = parse_double(value);
+      if (!v) return fail(flag + " '" + value + "' is not a number");
+      (flag == "--mot-min-visible" ? o.mot.min_visible_fraction : o.mot.min_height_px) = *v;
+      if (Status st = drive::validate(o.mot); !st.ok()) return fail(flag + ": " + st.message());
     }
   }
   if (o.preset.empty()) return fail("--preset is required");
@@ -170,7 +178,7 @@ int main(int argc, char** argv) {
   if (!o.mot_gt.empty()) {
     Result<drive::Drive> written = drive::read_drive(o.out);
     if (!written.ok()) return fail(written.status().message());
-    if (Status st = drive::write_mot_ground_truth(*written, o.mot_gt); !st.ok()) return fail("--mot-gt: " + st.message());
+    if (Status st = drive::write_mot_ground_truth(*written, o.mot_gt, o.mot); !st.ok()) return fail("--mot-gt: " + st.message());
   }
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::cout << "surround-sim: wrote " << summary->duration << " s of preset " << o.preset << " seed " << *o.seed << " to "
