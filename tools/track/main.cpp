@@ -1,0 +1,167 @@
+// surround-track: the camera path of the server (core/pipeline: detection, image tracking, lanes
+// and the horizon gate) over a video, writing the confirmed tracked vehicles as MOTChallenge lines.
+//
+//   surround-track --video ../shared/data/udacity-clips/project_video_shadow.mp4 --mot-out /tmp/shadow-trk.txt
+#include <filesystem>
+#include <iostream>
+#include <opencv2/videoio.hpp>
+#include <set>
+
+#include "camera_path.hpp"
+#include "cli_args.hpp"
+#include "surround/common/config.hpp"
+#include "surround/eval/motchallenge.hpp"
+#include "tool_support.hpp"
+
+namespace fs = std::filesystem;
+using namespace surround;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: surround-track --video FILE --mot-out OUT [--frames LIST] [--no-lanes] [--model FILE]\n"
+    "                      [--config FILE] [--score-threshold P] [--tracker kalman|particle]\n"
+    "\n"
+    "Runs the server's camera path (core/pipeline) on every frame of the video: vehicle detection,\n"
+    "image tracking and, unless --no-lanes, the lane tracker whose vanishing point sets the horizon\n"
+    "(the detector searches below it, and tracked boxes whose bottom edge is above it are dropped).\n"
+    "Writes the confirmed tracked vehicles as MOTChallenge lines\n"
+    "'frame,id,left,top,width,height,score,-1,-1,-1' (frame 1-based, box [px] in the video's pixels,\n"
+    "score = detector score of the track's last detection).\n"
+    "  --video FILE          the input video; frame 1 is its first frame\n"
+    "  --mot-out OUT         the tracks, MOTChallenge text\n"
+    "  --frames LIST         write only these 1-based frames (every frame up to the last one listed is\n"
+    "                        still processed): a file with one number a line or a list like 1,11,21\n"
+    "  --no-lanes            no lane tracker: no horizon, the whole image is searched\n"
+    "  --model FILE          detector model (default: hog_svm_vehicle.yml from $SURROUND_MODELS or models/)\n"
+    "  --config FILE         a server-style YAML (section `pipeline`, lane parameters from\n"
+    "                        pipeline.lane_config or section `lane`); the flags override it\n"
+    "  --score-threshold P   detections scoring less are dropped, in [0, 1] (default 0.5, or the config's)\n"
+    "  --tracker METHOD      kalman (Eq. 6.6-6.7, default) or particle (Condensation, Eq. 3.2-3.4)\n"
+    "  --help                this text\n";
+
+int fail(const std::string& m, int code = 2) {
+  std::cerr << "surround-track: " << m << "\n";
+  return code;
+}
+
+// Pipeline params from a server-style YAML: `pipeline`, plus the lane file it names (relative paths
+// are relative to the config file).
+Result<pipeline::PipelineParams> load_config(const std::string& path) {
+  auto cfg = ConfigReader::from_file(path);
+  if (!cfg.ok()) return cfg.status();
+  auto params = pipeline::load_pipeline_params(*cfg);
+  if (!params.ok()) return params.status().with_context(path);
+  auto resolve = [&](const std::string& file) {
+    const fs::path fp(file);
+    return (fp.is_relative() ? fs::path(path).parent_path() / fp : fp).lexically_normal().string();
+  };
+  std::string lane_file;
+  cfg->section("pipeline").read("lane_config", lane_file);
+  if (!lane_file.empty()) {
+    auto lcfg = ConfigReader::from_file(resolve(lane_file));
+    if (!lcfg.ok()) return lcfg.status().with_context(path + ": pipeline.lane_config");
+    auto lanes = lane::load_lane_params(lcfg->section("lane"));
+    if (!lanes.ok()) return lanes.status();
+    SURROUND_RETURN_IF_ERROR(lcfg->finish());
+    params->lanes = *lanes;
+  }
+  if (!params->detection_model.empty()) params->detection_model = resolve(params->detection_model);
+  return params;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto args = cli::Args::parse(argc, argv,
+                               {{"video"}, {"mot-out"}, {"frames"}, {"no-lanes", false}, {"model"}, {"config"},
+                                {"score-threshold"}, {"tracker"}, {"help", false}});
+  if (!args.ok()) return fail(args.status().message());
+  if (args->has("help")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  auto video = args->require("video");
+  if (!video.ok()) return fail(video.status().message());
+  auto mot_out = args->require("mot-out");
+  if (!mot_out.ok()) return fail(mot_out.status().message());
+
+  pipeline::PipelineParams params;
+  if (auto config = args->get("config")) {
+    auto loaded = load_config(*config);
+    if (!loaded.ok()) return fail(loaded.status().message());
+    params = *loaded;
+  }
+  params.enable_detection = true;
+  params.enable_image_tracking = true;
+  params.enable_map = false;
+  if (args->has("no-lanes")) params.enable_lanes = false;
+  auto threshold = args->number_or("score-threshold", params.detection_score_threshold, 0.0, 1.0);
+  if (!threshold.ok()) return fail(threshold.status().message());
+  params.detection_score_threshold = *threshold;
+  if (auto method = args->get("tracker")) {
+    if (*method != "kalman" && *method != "particle") {
+      return fail("--tracker: '" + *method + "' is not kalman or particle");
+    }
+    params.image_tracker.method = *method;
+  }
+  if (auto model = args->get("model")) {
+    params.detection_model = *model;
+  } else if (!args->has("config") || params.detection_model.empty()) {
+    auto path = tools::default_model_path(argv[0]);
+    if (!path.ok()) return fail(path.status().message());
+    params.detection_model = *path;
+  }
+
+  std::optional<std::set<int>> wanted;
+  if (auto frames = args->get("frames")) {
+    auto list = tools::read_frame_list(*frames);
+    if (!list.ok()) return fail(list.status().message());
+    wanted = *list;
+  }
+
+  if (!fs::is_regular_file(*video)) return fail("no video file '" + *video + "'");
+  cv::VideoCapture capture(*video, cv::CAP_FFMPEG);
+  if (!capture.isOpened()) return fail("cannot decode video '" + *video + "'", 1);
+  double fps = capture.get(cv::CAP_PROP_FPS);
+  if (!(fps > 0 && fps < 1000)) fps = 25.0;  // [1/s] frame times only need to increase
+
+  auto path = tools::CameraPath::create({params});
+  if (!path.ok()) return fail(path.status().message());
+
+  std::vector<eval::MotRecord> records;
+  int frame = 0;
+  long written_frames = 0, from_pipeline = 0;
+  cv::Mat image;
+  const int last = wanted ? *wanted->rbegin() : -1;
+  while (last < 0 || frame < last) {
+    if (!capture.read(image) || image.empty()) break;
+    ++frame;
+    const TimestampNs t = seconds_to_ns((frame - 1) / fps);
+    auto out = (*path)->process(image, static_cast<std::uint64_t>(frame - 1), t);
+    if (!out.ok()) return fail("frame " + std::to_string(frame) + ": " + out.status().message(), 1);
+    from_pipeline += out->from_pipeline;
+    if (wanted && !wanted->count(frame)) continue;
+    ++written_frames;
+    for (const ImageVehicle& v : out->vehicles) {
+      eval::MotRecord r;
+      r.frame = frame;
+      r.id = v.track_id;
+      r.bb_left = v.left_px;
+      r.bb_top = v.top_px;
+      r.bb_width = v.width_px;
+      r.bb_height = v.height_px;
+      r.confidence = v.score;
+      records.push_back(r);
+    }
+  }
+  if (frame == 0) return fail("cannot decode any frame of '" + *video + "'", 1);
+  if (wanted && written_frames < static_cast<long>(wanted->size())) {
+    std::cerr << "surround-track: " << wanted->size() - written_frames << " listed frame(s) are beyond the video's "
+              << frame << " frames\n";
+  }
+  if (const Status st = eval::write_motchallenge_file(*mot_out, records); !st.ok()) return fail(st.message(), 1);
+  std::printf("frames %d  written %ld  vehicle boxes %zu  (vehicles from the pipeline's integration stage: %s)\n",
+              frame, written_frames, records.size(), from_pipeline == frame ? "yes" : from_pipeline ? "partly" : "no, interim");
+  return 0;
+}
