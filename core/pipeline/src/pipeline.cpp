@@ -41,6 +41,9 @@ Result<PipelineParams> load_pipeline_params(const ConfigReader& root) {
   auto recommender = lcm::load_lcm_params(root.section("lcm"));
   if (!recommender.ok()) return recommender.status();
   params.recommender = *recommender;
+  auto fusion = fusion::load_fusion_params(root.section("fusion"));
+  if (!fusion.ok()) return fusion.status();
+  params.fusion = *fusion;
   SURROUND_RETURN_IF_ERROR(root.status());
   if (const Status s = track::validate_image_tracker_params(params.image_tracker); !s.ok()) {
     return invalid_argument("pipeline.image_tracker_method: " + s.message());
@@ -157,6 +160,9 @@ class PipelineImpl final : public Pipeline {
       if (params.enable_image_tracking) stages_.push_back(make_image_tracking_stage(shared_));
     }
     stages_.push_back(make_tracking_stage(shared_));
+    if (params.decode_camera && params.enable_detection && params.enable_image_tracking) {
+      stages_.push_back(make_integration_stage(shared_));
+    }
     if (params.enable_map) {
       stages_.push_back(make_map_stage(shared_));
       stages_.push_back(make_recommender_stage(shared_));
@@ -189,6 +195,7 @@ class PipelineImpl final : public Pipeline {
   void set_map(dpdm::DrivabilityMap map) { shared_->map = std::move(map); }
   void set_detector(std::unique_ptr<detect::VehicleDetector> d) { shared_->detector = std::move(d); }
   void set_image_tracker(std::unique_ptr<track::ImageTracker> t) { shared_->image_tracker = std::move(t); }
+  void set_fusion(std::unique_ptr<fusion::VehicleFusion> f) { shared_->fusion = std::move(f); }
 
  private:
   std::shared_ptr<SharedState> shared_;
@@ -200,6 +207,7 @@ class PipelineImpl final : public Pipeline {
 
 Result<std::unique_ptr<Pipeline>> Pipeline::create(const PipelineParams& params,
                                                    const std::optional<camera::PinholeCamera>& camera) {
+  SURROUND_RETURN_IF_ERROR(fusion::validate(params.fusion));
   std::unique_ptr<PipelineImpl> p(new PipelineImpl(params, camera));
   if (params.decode_camera && params.enable_lanes) {
     auto lanes = lane::LaneTracker::create(params.lanes, camera);
@@ -217,6 +225,9 @@ Result<std::unique_ptr<Pipeline>> Pipeline::create(const PipelineParams& params,
       auto image_tracker = track::create_image_tracker(params.image_tracker);
       if (!image_tracker.ok()) return image_tracker.status().with_context("pipeline.image_tracker");
       p->set_image_tracker(std::move(image_tracker).value());
+      auto fusion = fusion::VehicleFusion::create(params.fusion);
+      if (!fusion.ok()) return fusion.status();  // the message names fusion.<key>
+      p->set_fusion(std::move(fusion).value());
     }
   }
   if (params.enable_map) {

@@ -73,6 +73,7 @@ class LaneStage final : public Stage {
   explicit LaneStage(std::shared_ptr<SharedState> shared) : shared_(std::move(shared)) {}
   const char* name() const override { return "lanes"; }
   Status process(FrameContext& context) override {
+    shared_->lane_change = 0;
     if (!shared_->lanes || context.image.empty()) return Status::ok_status();
     std::optional<double> speed, yaw_rate;
     if (context.result.ego_motion_valid) {
@@ -83,6 +84,7 @@ class LaneStage final : public Stage {
     if (!out.ok()) return out.status();
     context.result.lanes = out->lanes;
     context.result.lanes_valid = out->valid;
+    shared_->lane_change = out->lane_change;
     if (out->valid && std::isfinite(out->vanishing_point_px.y())) shared_->horizon_row_px = out->vanishing_point_px.y();
     return Status::ok_status();
   }
@@ -133,6 +135,7 @@ class ImageTrackingStage final : public Stage {
     auto tracks = shared_->image_tracker->update(context.result.detections, ns_to_seconds(t));
     if (!tracks.ok()) return tracks.status();
     shared_->last_image_track_ns = t;
+    shared_->image_tracks = *tracks;
     for (ImageDetection& d : context.result.detections) {
       double best = 0.5;
       for (const track::ImageTrack& tr : *tracks) {
@@ -145,6 +148,68 @@ class ImageTrackingStage final : public Stage {
         }
       }
     }
+    return Status::ok_status();
+  }
+
+ private:
+  std::shared_ptr<SharedState> shared_;
+};
+
+// Lane and vehicle integration (seed 5.4.2-5.4.3) and camera / radar-lidar fusion (core/fusion):
+// the confirmed image tracks of this frame become result.vehicles; camera-only tracks join
+// result.tracks before the drivability map.
+class IntegrationStage final : public Stage {
+ public:
+  explicit IntegrationStage(std::shared_ptr<SharedState> shared) : shared_(std::move(shared)) {}
+  const char* name() const override { return "integration"; }
+  Status process(FrameContext& context) override {
+    const TimestampNs t = context.input->timestamp_ns;
+    if (!shared_->fusion || !shared_->last_image_track_ns || *shared_->last_image_track_ns != t) {
+      return Status::ok_status();  // no image tracks of this frame
+    }
+    fusion::FusionInput in;
+    in.timestamp_ns = t;
+    in.image_tracks = shared_->image_tracks;
+    in.camera = shared_->camera;
+    if (!in.camera && shared_->lanes) in.camera = shared_->lanes->camera();  // the lane tracker's estimate
+    in.lanes = context.result.lanes;
+    in.ego_lane_change = shared_->lane_change;
+    in.lane_horizon_row_px = shared_->horizon_row_px;
+    in.ego_speed = context.result.ego_speed;
+    in.ego_yaw_rate = context.result.ego_yaw_rate;
+    // Boxes are in the image's pixels; the camera's are the calibration's (an image of another size
+    // is a scaled copy).
+    double sx = 1.0, sy = 1.0;
+    if (in.camera && !context.image.empty()) {
+      sx = static_cast<double>(in.camera->intrinsics().width_px) / context.image.cols;
+      sy = static_cast<double>(in.camera->intrinsics().height_px) / context.image.rows;
+    }
+    for (track::ImageTrack& tr : in.image_tracks) {
+      tr.left_px *= sx;
+      tr.width_px *= sx;
+      tr.top_px *= sy;
+      tr.height_px *= sy;
+    }
+    auto out = shared_->fusion->process(in, context.result.tracks);
+    if (!out.ok()) return out.status();
+    shared_->last_vehicle_boxes.clear();
+    for (ImageVehicle& v : out->vehicles) {
+      v.left_px /= sx;
+      v.width_px /= sx;
+      v.top_px /= sy;
+      v.height_px /= sy;
+      SharedState::VehicleBox b{cv::Rect2d(v.left_px, v.top_px, v.width_px, v.height_px)};
+      for (const track::ImageTrack& tr : shared_->image_tracks) {
+        if (tr.id != v.track_id) continue;
+        b.velocity_u_px_per_s = tr.velocity_u_px_per_s;
+        b.velocity_v_px_per_s = tr.velocity_v_px_per_s;
+      }
+      shared_->last_vehicle_boxes.push_back(b);
+    }
+    shared_->last_vehicle_boxes_ns = t;
+    context.result.vehicles = std::move(out->vehicles);
+    context.result.horizon_row_px = out->horizon_row_px >= 0 ? out->horizon_row_px / sy : -1.0;
+    context.result.vehicles_valid = true;
     return Status::ok_status();
   }
 
@@ -197,6 +262,9 @@ std::unique_ptr<Stage> make_detection_stage(std::shared_ptr<SharedState> s) {
 std::unique_ptr<Stage> make_image_tracking_stage(std::shared_ptr<SharedState> s) {
   return std::make_unique<ImageTrackingStage>(std::move(s));
 }
+std::unique_ptr<Stage> make_integration_stage(std::shared_ptr<SharedState> s) {
+  return std::make_unique<IntegrationStage>(std::move(s));
+}
 std::unique_ptr<Stage> make_map_stage(std::shared_ptr<SharedState> s) { return std::make_unique<MapStage>(std::move(s)); }
 std::unique_ptr<Stage> make_recommender_stage(std::shared_ptr<SharedState> s) {
   return std::make_unique<RecommenderStage>(std::move(s));
@@ -210,6 +278,17 @@ std::unique_ptr<Stage> make_ego_motion_stage(std::shared_ptr<SharedState> s) {
 }
 std::unique_ptr<Stage> make_tracking_stage(std::shared_ptr<SharedState> s) {
   return std::make_unique<TrackingStage>(std::move(s));
+}
+
+std::vector<cv::Rect2d> SharedState::predicted_vehicle_boxes(TimestampNs t) const {
+  std::vector<cv::Rect2d> boxes;
+  if (!last_vehicle_boxes_ns) return boxes;
+  const double dt = ns_to_seconds(t - *last_vehicle_boxes_ns);  // [s]
+  for (const VehicleBox& b : last_vehicle_boxes) {
+    boxes.emplace_back(b.box.x + b.velocity_u_px_per_s * dt, b.box.y + b.velocity_v_px_per_s * dt, b.box.width,
+                       b.box.height);
+  }
+  return boxes;
 }
 
 int lane_index_of(const Eigen::Vector2d& position, const std::vector<LaneEstimate>& lanes, double nominal_lane_width) {

@@ -2,10 +2,14 @@
 #pragma once
 
 #include <memory>
+#include <vector>
+
+#include <opencv2/core/types.hpp>
 
 #include "surround/detect/vehicle_detector.hpp"
 #include "surround/ego/ego_motion_estimator.hpp"
 #include "surround/dpdm/drivability_map.hpp"
+#include "surround/fusion/vehicle_fusion.hpp"
 #include "surround/lane/lane_tracker.hpp"
 #include "surround/lcm/recommender.hpp"
 #include "surround/pipeline/pipeline.hpp"
@@ -27,6 +31,22 @@ struct SharedState {
   std::optional<double> horizon_row_px;      // [px] from the lane tracker's last vanishing point
   std::unique_ptr<track::ImageTracker> image_tracker;  // null when image tracking is disabled
   std::optional<TimestampNs> last_image_track_ns;      // [ns] the image tracker's last update
+  std::vector<track::ImageTrack> image_tracks;         // every live image track of that update
+  int lane_change = 0;  // this frame's LaneFrameOutput::lane_change (-1 ego entered the left lane, +1 right)
+  std::unique_ptr<fusion::VehicleFusion> fusion;       // null when image tracking is disabled
+
+  // A confirmed vehicle of the last integration, with its image-plane motion.
+  struct VehicleBox {
+    cv::Rect2d box;                  // [px] in the frame's image
+    double velocity_u_px_per_s = 0;  // [px/s] of the box centre
+    double velocity_v_px_per_s = 0;  // [px/s]
+  };
+  std::vector<VehicleBox> last_vehicle_boxes;
+  std::optional<TimestampNs> last_vehicle_boxes_ns;  // [ns] the frame they belong to
+
+  // The last frame's confirmed vehicle boxes moved to time t (box + velocity (t - t_last)), e.g. for
+  // the lane tracker to drop markings under vehicles (seed 5.4.1); empty before any integration.
+  std::vector<cv::Rect2d> predicted_vehicle_boxes(TimestampNs t) const;
 };
 
 std::unique_ptr<Stage> make_camera_decode_stage();
@@ -35,6 +55,7 @@ std::unique_ptr<Stage> make_tracking_stage(std::shared_ptr<SharedState> shared);
 std::unique_ptr<Stage> make_lane_stage(std::shared_ptr<SharedState> shared);
 std::unique_ptr<Stage> make_detection_stage(std::shared_ptr<SharedState> shared);
 std::unique_ptr<Stage> make_image_tracking_stage(std::shared_ptr<SharedState> shared);
+std::unique_ptr<Stage> make_integration_stage(std::shared_ptr<SharedState> shared);
 std::unique_ptr<Stage> make_map_stage(std::shared_ptr<SharedState> shared);
 std::unique_ptr<Stage> make_recommender_stage(std::shared_ptr<SharedState> shared);
 

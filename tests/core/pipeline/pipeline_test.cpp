@@ -65,7 +65,7 @@ TEST(ValidateFrame, RejectsTimeGoingBackwardsAndMeasurementsFromTheFuture) {
 
 TEST(Pipeline, RunsEveryStageAndReportsItsTiming) {
   auto p = Pipeline::create(PipelineParams{}, std::nullopt);
-  ASSERT_TRUE(p.ok());
+  ASSERT_TRUE(p.ok()) << p.status().to_string();
   auto r = (*p)->process(frame_at(0, 1.0));
   ASSERT_TRUE(r.ok()) << r.status().to_string();
   std::vector<std::string> names;
@@ -80,7 +80,7 @@ TEST(Pipeline, RunsEveryStageAndReportsItsTiming) {
 
 TEST(Pipeline, ConfirmedTrackGetsTheLaneOfItsLateralPosition) {
   auto p = Pipeline::create(PipelineParams{}, std::nullopt);
-  ASSERT_TRUE(p.ok());
+  ASSERT_TRUE(p.ok()) << p.status().to_string();
   PerceptionResult last;
   for (int i = 0; i < 10; ++i) {
     auto f = frame_at(i, 1.0 + 0.1 * i, 0.0);
@@ -94,7 +94,7 @@ TEST(Pipeline, ConfirmedTrackGetsTheLaneOfItsLateralPosition) {
 
 TEST(Pipeline, UndecodableImageIsAnErrorAndThePipelineCarriesOn) {
   auto p = Pipeline::create(PipelineParams{}, std::nullopt);
-  ASSERT_TRUE(p.ok());
+  ASSERT_TRUE(p.ok()) << p.status().to_string();
   auto bad = frame_at(0, 1.0);
   bad.camera = CameraInput{"front", {1, 2, 3, 4}, {}};
   auto r = (*p)->process(bad);
@@ -132,7 +132,9 @@ TEST(Pipeline, DetectionStageRunsTheConfiguredModelOnFramesWithAnImage) {
   std::vector<std::string> names;
   for (const auto& t : r->timings) names.push_back(t.stage);
   EXPECT_EQ(names, (std::vector<std::string>{"camera_decode", "ego_motion", "lanes", "vehicle_detection",
-                                             "image_tracking", "tracking", "drivability_map", "recommender"}));
+                                             "image_tracking", "tracking", "integration", "drivability_map",
+                                             "recommender"}));
+  EXPECT_TRUE(r->vehicles_valid);  // the integration stage ran on this frame's (possibly no) image tracks
   for (const ImageDetection& d : r->detections) {
     EXPECT_GE(d.score, params.detection_score_threshold);
     EXPECT_GE(d.width_px, params.detection_min_width_px);
@@ -165,6 +167,31 @@ TEST(Pipeline, AnUnknownImageTrackerMethodIsAClearError) {
   EXPECT_NE(p.status().message().find("magic"), std::string::npos) << p.status().to_string();
   params.enable_image_tracking = false;  // not built, so not checked
   EXPECT_TRUE(Pipeline::create(params, std::nullopt).ok());
+}
+
+TEST(PipelineParams, LoadsTheFusionSectionAndNamesItsBadKeys) {
+  auto cfg = ConfigReader::from_string("fusion:\n  gate_lateral: 2.5\n  enable_size_gate: false\n");
+  ASSERT_TRUE(cfg.ok());
+  auto params = load_pipeline_params(*cfg);
+  ASSERT_TRUE(params.ok()) << params.status().to_string();
+  EXPECT_DOUBLE_EQ(params->fusion.gate_lateral, 2.5);
+  EXPECT_FALSE(params->fusion.enable_size_gate);
+  auto bad = ConfigReader::from_string("fusion:\n  lane_hold_frames: -2\n");
+  ASSERT_TRUE(bad.ok());
+  auto rejected = load_pipeline_params(*bad);
+  ASSERT_FALSE(rejected.ok());
+  EXPECT_EQ(rejected.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(rejected.status().message().find("fusion.lane_hold_frames"), std::string::npos)
+      << rejected.status().message();
+}
+
+TEST(Pipeline, BadFusionParamsAreAClearError) {
+  PipelineParams params;
+  params.fusion.max_vehicle_width = 0.5;  // below min_vehicle_width
+  auto p = Pipeline::create(params, std::nullopt);
+  ASSERT_FALSE(p.ok());
+  EXPECT_EQ(p.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(p.status().message().find("fusion.max_vehicle_width"), std::string::npos) << p.status().to_string();
 }
 
 TEST(PipelineParams, LoadsFromConfigAndNamesBadKeys) {

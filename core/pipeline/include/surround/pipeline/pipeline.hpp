@@ -3,7 +3,9 @@
 // Stages in this version: camera_decode (decodes the frame's image, if any), ego_motion (CAN,
 // Eq. 7.4), lanes (camera lane tracker, chapter 5), vehicle_detection (camera, chapters 3-4;
 // off unless enabled), image_tracking (the detections' image tracks) and tracking (radar/lidar multi-object tracker,
-// Eq. 7.3, plus each track's lane index from the lanes, or from a nominal lane width),
+// Eq. 7.3, plus each track's lane index from the lanes, or from a nominal lane width), integration
+// (core/fusion, seed 5.4.2-5.4.3: confirmed image tracks gated by the horizon, placed on the road,
+// given a lane index and fused with the radar/lidar tracks; runs with image tracking),
 // drivability_map (Eq. 7.5-7.8) and recommender (Algorithm 2).
 // Later stages (lanes, camera detection, drivability map, recommendations) plug in as Stage
 // implementations without changing callers.
@@ -22,6 +24,7 @@
 #include "surround/common/status.hpp"
 #include "surround/common/types.hpp"
 #include "surround/dpdm/dpdm_params.hpp"
+#include "surround/fusion/fusion_params.hpp"
 #include "surround/lane/lane_params.hpp"
 #include "surround/lcm/lcm_params.hpp"
 #include "surround/track/image_tracker.hpp"
@@ -65,12 +68,16 @@ struct PipelineParams {
   // detection that overlaps a confirmed image track (IoU > 0.5) carries that track's id.
   bool enable_image_tracking = true;
   track::ImageTrackerParams image_tracker;  // method kalman (Eq. 6.6-6.7) or particle (Eq. 3.2-3.4)
+  // Lane/vehicle integration and camera/radar fusion (core/fusion): the integration stage, after
+  // tracking, whenever image tracking runs. Fills PerceptionResult::vehicles and horizon_row_px,
+  // and appends camera-only tracks to PerceptionResult::tracks.
+  fusion::FusionParams fusion;
 };
 
 // Reads the `pipeline` (nominal_lane_width, decode_camera, enable_lanes, enable_map,
 // enable_detection, detection_model, detection_score_threshold, detection_min_width_px,
 // enable_image_tracking, image_tracker_method), `tracker`,
-// `lane`, `dpdm` and `lcm` sections. detection_model is returned as written (a caller that knows
+// `lane`, `dpdm`, `lcm` and `fusion` sections. detection_model is returned as written (a caller that knows
 // the config file's folder resolves a relative path).
 Result<PipelineParams> load_pipeline_params(const ConfigReader& root);
 
