@@ -107,6 +107,21 @@ std::optional<Eigen::Vector2d> GroundHomography::ground_to_image(const Eigen::Ve
   return p.hnormalized();
 }
 
+namespace {
+
+// Undistorted pixel -> normalised -> plumb-bob distortion -> pixel.
+Eigen::Vector2d distort(const camera::Intrinsics& in, const Eigen::Vector2d& undistorted_px) {
+  const double xn = (undistorted_px.x() - in.cx_px) / in.fx_px;
+  const double yn = (undistorted_px.y() - in.cy_px) / in.fy_px;
+  const double r2 = xn * xn + yn * yn;
+  const double radial = 1.0 + in.k1 * r2 + in.k2 * r2 * r2 + in.k3 * r2 * r2 * r2;
+  const double xd = xn * radial + 2.0 * in.p1 * xn * yn + in.p2 * (r2 + 2.0 * xn * xn);
+  const double yd = yn * radial + in.p1 * (r2 + 2.0 * yn * yn) + 2.0 * in.p2 * xn * yn;
+  return {in.fx_px * xd + in.cx_px, in.fy_px * yd + in.cy_px};
+}
+
+}  // namespace
+
 Result<IpmMapper> IpmMapper::create(const camera::PinholeCamera& camera, const IpmParams& region) {
   if (!(region.x_max > region.x_min) || !(region.z_max > region.z_min) || !(region.resolution_x > 0) ||
       !(region.resolution_z > 0)) {
@@ -119,6 +134,7 @@ Result<IpmMapper> IpmMapper::create(const camera::PinholeCamera& camera, const I
   m.cols_ = static_cast<int>(std::lround((region.x_max - region.x_min) / region.resolution_x));
   m.rows_ = static_cast<int>(std::lround((region.z_max - region.z_min) / region.resolution_z));
   const camera::Intrinsics& in = camera.intrinsics();
+  m.intrinsics_ = in;
   m.image_width_ = in.width_px;
   m.image_height_ = in.height_px;
   cv::Mat map(m.rows_, m.cols_, CV_32FC2);
@@ -130,15 +146,9 @@ Result<IpmMapper> IpmMapper::create(const camera::PinholeCamera& camera, const I
       const std::optional<Eigen::Vector2d> p = m.homography_.ground_to_image({m.x_of_col(i), z});
       double u = -1, v = -1;
       if (p) {
-        // Undistorted pixel -> normalised -> plumb-bob distortion -> pixel.
-        const double xn = (p->x() - in.cx_px) / in.fx_px;
-        const double yn = (p->y() - in.cy_px) / in.fy_px;
-        const double r2 = xn * xn + yn * yn;
-        const double radial = 1.0 + in.k1 * r2 + in.k2 * r2 * r2 + in.k3 * r2 * r2 * r2;
-        const double xd = xn * radial + 2.0 * in.p1 * xn * yn + in.p2 * (r2 + 2.0 * xn * xn);
-        const double yd = yn * radial + in.p1 * (r2 + 2.0 * yn * yn) + 2.0 * in.p2 * xn * yn;
-        u = in.fx_px * xd + in.cx_px;
-        v = in.fy_px * yd + in.cy_px;
+        const Eigen::Vector2d d = distort(in, *p);
+        u = d.x();
+        v = d.y();
       }
       row[i] = cv::Vec2f(static_cast<float>(u), static_cast<float>(v));
       if (u >= 0 && v >= 0 && u <= in.width_px - 1 && v <= in.height_px - 1) m.valid_.at<std::uint8_t>(j, i) = 255;
@@ -146,6 +156,12 @@ Result<IpmMapper> IpmMapper::create(const camera::PinholeCamera& camera, const I
   }
   cv::convertMaps(map, cv::Mat(), m.map_fixed_, m.map_interp_, CV_16SC2);
   return m;
+}
+
+std::optional<Eigen::Vector2d> IpmMapper::image_of_ground(double x, double z) const {
+  const std::optional<Eigen::Vector2d> p = homography_.ground_to_image({x, z});
+  if (!p) return std::nullopt;
+  return distort(intrinsics_, *p);
 }
 
 void IpmMapper::warp(const cv::Mat& image, cv::Mat& ipm) const {

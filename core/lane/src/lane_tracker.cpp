@@ -61,8 +61,9 @@ class LaneTrackerImpl final : public LaneTracker {
   LaneTrackerImpl(const LaneParams& p, std::optional<camera::PinholeCamera> cam)
       : p_(p), given_(std::move(cam)), bank_(p.filter.sigma_px), kf_(p.track), rng_(p.fit.seed) {}
 
+  using LaneTracker::process;
   Result<LaneFrameOutput> process(const cv::Mat& bgr, TimestampNs t, std::optional<double> ego_speed,
-                                  std::optional<double> yaw_rate) override;
+                                  std::optional<double> yaw_rate, const std::vector<VehicleBox>& vehicle_boxes) override;
   void reset_tracks() override {
     kf_.reset();
     for (auto& s : slots_) s = SlotState{};
@@ -77,6 +78,7 @@ class LaneTrackerImpl final : public LaneTracker {
  private:
   Status update_camera(const cv::Mat& bgr);
   void find_candidates();
+  int remove_vehicle_candidates(const VehicleMask& mask);
   bool initialise_ego(double now);
   void track_ego(double now);
   void track_outer(double now);
@@ -222,6 +224,32 @@ void LaneTrackerImpl::find_candidates() {
       cands_.push_back({mapper_->x_of_col(i + off), z, v});
     }
   }
+}
+
+// Section 5.4.1: each candidate is mapped into the image by Eq. 5.7 and dropped when its n x n
+// rectangle overlaps a vehicle box (Eq. 5.8). With mask_ridge, candidates on IPM cells whose pixel lies
+// in a box go too, and the ridge there is zeroed for the marking stage. Candidates are taken from the
+// unmasked ridge first, so the mask's border makes no new local maxima. Returns the number removed.
+int LaneTrackerImpl::remove_vehicle_candidates(const VehicleMask& mask) {
+  if (mask.empty()) return 0;
+  cv::Mat ipm_mask;
+  if (p_.vehicle_mask.mask_ridge) {
+    const cv::Mat image_mask = mask.image_mask(cv::Size(camera_->intrinsics().width_px, camera_->intrinsics().height_px));
+    mapper_->warp(image_mask, ipm_mask);
+    cv::threshold(ipm_mask, ipm_mask, 127, 255, cv::THRESH_BINARY);
+  }
+  const std::size_t before = cands_.size();
+  std::erase_if(cands_, [&](const Candidate& c) {
+    if (!ipm_mask.empty()) {
+      const int i = std::clamp(static_cast<int>(std::lround(mapper_->col_of_x(c.x))), 0, ipm_mask.cols - 1);
+      const int j = std::clamp(static_cast<int>(std::lround(mapper_->row_of_z(c.z))), 0, ipm_mask.rows - 1);
+      if (ipm_mask.at<std::uint8_t>(j, i)) return true;
+    }
+    const std::optional<Eigen::Vector2d> uv = mapper_->image_of_ground(c.x, c.z);  // Eq. 5.7
+    return uv && mask.covers_marking(*uv);                                           // Eq. 5.8
+  });
+  if (!ipm_mask.empty()) ridge_.setTo(0.0f, ipm_mask);
+  return static_cast<int>(before - cands_.size());
 }
 
 double LaneTrackerImpl::slot_x(int slot, double z) const {
@@ -687,7 +715,8 @@ void LaneTrackerImpl::output(LaneFrameOutput& out) const {
 }
 
 Result<LaneFrameOutput> LaneTrackerImpl::process(const cv::Mat& bgr, TimestampNs t, std::optional<double> ego_speed,
-                                                 std::optional<double> yaw_rate) {
+                                                 std::optional<double> yaw_rate,
+                                                 const std::vector<VehicleBox>& vehicle_boxes) {
   if (bgr.empty()) return invalid_argument("lane: empty image");
   if (bgr.depth() != CV_8U || (bgr.channels() != 3 && bgr.channels() != 1)) {
     return invalid_argument("lane: the image must be 8-bit BGR or grey");
@@ -702,6 +731,8 @@ Result<LaneFrameOutput> LaneTrackerImpl::process(const cv::Mat& bgr, TimestampNs
   if (yaw_rate && (!std::isfinite(*yaw_rate) || std::abs(*yaw_rate) > kMaxYawRate)) {
     return invalid_argument("lane: yaw rate must be finite and within +-3 rad/s");
   }
+  auto mask = VehicleMask::create(vehicle_boxes, p_.vehicle_mask);
+  if (!mask.ok()) return mask.status();
   LaneFrameOutput out;
   auto stamp = Clock::now();
   auto lap = [&](const char* stage) {
@@ -725,6 +756,9 @@ Result<LaneFrameOutput> LaneTrackerImpl::process(const cv::Mat& bgr, TimestampNs
   find_candidates();
   out.candidates = static_cast<int>(cands_.size());
   lap("candidates");
+
+  out.candidates_on_vehicles = remove_vehicle_candidates(*mask);
+  lap("vehicle_mask");
 
   const double now = ns_to_seconds(t);
   dt_ = has_time_ ? ns_to_seconds(t - last_t_) : 0.0;
@@ -778,6 +812,8 @@ Status validate(const LaneParams& p) {
   if (!(p.track.max_lane_width > p.track.min_lane_width)) {
     return invalid_argument("lane.track: max_lane_width must exceed min_lane_width");
   }
+  auto mask = VehicleMask::create({}, p.vehicle_mask);  // checks lane.vehicle_mask's ranges
+  if (!mask.ok()) return mask.status();
   return Status::ok_status();
 }
 

@@ -35,6 +35,23 @@ TEST(LaneParams, CrossKeyConstraintsAreChecked) {
   EXPECT_NE(p.status().message().find("max_lane_width"), std::string::npos) << p.status().message();
 }
 
+TEST(LaneParams, VehicleMaskKeysAreReadAndRangeChecked) {
+  auto cfg = ConfigReader::from_string(
+      "lane:\n  vehicle_mask:\n    marking_size_px: 7\n    box_margin_px: 4\n    mask_ridge: true\n");
+  ASSERT_TRUE(cfg.ok());
+  auto p = load_lane_params(cfg->section("lane"));
+  ASSERT_TRUE(p.ok()) << p.status().to_string();
+  EXPECT_TRUE(cfg->finish().ok());
+  EXPECT_DOUBLE_EQ(p->vehicle_mask.marking_size_px, 7.0);
+  EXPECT_DOUBLE_EQ(p->vehicle_mask.box_margin_px, 4.0);
+  EXPECT_TRUE(p->vehicle_mask.mask_ridge);
+  auto bad = ConfigReader::from_string("lane:\n  vehicle_mask:\n    marking_size_px: 0.5\n");
+  ASSERT_TRUE(bad.ok());
+  auto q = load_lane_params(bad->section("lane"));
+  ASSERT_FALSE(q.ok());
+  EXPECT_NE(q.status().message().find("lane.vehicle_mask.marking_size_px"), std::string::npos) << q.status().message();
+}
+
 TEST(LaneParams, AnUnknownKeyIsAnError) {
   auto cfg = ConfigReader::from_string("lane:\n  filter:\n    sigma: 2.0\n");
   ASSERT_TRUE(cfg.ok());

@@ -57,6 +57,9 @@ class IpmMapper {
   int rows() const { return rows_; }
   const IpmParams& region() const { return region_; }
   const GroundHomography& homography() const { return homography_; }
+  // Eq. 5.7 and the camera's distortion: the pixel (u, v) [px] where the ground point (x, z) [m]
+  // appears; nullopt behind the camera.
+  std::optional<Eigen::Vector2d> image_of_ground(double x, double z) const;
   // 255 where the cell's pixel is inside the image.
   const cv::Mat& valid_mask() const { return valid_; }
 
@@ -69,6 +72,7 @@ class IpmMapper {
   IpmMapper(GroundHomography h) : homography_(std::move(h)) {}
   GroundHomography homography_;
   IpmParams region_;
+  camera::Intrinsics intrinsics_;
   int cols_ = 0, rows_ = 0;
   int image_width_ = 0, image_height_ = 0;
   cv::Mat map_fixed_, map_interp_;  // cv::remap fixed-point maps

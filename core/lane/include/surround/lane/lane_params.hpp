@@ -84,6 +84,15 @@ struct OutputParams {
   double polyline_step = 1.0;   // [m] spacing of polyline points on the ground
 };
 
+// Section 5.4.1: marking candidates that fall on tracked vehicles are removed before the fit.
+struct VehicleMaskParams {
+  double marking_size_px = 5.0;  // [px] n: each candidate, mapped into the image by Eq. 5.7, is an n x n
+                                 // rectangle there; it is removed when it overlaps a vehicle box (Eq. 5.8)
+  double box_margin_px = 0.0;    // [px] each vehicle box grows by this on every side first
+  bool mask_ridge = false;       // also zero the ridge image under the boxes, so the marking types and
+                                 // confidences (read from the ridge along each boundary) ignore vehicles
+};
+
 struct LaneParams {
   IpmParams ipm;
   FilterParams filter;
@@ -92,6 +101,7 @@ struct LaneParams {
   MarkingParams marking;
   CalibrationParams calibration;
   OutputParams output;
+  VehicleMaskParams vehicle_mask;
 };
 
 // Reads the keys of `section` (e.g. cfg.section("lane")) over the defaults; errors name the key

@@ -6,6 +6,10 @@
 //   if (!tracker.ok()) return tracker.status();
 //   auto out = (*tracker)->process(bgr, t_ns, speed_mps, yaw_rate_rps);
 //   for (const LaneEstimate& lane : out->lanes) ...   // left to right
+//
+// With this frame's vehicle boxes (Section 5.4.1), candidates that fall on a vehicle are removed
+// before the fit (Eq. 5.7-5.8, see vehicle_mask.hpp):
+//   auto out = (*tracker)->process(bgr, t_ns, speed_mps, yaw_rate_rps, boxes);
 #pragma once
 
 #include <Eigen/Core>
@@ -19,17 +23,20 @@
 #include "surround/common/status.hpp"
 #include "surround/common/types.hpp"
 #include "surround/lane/lane_params.hpp"
+#include "surround/lane/vehicle_mask.hpp"
 
 namespace surround::lane {
 
 struct LaneFrameOutput {
   std::vector<LaneEstimate> lanes;   // reported boundaries, ordered left to right
-  std::vector<StageTiming> timings;  // [s] per stage: camera, ipm, filter, candidates, fit, track, marking, output
+  std::vector<StageTiming> timings;  // [s] per stage: camera, ipm, filter, candidates, vehicle_mask, fit, track,
+                                     // marking, output
   bool valid = false;                // at least one boundary is reported
   int lane_change = 0;               // -1: the ego vehicle entered the left lane this frame, +1: the right, 0: none
   bool calibrated = false;           // a calibration was given (else the camera is estimated)
   Eigen::Vector2d vanishing_point_px{0, 0};  // [px] of the camera used for this frame
-  int candidates = 0;                // marking candidates found in the IPM image
+  int candidates = 0;                        // marking candidates found in the IPM image (before the vehicle mask)
+  int candidates_on_vehicles = 0;            // ... of which were removed as falling on a vehicle box (Eq. 5.8)
 };
 
 class LaneTracker {
@@ -45,8 +52,19 @@ class LaneTracker {
   // A matrix (TrackParams::default_speed without it); yaw_rate [rad/s], positive left, rotates the
   // boundaries. Errors: empty image, wrong size for the calibration, time going backwards,
   // non-finite or implausible speed/yaw rate.
+  Result<LaneFrameOutput> process(const cv::Mat& bgr, TimestampNs t, std::optional<double> ego_speed,
+                                  std::optional<double> yaw_rate) {
+    return process(bgr, t, ego_speed, yaw_rate, {});
+  }
+  // The same, with this frame's vehicle boxes in the image (e.g. the image tracker's): marking
+  // candidates whose n x n image rectangle overlaps a box are not fitted (Eq. 5.7-5.8); with
+  // LaneParams::vehicle_mask.mask_ridge the ridge image under the boxes is zeroed too. An empty list
+  // gives the output of the call above. Errors as above, and INVALID_ARGUMENT for a box with a
+  // non-finite field or a negative size (naming the box's index and field); the tracker's state is
+  // unchanged by a rejected frame.
   virtual Result<LaneFrameOutput> process(const cv::Mat& bgr, TimestampNs t, std::optional<double> ego_speed,
-                                          std::optional<double> yaw_rate) = 0;
+                                          std::optional<double> yaw_rate,
+                                          const std::vector<VehicleBox>& vehicle_boxes) = 0;
 
   // Forgets every boundary (e.g. before an unrelated image); keeps the camera estimate.
   virtual void reset_tracks() = 0;
