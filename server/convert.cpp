@@ -270,6 +270,20 @@ void result_to_proto(const PerceptionResult& r, v1::PerceptionResult* out) {
     o->set_detector(d.detector);
     o->set_track_id(d.track_id);
   }
+  for (const ImageVehicle& v : r.vehicles) {
+    v1::ImageVehicle* o = out->add_vehicles();
+    o->set_track_id(v.track_id);
+    o->set_left(v.left_px);
+    o->set_top(v.top_px);
+    o->set_width(v.width_px);
+    o->set_height(v.height_px);
+    o->set_score(v.score);
+    o->set_missed_frames(static_cast<std::uint32_t>(std::max(0, v.missed_frames)));
+    if (v.has_ground_position) set_vec(v.ground_position, o->mutable_ground_position());
+    o->set_lane_index(v.lane_index);
+    o->set_fused_track_id(v.fused_track_id);
+  }
+  out->set_horizon_row_px(r.horizon_row_px);
   for (const DrivabilityCell& c : r.cells) {
     v1::DrivabilityCell* o = out->add_cells();
     o->set_row(static_cast<std::uint32_t>(c.row));
@@ -300,6 +314,7 @@ void result_to_proto(const PerceptionResult& r, v1::PerceptionResult* out) {
   v->set_detections(r.detections_valid);
   v->set_map(r.map_valid);
   v->set_recommendations(r.recommendations_valid);
+  v->set_vehicles(r.vehicles_valid);
   out->set_dropped_frames_total(r.dropped_frames_total);
   out->set_ego_speed(r.ego_speed);
   out->set_ego_yaw_rate(r.ego_yaw_rate);
@@ -354,6 +369,21 @@ PerceptionResult result_from_proto(const v1::PerceptionResult& p) {
     d.track_id = o.track_id();
     r.detections.push_back(d);
   }
+  for (const v1::ImageVehicle& o : p.vehicles()) {
+    ImageVehicle v;
+    v.track_id = o.track_id();
+    v.left_px = o.left();
+    v.top_px = o.top();
+    v.width_px = o.width();
+    v.height_px = o.height();
+    v.score = o.score();
+    v.missed_frames = static_cast<int>(o.missed_frames());
+    v.has_ground_position = o.has_ground_position();  // presence of the message field
+    if (v.has_ground_position) v.ground_position = vec(o.ground_position());
+    v.lane_index = o.lane_index();
+    v.fused_track_id = o.fused_track_id();
+    r.vehicles.push_back(v);
+  }
   for (const v1::DrivabilityCell& o : p.cells()) {
     DrivabilityCell c;
     c.row = static_cast<int>(o.row());
@@ -381,6 +411,8 @@ PerceptionResult result_from_proto(const v1::PerceptionResult& p) {
   r.detections_valid = p.valid().detections();
   r.map_valid = p.valid().map();
   r.recommendations_valid = p.valid().recommendations();
+  r.vehicles_valid = p.valid().vehicles();
+  r.horizon_row_px = r.vehicles_valid ? p.horizon_row_px() : -1.0;  // an older server leaves it 0
   r.dropped_frames_total = p.dropped_frames_total();
   r.ego_speed = p.ego_speed();
   r.ego_yaw_rate = p.ego_yaw_rate();

@@ -27,3 +27,30 @@ pipeline:
   detection_min_width_px: 48    # [px] narrowest window searched; [8, 4096]
   enable_image_tracking: true   # image-plane tracks of the detections (core/track); ids on the detections
   image_tracker_method: kalman  # kalman (Eq. 6.6-6.7) or particle (Condensation, Eq. 3.2-3.4)
+
+# Lane/vehicle integration and camera/radar fusion (core/fusion, seed 5.4.2-5.4.3); the
+# `integration` stage runs after `tracking` whenever image tracking runs.
+fusion:
+  horizon_margin_px: 2.0        # [px] a box's bottom edge must be this far below the horizon (5.4.2); [0, 200]
+  enable_size_gate: true        # our extension: the box's bottom edge on the ground must be a vehicle's width
+  min_vehicle_width: 1.2        # [m] narrower boxes are dropped (poles, signs); [0.1, 10]
+  max_vehicle_width: 3.5        # [m] wider boxes are dropped (two cars in one box); [0.1, 10], >= min
+  nominal_lane_width: 3.7       # [m] lane width when only one boundary is tracked; [2, 6]
+  max_extrapolated_lanes: 1     # [lanes] indexed beyond the outermost tracked boundary; [0, 2]
+  max_lane_range: 80.0          # [m] farther vehicles get no lane index; [1, 300]
+  min_lane_width: 2.0           # [m] a narrower tracked lane is not trusted; [0.5, 10]
+  max_lane_width: 6.0           # [m] a wider tracked lane is not trusted; [0.5, 20], > min
+  lane_hold_frames: 3           # [frames] a vehicle's new lane must hold this long ...; [1, 100]
+  lane_switch_margin: 0.5       # [m] ... unless it is this far inside the new lane; [0, 5]
+  enable_fusion: true           # associate camera vehicles with radar/lidar tracks
+  gate_lateral: 1.5             # [m] lateral association gate; [0.1, 10]
+  gate_longitudinal: 2.0        # [m] longitudinal gate at zero range; [0.1, 50]
+  gate_longitudinal_per_m: 0.1  # [m/m] ... plus this per metre of range; [0, 1]
+  bottom_edge_error_px: 1.0     # [px] ... plus the range error of this many image rows, z^2/(f h) each; [0, 20]
+  fused_track_takes_camera_lane: true  # a fused radar/lidar track reports the camera's lane index
+  publish_camera_tracks: true   # unfused camera vehicles become tracks (ids 0x40000000 + image id)
+  camera_track_length: 4.5      # [m] of a camera-only track (centre = rear face + half of it); [0.5, 30]
+  camera_track_width: 1.8       # [m] of a camera-only track when the size gate is off; [0.3, 5]
+  camera_track_min_position_sigma: 0.3  # [m] floor of a camera-only track's position std; [0.01, 10]
+  camera_track_velocity_sigma: 3.0      # [m/s] velocity std of a camera-only track; [0.01, 50]
+  velocity_smoothing: 0.3       # weight of the newest velocity sample of a camera-only track; [0.001, 1]

@@ -16,6 +16,21 @@ TEST(ServerConfig, TheShippedConfigFileLoads) {
   ASSERT_TRUE(config.ok()) << config.status().to_string();
 }
 
+TEST(ServerConfig, TheFusionSectionIsReadAndItsBadKeysAreNamed) {
+  auto shipped = load_server_config(std::string(SURROUND_SOURCE_DIR) + "/deploy/config/server.yaml");
+  ASSERT_TRUE(shipped.ok()) << shipped.status().to_string();
+  EXPECT_TRUE(shipped->pipeline.fusion.enable_fusion);
+  auto set = server_config_from_yaml("fusion:\n  gate_lateral: 2.25\n", "x.yaml");
+  ASSERT_TRUE(set.ok()) << set.status().to_string();
+  EXPECT_DOUBLE_EQ(set->pipeline.fusion.gate_lateral, 2.25);
+  auto bad = server_config_from_yaml("fusion:\n  gate_lateral: 99\n", "x.yaml");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("fusion.gate_lateral"), std::string::npos) << bad.status().message();
+  auto typo = server_config_from_yaml("fusion:\n  gate_lateal: 2\n", "x.yaml");
+  ASSERT_FALSE(typo.ok());
+  EXPECT_NE(typo.status().message().find("fusion.gate_lateal"), std::string::npos) << typo.status().message();
+}
+
 TEST(ServerConfig, OutOfRangeValueNamesTheKeyAndRange) {
   auto config = server_config_from_yaml("server:\n  worker_threads: 0\n", "x.yaml");
   ASSERT_FALSE(config.ok());
