@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "drawing.hpp"
+#include "surround/fusion/vehicle_fusion.hpp"
 
 namespace surround::hud {
 namespace {
@@ -59,6 +60,37 @@ std::string format(const char* fmt, double a) {
 
 const char* side_name(Side s) { return s == Side::kLeft ? "L" : "R"; }
 
+constexpr int kVehicleBoxThicknessPx = 3;  // [px] camera vehicles (thick) over raw detections (1 px)
+
+bool is_vehicle_track(const PerceptionResult& r, std::int32_t image_track_id) {
+  if (image_track_id < 0) return false;
+  for (const ImageVehicle& v : r.vehicles) {
+    if (v.track_id == image_track_id) return true;
+  }
+  return false;
+}
+
+// Camera-tracked vehicles (seed Fig. 5.2): thick boxes in their lane's colour, with the image track
+// id, the lane and, when fused, the radar/lidar track id. Boxes are in the image's pixels.
+void draw_vehicles(cv::Mat& view, const PerceptionResult& r) {
+  for (const ImageVehicle& v : r.vehicles) {
+    const cv::Scalar color = lane_color(v.lane_index);
+    const cv::Rect box(cvRound(v.left_px), cvRound(v.top_px), cvRound(v.width_px), cvRound(v.height_px));
+    cv::rectangle(view, box, color, kVehicleBoxThicknessPx, cv::LINE_8);
+    std::string lane = v.lane_index == kLaneUnknown ? "?" : std::to_string(v.lane_index);
+    if (v.lane_index > 0 && v.lane_index != kLaneUnknown) lane = "+" + lane;
+    std::string label = "#" + std::to_string(v.track_id) + " lane " + lane;
+    if (v.fused_track_id >= 0) label += " r" + std::to_string(v.fused_track_id);
+    detail::draw_label(view, label, {box.x, box.y - 4}, 0.4, color);
+  }
+}
+
+// The panel and 3D-box label of a track: camera-only tracks say so instead of their large id.
+std::string track_name(const TrackedObject& t) {
+  if (t.track_id >= fusion::kCameraTrackIdBase) return "cam#" + std::to_string(t.track_id - fusion::kCameraTrackIdBase);
+  return "#" + std::to_string(t.track_id);
+}
+
 }  // namespace
 
 cv::Scalar lane_color(int lane_index) {
@@ -67,7 +99,7 @@ cv::Scalar lane_color(int lane_index) {
   if (lane_index == -1) return {255, 140, 0};                      // left: blue
   if (lane_index == 1) return {0, 210, 0};                         // right: green
   if (lane_index <= -2 && lane_index > -10) return {255, 0, 255};  // farther left: magenta
-  if (lane_index >= 2 && lane_index < 10) return {0, 200, 255};    // farther right: orange
+  if (lane_index >= 2 && lane_index < 10) return {255, 255, 0};    // farther right: cyan (amber is raw detections)
   return {150, 150, 150};
 }
 
@@ -147,15 +179,20 @@ void HudRenderer::draw_camera_view(cv::Mat& view, const PerceptionResult& result
     detail::draw_marking(view, points, marking, kLaneMarkingColor, ego_boundary ? 2 : 1, kImageDashPx,
                          kImageDotSpacingPx);
   }
-  // Camera detections (image pixels of the frame they came from): thin amber boxes with the score.
+  // Camera detections (image pixels of the frame they came from): thin amber boxes with the score;
+  // a detection of a reported vehicle keeps its box but not its label (the vehicle's is drawn).
   for (const ImageDetection& d : result.detections) {
     const cv::Rect box(cvRound(d.left_px), cvRound(d.top_px), cvRound(d.width_px), cvRound(d.height_px));
     cv::rectangle(view, box, kDetectionColor, 1, cv::LINE_8);
+    if (is_vehicle_track(result, d.track_id)) continue;
     const std::string track = d.track_id >= 0 ? " #" + std::to_string(d.track_id) : "";
     detail::draw_label(view, d.detector + track + format(" %.2f", d.score), {box.x, box.y + box.height + 12}, 0.35,
                        kDetectionColor);
   }
-  if (!camera_) return;
+  if (!camera_) {
+    draw_vehicles(view, result);
+    return;
+  }
 
   // Tracks far to near, so nearer boxes are drawn over farther ones.
   std::vector<const TrackedObject*> tracks;
@@ -218,9 +255,10 @@ void HudRenderer::draw_camera_view(cv::Mat& view, const PerceptionResult& result
       left = std::min(left, c->x);
     }
     const double speed_kmh = box.track->velocity.norm() * kMetresPerSecondToKmh;
-    const std::string label = "#" + std::to_string(box.track->track_id) + " " + format("%.0f km/h", speed_kmh);
+    const std::string label = track_name(*box.track) + " " + format("%.0f km/h", speed_kmh);
     detail::draw_label(view, label, {cvRound(left), cvRound(top) - 4}, 0.4, color);
   }
+  draw_vehicles(view, result);  // over the tracks' boxes
 }
 
 void HudRenderer::draw_panel(cv::Mat& panel, const PerceptionResult& result,
@@ -303,7 +341,10 @@ void HudRenderer::draw_panel(cv::Mat& panel, const PerceptionResult& result,
     const Eigen::Vector2d tip = t.position + t.velocity * params_.velocity_arrow_time;
     const cv::Point2d to = to_px(tip.x(), tip.y());
     if (cv::norm(to - from) >= 2.0) cv::arrowedLine(panel, from, to, kTextColor, 1, cv::LINE_AA, 0, 0.2);
-    cv::putText(panel, std::to_string(t.track_id), corners[2] + cv::Point(3, 0), cv::FONT_HERSHEY_SIMPLEX, 0.35,
+    const std::string name =
+        t.track_id >= fusion::kCameraTrackIdBase ? "c" + std::to_string(t.track_id - fusion::kCameraTrackIdBase)
+                                                 : std::to_string(t.track_id);
+    cv::putText(panel, name, corners[2] + cv::Point(3, 0), cv::FONT_HERSHEY_SIMPLEX, 0.35,
                 kTextColor, 1, cv::LINE_AA);
   }
 

@@ -57,6 +57,50 @@ TEST(HudRenderer, LaneColoursAreDistinctPerLaneIndex) {
   EXPECT_EQ(lane_color(kLaneUnknown), lane_color(57));  // anything unexpected is grey too
 }
 
+TEST(HudRenderer, CameraVehiclesAreThickBoxesInTheirLaneColourOverThinDetections) {
+  PerceptionResult r;
+  const int lanes[] = {-2, -1, 0, 1, 2, kLaneUnknown};
+  for (int i = 0; i < 6; ++i) {
+    ImageVehicle v;
+    v.track_id = i;
+    v.left_px = 20 + 110 * i;
+    v.top_px = 300;
+    v.width_px = 80;
+    v.height_px = 60;
+    v.lane_index = lanes[i];
+    r.vehicles.push_back(v);
+    ImageDetection d;  // the detection of the same vehicle, slightly off
+    d.left_px = v.left_px + 1;
+    d.top_px = v.top_px + 1;
+    d.width_px = v.width_px;
+    d.height_px = v.height_px;
+    d.track_id = i;
+    r.detections.push_back(d);
+  }
+  ImageDetection raw;  // not a vehicle
+  raw.left_px = 300;
+  raw.top_px = 100;
+  raw.width_px = 60;
+  raw.height_px = 40;
+  r.detections.push_back(raw);
+  const cv::Mat image(480, 704, CV_8UC3, cv::Scalar(90, 90, 90));
+  for (const auto& camera : {std::optional<camera::PinholeCamera>(level_camera()), std::optional<camera::PinholeCamera>()}) {
+    const cv::Mat out = HudRenderer(HudParams{}, camera).render(image, r);
+    for (const ImageVehicle& v : r.vehicles) {
+      // Bottom edge, 3 px thick: every row of it has the lane colour (the detection's 1 px line is under it).
+      const double u = v.left_px + v.width_px / 2, bottom = v.top_px + v.height_px;
+      for (double dv : {-1.0, 0.0, 1.0}) {
+        EXPECT_EQ(pixel(out, {u, bottom + dv}), as_vec(lane_color(v.lane_index))) << "lane " << v.lane_index;
+      }
+    }
+    // The raw detection: a thin line, the image just inside it.
+    // (cv::rectangle's last row is top + height - 1.)
+    const double last_row = raw.top_px + raw.height_px - 1;
+    EXPECT_NE(pixel(out, {raw.left_px + 30, last_row}), pixel(image, {0, 0}));
+    EXPECT_EQ(pixel(out, {raw.left_px + 30, last_row - 1}), pixel(image, {0, 0}));
+  }
+}
+
 TEST(HudRenderer, TrackAheadIsDrawnInItsLaneColourInCameraViewAndPanel) {
   HudRenderer hud(HudParams{}, level_camera());
   const cv::Mat image(480, 704, CV_8UC3, cv::Scalar(100, 100, 100));

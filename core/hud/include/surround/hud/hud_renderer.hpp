@@ -45,8 +45,9 @@ struct HudParams {
 // Errors go to the reader; call finish() on its root.
 void read_hud_params(ConfigReader& section, HudParams& params);
 
-// The fixed colour (BGR) of a lane index: ego lane 0, left -1, right +1, farther left <= -2,
-// farther right >= +2; kLaneUnknown (and anything else) grey.
+// The fixed colour (BGR) of a lane index (seed Fig. 5.2): ego lane 0 red, left -1 blue, right +1
+// green, farther left <= -2 magenta, farther right >= +2 cyan; kLaneUnknown (and anything else)
+// grey. Tracks and camera vehicles (PerceptionResult::vehicles, thick boxes) use it alike.
 cv::Scalar lane_color(int lane_index);
 
 // "a=+0.8 m/s^2 t=2.1 s" for a valid recommendation, "blocked" otherwise.
