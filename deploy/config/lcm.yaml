@@ -30,6 +30,7 @@ lcm:
   rss_ego_change_accel: 1.0    # [m/s^2] the ego's own speed change during the change, toward the other, [0, 5]
   rss_ego_speed_margin: 50.0   # [m/s] speeding up, the ego stays below its earlier speed plus this; 50 = uncapped, [0, 50]
   rss_ego_return_decel: 4.0    # [m/s^2] an ego that sped up falls back to its earlier speed this hard, [0, 10]
+  rss_follower_may_pass: true  # a braking manoeuvre is checked against the ego-lane follower as if in the target lane (it may pull out to pass)
   observed_range_ahead: 100.0  # [m] the sensors see the target lane this far ahead (front lidar), [0, 1000]
   observed_range_behind: 80.0  # [m] ... and this far behind (rear radars), [0, 1000]
   lane_order_margin: 20.0      # [m] target-lane vehicles this far beyond the nearest are checked too, [0, 1000]

@@ -41,6 +41,7 @@ void visit(LcmParams& p, ParamCheck& c) {
   c.real("rss_other_accel", p.rss_other_accel, 0.0, 5.0);
   c.real("rss_ego_change_accel", p.rss_ego_change_accel, 0.0, 5.0);
   c.real("rss_ego_return_decel", p.rss_ego_return_decel, 0.0, 10.0);
+  c.flag("rss_follower_may_pass", p.rss_follower_may_pass);
   c.real("rss_ego_speed_margin", p.rss_ego_speed_margin, 0.0, 50.0);
   c.real("observed_range_ahead", p.observed_range_ahead, 0.0, 1000.0);
   c.real("observed_range_behind", p.observed_range_behind, 0.0, 1000.0);

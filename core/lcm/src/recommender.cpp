@@ -117,6 +117,15 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
         check(v);
       }
     }
+    // A manoeuvre that slows the ego invites its follower to pull out and pass, into the very
+    // lane the ego is heading for: the nearest ego-lane vehicle behind is checked as if there.
+    if (p.rss_follower_may_pass && acceleration < 0.0 && in.ego_lane) {
+      const LaneVehicle* follower = nullptr;
+      for (const LaneVehicle& v : *in.ego_lane) {
+        if (v.offset < 0.0 && (!follower || v.offset > follower->offset)) follower = &v;
+      }
+      if (follower) check(*follower);
+    }
     if (in.unseen) {
       for (const LaneVehicle& v : *in.unseen) {
         if (v.offset >= 0.0 ? !std::isfinite(nearest_ahead) : !std::isfinite(nearest_behind)) check(v);

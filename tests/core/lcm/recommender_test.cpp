@@ -49,7 +49,8 @@ std::string describe(const ManeuverPlan& plan) {
 }
 
 // Most scenes here test the DP and the cost terms: fully observed (no unseen vehicle assumed at the
-// edge of the sensors' reach) and predicted at constant speed (no drift margins). The margins have
+// edge of the sensors' reach) and predicted at constant speed (no drift margins, no follower
+// pulling out). The margins have
 // tests of their own below and in cost_terms_test.cpp.
 LcmParams nominal() {
   LcmParams p;
@@ -58,6 +59,7 @@ LcmParams nominal() {
   p.rss_other_accel = 0.0;
   p.rss_ego_change_accel = 0.0;
   p.rss_ego_return_decel = 0.0;
+  p.rss_follower_may_pass = false;
   return p;
 }
 
@@ -214,6 +216,31 @@ TEST(Recommender, FallsInBehindAFasterCarBesideTheEgo) {
   EXPECT_LT(right.rearward.target_row, map.ego_row());
   ASSERT_TRUE(right.best.valid);
   EXPECT_GT(offset_when_changing(faster, right.best, 25.0, map.cell_length()), 0.0);  // it ends ahead
+}
+
+TEST(Recommender, SlowingDownToFallInIsCheckedAgainstTheEgoLaneFollowerPullingOut) {
+  // The scene above plus an ego-lane follower 60 m behind at the ego's speed: braking to fall in
+  // behind the faster car invites the follower to pull out into that very lane (the simulator's
+  // MOBIL drivers do), so with rss_follower_may_pass no braking manoeuvre is valid.
+  Scene scene;
+  scene.objects = {make_car(1, 3.7, 1.4 + 25.0, 28.0), make_car(2, 0.0, 1.4 - 60.0, 25.0)};
+  const dpdm::DrivabilityMap map = settled_map(scene);
+  LcmParams ignore_follower = nominal();
+  ignore_follower.rss_follower_may_pass = false;
+  const SidePlan without = plan_maneuvers(map, 25.0, ignore_follower)[1];
+  SCOPED_TRACE(describe(without.rearward));
+  ASSERT_TRUE(without.rearward.valid);
+  EXPECT_LT(without.rearward.acceleration, 0.0);
+  LcmParams watch_follower = nominal();
+  watch_follower.rss_follower_may_pass = true;
+  const SidePlan with = plan_maneuvers(map, 25.0, watch_follower)[1];
+  SCOPED_TRACE(describe(with.rearward));
+  EXPECT_FALSE(with.rearward.valid);
+  EXPECT_FALSE(with.best.valid && with.best.acceleration < 0.0);
+  // Without a follower the rule changes nothing.
+  Scene alone;
+  alone.objects = {scene.objects[0]};
+  EXPECT_TRUE(plan_maneuvers(settled_map(alone), 25.0, watch_follower)[1].rearward.valid);
 }
 
 TEST(Recommender, AFasterFollowerAtUrbanSpeedAsksForAcceleration) {

@@ -42,6 +42,9 @@ struct LcmParams {
   double rss_other_accel = 0.3;           // [m/s^2] others: ahead brake, behind speed up, by this much
   double rss_ego_change_accel = 1.0;      // [m/s^2] the ego during the change: toward ahead / behind
   double rss_ego_return_decel = 4.0;      // [m/s^2] ... and back to its speed before the manoeuvre
+  // A manoeuvre that slows the ego down is checked against the ego lane's follower too, as if it
+  // were in the target lane (it may pull out to pass the slowing ego, as the simulator's MOBIL does).
+  bool rss_follower_may_pass = true;
   // [m/s] speeding up during the change, the ego stays below its speed before or after the
   // preparation (the higher) plus this. The default, 50, leaves it uncapped: 2 m/s made every
   // held-out free-flow recommendation of surround-eval-lcm unsafe (docs/lcm_eval.md).
