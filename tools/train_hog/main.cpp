@@ -3,6 +3,7 @@
 // load_detector() reads. Progress goes to stderr; the same flags and --seed give the same model.
 //
 //   surround-train-hog --data ../shared/data --out models/hog_svm_vehicle.yml
+//   surround-train-hog --synthetic-drives /tmp/train --window 32x24 --cell-size 4 --out models/hog_svm_synthetic.yml
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "surround/detect/hog_svm_detector.hpp"
+#include "surround/drive/drive.hpp"
 #include "surround/detect/platt.hpp"
 #include "surround/detect/training_samples.hpp"
 
@@ -62,6 +64,21 @@ constexpr const char* kUsage =
     "  --random-per-frame N   random vehicle-free windows per mining frame, default 30\n"
     "  --no-box-calibration   keep the detection box = the window\n"
     "  --seed S               default 1\n"
+    "Synthetic drives (instead of every real set above; --data is then not needed):\n"
+    "  --synthetic-drives DIR[,DIR...]  drives written by surround-sim (a drive directory, or a folder of\n"
+    "                         them); positives = ground-truth image boxes, random and mined negatives =\n"
+    "                         windows of the same frames away from every vehicle box; every\n"
+    "                         --validation-every-th drive (sorted by path) is held out for Platt\n"
+    "  --synthetic-frame-step N  every N-th camera frame gives positives and random negatives, default 5\n"
+    "  --synthetic-mining-step N every N-th camera frame is kept for mining and box calibration, default 25\n"
+    "  --min-visible F        positives need a visible fraction >= F, default 0.7\n"
+    "  --min-height PX        positives need a box height >= PX [px], default 24\n"
+    "  --context F            positive window grown by F of its size on every side, default 0\n"
+    "                         (mining on synthetic drives searches the whole image unless --mining-horizon)\n"
+    "HOG (the model file stores them):\n"
+    "  --window WxH           window [px], multiples of --cell-size, default 96x72\n"
+    "  --cell-size PX         default 8\n"
+    "  --orientation-bins N   default 4\n"
     "  --help                 this text\n";
 
 int fail(const std::string& m) {
@@ -76,7 +93,21 @@ struct Options {
   int mining_per_frame = 60, parts_per_frame = 60, random_per_frame = 30, mining_horizon = 360;
   double c = 1.0, positive_weight = 1.0, mining_margin = 16, truncate_share = 0.25;
   unsigned seed = 1;
+  bool mining_horizon_given = false;
+  std::vector<std::string> synthetic_drives;  // empty = the real data sets
+  int synthetic_frame_step = 5, synthetic_mining_step = 25;
+  double min_visible = 0.7, min_height_px = 24.0, context = 0.0;
+  HogParams hog;
 };
+
+std::vector<std::string> split_commas(const std::string& v) {
+  std::vector<std::string> out;
+  std::stringstream ss(v);
+  for (std::string item; std::getline(ss, item, ',');) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
 
 std::optional<int> parse_args(int argc, char** argv, Options& o) {
   for (int i = 1; i < argc; ++i) {
@@ -111,7 +142,23 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     else if (a == "--mining-per-frame") r = integer(o.mining_per_frame, 0, 10000);
     else if (a == "--parts-per-frame") r = integer(o.parts_per_frame, 0, 10000);
     else if (a == "--random-per-frame") r = integer(o.random_per_frame, 0, 10000);
-    else if (a == "--mining-horizon") r = integer(o.mining_horizon, 0, 100000);
+    else if (a == "--mining-horizon") { r = integer(o.mining_horizon, 0, 100000); o.mining_horizon_given = true; }
+    else if (a == "--synthetic-drives") { o.synthetic_drives = split_commas(v); if (o.synthetic_drives.empty()) return fail("--synthetic-drives needs at least one directory"); }
+    else if (a == "--synthetic-frame-step") r = integer(o.synthetic_frame_step, 1, 100000);
+    else if (a == "--synthetic-mining-step") r = integer(o.synthetic_mining_step, 1, 100000);
+    else if (a == "--min-visible") { if (!is_num || num < 0 || num > 1) return fail("--min-visible must be in [0, 1]"); o.min_visible = num; }
+    else if (a == "--min-height") { if (!is_num || num < 1) return fail("--min-height must be >= 1 px"); o.min_height_px = num; }
+    else if (a == "--context") { if (!is_num || num < 0 || num >= 1) return fail("--context must be in [0, 1)"); o.context = num; }
+    else if (a == "--cell-size") r = integer(o.hog.cell_size_px, 2, 64);
+    else if (a == "--orientation-bins") r = integer(o.hog.orientation_bins, 2, 18);
+    else if (a == "--window") {
+      int w = 0, h = 0;
+      char x = 0, rest = 0;
+      if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w < 1 || h < 1) {
+        return fail("--window: '" + v + "' must be WIDTHxHEIGHT in pixels, e.g. 32x24");
+      }
+      o.hog.window_px = {w, h};
+    }
     else if (a == "--seed") { int s = 0; r = integer(s, 0, 1 << 30); o.seed = static_cast<unsigned>(s); }
     else if (a == "--c") { if (!is_num || num <= 0) return fail("--c must be > 0"); o.c = num; }
     else if (a == "--positive-weight") { if (!is_num || num <= 0) return fail("--positive-weight must be > 0"); o.positive_weight = num; }
@@ -121,6 +168,11 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     if (r >= 0) return r;
   }
   if (o.out.empty()) return fail("--out MODEL.yml is required (see --help)");
+  if (const Status st = validate(o.hog); !st.ok()) return fail("--window/--cell-size/--orientation-bins: " + st.message());
+  if (!o.synthetic_drives.empty()) {
+    if (!o.mining_horizon_given) o.mining_horizon = 0;  // rendered vehicles reach above the horizon: whole image
+    return std::nullopt;
+  }
   if (o.data.empty()) {
     const char* env = std::getenv("SURROUND_DATA");
     o.data = env ? env : "../shared/data";
@@ -244,7 +296,8 @@ BoxCalibration fit_box_calibration(const HogSvmModel& model, const std::vector<M
     auto windows = scan_windows(model, f.image, opt, 0.5);
     if (!windows.ok()) continue;
     for (const auto& b : f.boxes) {
-      if (!b.must_detect || b.box_px.height < 40) continue;  // the window cannot fit smaller ones
+      // The window cannot fit smaller ones (40 px for the 72 px tall window).
+      if (!b.must_detect || b.box_px.height < 40.0 * model.hog.window_px.height / 72.0) continue;
       if (b.box_px.x <= 1 || b.box_px.x + b.box_px.width >= f.image.cols - 1) continue;  // cut by the edge
       double best = 0.3;
       const ScoredWindow* match = nullptr;
@@ -272,6 +325,141 @@ BoxCalibration fit_box_calibration(const HogSvmModel& model, const std::vector<M
   return c;
 }
 
+// Vehicles cut by the left or right image edge: the scan repeats the edge pixels there. Adds a
+// share of the training positives with 10-35 % of their width replaced by the edge column.
+void add_truncated_positives(Dataset& train, const Options& o) {
+  std::mt19937 rng(o.seed + 101);
+  std::uniform_real_distribution<double> u(0.0, 1.0), cut(0.10, 0.35);
+  const std::size_t n = train.crops.size();
+  long added = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (train.labels[i] != 1 || u(rng) >= o.truncate_share) continue;
+    cv::Mat t = train.crops[i].clone();
+    const int k = std::max(1, static_cast<int>(cut(rng) * t.cols));
+    const bool right = u(rng) < 0.5;
+    const int keep_col = right ? t.cols - k - 1 : k;
+    for (int x = 0; x < k; ++x) t.col(keep_col).copyTo(t.col(right ? t.cols - 1 - x : x));
+    add(train, t, 1, "truncated");
+    ++added;
+  }
+  std::cerr << "positives cut by an image edge: " << added << "\n";
+}
+
+// The drives named by --synthetic-drives: each entry is a drive directory (holds drive.json) or a
+// folder of them. Sorted by path, so the validation split does not depend on the listing order.
+Result<std::vector<std::string>> synthetic_drive_dirs(const std::vector<std::string>& entries) {
+  std::vector<std::string> dirs;
+  for (const std::string& e : entries) {
+    if (fs::is_regular_file(fs::path(e) / "drive.json")) {
+      dirs.push_back(fs::path(e).lexically_normal().string());
+      continue;
+    }
+    if (!fs::is_directory(e)) return not_found("--synthetic-drives: no directory '" + e + "'");
+    const std::size_t before = dirs.size();
+    for (const auto& sub : fs::directory_iterator(e)) {
+      if (sub.is_directory() && fs::is_regular_file(sub.path() / "drive.json")) {
+        dirs.push_back(sub.path().lexically_normal().string());
+      }
+    }
+    if (dirs.size() == before) {
+      return not_found("--synthetic-drives: '" + e + "' is neither a drive (no drive.json) nor a folder of drives");
+    }
+  }
+  std::sort(dirs.begin(), dirs.end());
+  dirs.erase(std::unique(dirs.begin(), dirs.end()), dirs.end());
+  return dirs;
+}
+
+// Every vehicle box of a ground-truth frame (the negatives avoid them all); must_detect = fit to be
+// a positive: visible fraction >= --min-visible and height >= --min-height.
+std::vector<AnnotatedBox> truth_boxes(const drive::GroundTruthFrame& truth, const Options& o) {
+  std::vector<AnnotatedBox> boxes;
+  for (const drive::VehicleTruth& v : truth.vehicles) {
+    if (!v.image_box) continue;
+    const drive::ImageBoxTruth& b = *v.image_box;
+    boxes.push_back({v.id, cv::Rect2d(b.left_px, b.top_px, b.width_px, b.height_px),
+                     b.visible_fraction >= o.min_visible && b.height_px >= o.min_height_px});
+  }
+  return boxes;
+}
+
+// Positives, random negatives and mining frames from synthetic drives (replaces steps 1 and 2 of
+// the real data). Every --validation-every-th drive goes to the held-out side as a whole.
+Status load_synthetic(const Options& o, const HogParams& hog, Dataset& train, Dataset& validation,
+                      std::vector<MiningFrame>& frames) {
+  Result<std::vector<std::string>> dirs = synthetic_drive_dirs(o.synthetic_drives);
+  if (!dirs.ok()) return dirs.status();
+  PositiveCropOptions pos;
+  pos.window_px = hog.window_px;
+  pos.context = o.context;
+  pos.min_height_px = o.min_height_px;
+  std::mt19937 rng(o.seed);
+  long n_pos_train = 0, n_pos_val = 0, n_random = 0, n_validation_drives = 0;
+  for (std::size_t k = 0; k < dirs->size(); ++k) {
+    const std::string& dir = (*dirs)[k];
+    const bool held_out = static_cast<int>(k % o.validation_every) == 1 % o.validation_every;
+    n_validation_drives += held_out;
+    Result<drive::Drive> d = drive::read_drive(dir);
+    if (!d.ok()) return d.status();
+    if (d->ground_truth.empty() || d->camera_frames.empty()) {
+      return failed_precondition("drive '" + dir + "' has no camera frames or no ground truth: not a synthetic drive?");
+    }
+    std::map<TimestampNs, const drive::GroundTruthFrame*> truth_at;
+    for (const auto& t : d->ground_truth) truth_at[t.timestamp_ns] = &t;
+    const std::string name = fs::path(dir).filename().string();
+    Dataset& side = held_out ? validation : train;
+    long boxes_seen = 0;
+    for (std::size_t i = 0; i < d->camera_frames.size(); ++i) {
+      const bool for_crops = i % static_cast<std::size_t>(o.synthetic_frame_step) == 0;
+      const bool for_mining = o.mining_rounds > 0 && i % static_cast<std::size_t>(o.synthetic_mining_step) ==
+                                                         static_cast<std::size_t>(o.synthetic_mining_step / 2);
+      if (!for_crops && !for_mining) continue;
+      const auto t = truth_at.find(d->camera_frames[i].timestamp_ns);
+      if (t == truth_at.end()) continue;
+      Result<cv::Mat> image = drive::load_camera_image(d->camera_frames[i]);
+      if (!image.ok()) return image.status();
+      const std::vector<AnnotatedBox> boxes = truth_boxes(*t->second, o);
+      boxes_seen += static_cast<long>(boxes.size());
+      const int frame = static_cast<int>(i) + 1;
+      const cv::Rect region = below_horizon(o.mining_horizon, image->size());
+      if (for_crops) {
+        for (LabelledCrop& c : positive_crops(*image, boxes, pos, d->camera_frames[i].image_path, frame, name)) {
+          if (!held_out && o.flip) {
+            cv::Mat flipped;
+            cv::flip(c.image, flipped, 1);
+            add(side, flipped, 1, "flip");
+          }
+          add(side, c.image, 1, "crop");
+          ++(held_out ? n_pos_val : n_pos_train);
+        }
+        NegativeWindowOptions nw;
+        nw.window_px = hog.window_px;
+        nw.min_scale = 1.0;
+        nw.max_scale = std::max(4.0, 0.5 * image->cols / hog.window_px.width);
+        nw.margin_px = o.mining_margin;
+        nw.region_px = region;
+        std::vector<cv::Rect> windows = vehicle_free_windows(image->size(), boxes, nw);
+        std::shuffle(windows.begin(), windows.end(), rng);
+        if (static_cast<int>(windows.size()) > o.random_per_frame) windows.resize(static_cast<std::size_t>(o.random_per_frame));
+        for (const auto& r : windows) add(side, (*image)(r).clone(), -1, "random");
+        n_random += static_cast<long>(windows.size());
+      }
+      if (for_mining) {
+        cv::Mat grey;
+        cv::cvtColor(*image, grey, cv::COLOR_BGR2GRAY);
+        frames.push_back({nullptr, frame, held_out, grey, boxes});
+      }
+    }
+    if (boxes_seen == 0) std::cerr << "warning: drive '" << dir << "' has no image boxes (written before they existed?)\n";
+  }
+  std::cerr << "synthetic drives: " << dirs->size() << " (" << n_validation_drives << " held out); positives "
+            << n_pos_train << " train (+ as many mirrored), " << n_pos_val << " held out; random vehicle-free windows "
+            << n_random << "; mining frames " << frames.size() << "\n";
+  if (n_pos_train == 0) return failed_precondition("no positive crop in the training drives (check --min-visible/--min-height)");
+  add_truncated_positives(train, o);
+  return {};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -280,8 +468,14 @@ int main(int argc, char** argv) {
   const auto t_start = std::chrono::steady_clock::now();
   const fs::path data(o.data);
   HogSvmModel model;
+  model.hog = o.hog;
   const HogParams& hog = model.hog;
-
+  Dataset train, validation;
+  std::vector<Clip> clips;
+  std::vector<MiningFrame> frames;
+  if (!o.synthetic_drives.empty()) {
+    if (const Status st = load_synthetic(o, hog, train, validation, frames); !st.ok()) return fail(st.message());
+  } else {
   // 1. Labelled crops, split by blocks of file numbers inside each folder.
   auto vehicles = load_image_folder((data / "vehicles-64" / "vehicles").string(), 1);
   if (!vehicles.ok()) return fail(vehicles.status().message());
@@ -305,7 +499,6 @@ int main(int argc, char** argv) {
             << " validation, split by blocks of " << o.block_size << " file numbers per folder, every "
             << o.validation_every << "th block held out)\n";
 
-  Dataset train, validation;
   for (int i : split->train) {
     add(train, crops[static_cast<std::size_t>(i)].image, crops[static_cast<std::size_t>(i)].label, "crop");
     if (o.flip && crops[static_cast<std::size_t>(i)].label == 1) {
@@ -314,29 +507,10 @@ int main(int argc, char** argv) {
       add(train, f, 1, "flip");
     }
   }
-  // Vehicles cut by the left or right image edge: the scan repeats the edge pixels there.
-  {
-    std::mt19937 rng(o.seed + 101);
-    std::uniform_real_distribution<double> u(0.0, 1.0), cut(0.10, 0.35);
-    const std::size_t n = train.crops.size();
-    long added = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (train.labels[i] != 1 || u(rng) >= o.truncate_share) continue;
-      cv::Mat t = train.crops[i].clone();
-      const int k = std::max(1, static_cast<int>(cut(rng) * t.cols));
-      const bool right = u(rng) < 0.5;
-      const int keep_col = right ? t.cols - k - 1 : k;
-      for (int x = 0; x < k; ++x) t.col(keep_col).copyTo(t.col(right ? t.cols - 1 - x : x));
-      add(train, t, 1, "truncated");
-      ++added;
-    }
-    std::cerr << "positives cut by an image edge: " << added << "\n";
-  }
+  add_truncated_positives(train, o);
   for (int i : split->validation) add(validation, crops[static_cast<std::size_t>(i)].image, crops[static_cast<std::size_t>(i)].label, "crop");
 
   // 2. Mining frames from the udacity clips: never an annotated frame, >= mining_gap away from one.
-  std::vector<Clip> clips;
-  std::vector<MiningFrame> frames;
   if (o.mining_clips) {
     const fs::path u = data / "udacity-clips";
     for (const auto& [video, gt] : std::vector<std::pair<std::string, std::string>>{
@@ -392,6 +566,8 @@ int main(int argc, char** argv) {
     }
     std::cerr << "random vehicle-free windows: " << n_random << "\n";
   }
+
+  }  // real data
 
   // 3. Train, mine, retrain.
   LinearSvmOptions svm_options;
@@ -466,9 +642,17 @@ int main(int argc, char** argv) {
   if (o.box_calibration && !frames.empty()) model.box = fit_box_calibration(model, frames, o, true);
 
   std::ostringstream prov;
+  if (!o.synthetic_drives.empty()) {
+    prov << "surround-train-hog --synthetic-drives (" << o.synthetic_drives.size() << " entries), window "
+         << hog.window_px.width << "x" << hog.window_px.height << ", cell " << hog.cell_size_px << ", "
+         << hog.orientation_bins << " bins, positives visible >= " << o.min_visible << " and >= " << o.min_height_px
+         << " px tall every " << o.synthetic_frame_step << "th frame, mining every " << o.synthetic_mining_step
+         << "th frame; ";
+  }
   prov << "surround-train-hog seed " << o.seed << ", C " << o.c << ", positive weight " << o.positive_weight << ", "
        << (o.flip ? "mirrored positives, " : "") << "block split " << o.block_size << "/" << o.validation_every << ", "
-       << o.mining_rounds << " mining rounds on " << (o.mining_clips ? "udacity clip frames not annotated" : "no clip")
+       << o.mining_rounds << " mining rounds on "
+       << (!o.synthetic_drives.empty() ? "synthetic drive frames" : o.mining_clips ? "udacity clip frames not annotated" : "no clip")
        << "; " << train.labels.size() << " training samples, " << validation.labels.size() << " held out";
   model.provenance = prov.str();
   if (const Status st = save_hog_svm_model(model, o.out); !st.ok()) return fail(st.message());

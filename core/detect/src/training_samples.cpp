@@ -351,4 +351,56 @@ Result<std::vector<LabelledCrop>> hard_negative_crops(const std::string& video_p
   return out;
 }
 
+Status validate(const PositiveCropOptions& o) {
+  if (o.window_px.width <= 0 || o.window_px.height <= 0) {
+    return bad("PositiveCropOptions.window_px.width", "> 0 (height too)", o.window_px.width);
+  }
+  if (!(o.context >= 0.0 && o.context < 1.0)) return bad("PositiveCropOptions.context", "in [0, 1)", o.context);
+  if (!(o.min_height_px >= 1.0)) return bad("PositiveCropOptions.min_height_px", ">= 1", o.min_height_px);
+  if (!(o.edge_margin_px >= 0.0)) return bad("PositiveCropOptions.edge_margin_px", ">= 0", o.edge_margin_px);
+  return {};
+}
+
+cv::Rect2d positive_window(const cv::Rect2d& box, cv::Size window_px, double context) {
+  const double aspect = static_cast<double>(window_px.width) / window_px.height;  // width : height
+  double w = box.width, h = box.height;
+  if (w < aspect * h) {
+    w = aspect * h;
+  } else {
+    h = w / aspect;
+  }
+  w *= 1.0 + 2.0 * context;
+  h *= 1.0 + 2.0 * context;
+  const double cx = box.x + 0.5 * box.width, cy = box.y + 0.5 * box.height;
+  return {cx - 0.5 * w, cy - 0.5 * h, w, h};
+}
+
+std::vector<LabelledCrop> positive_crops(const cv::Mat& image, const std::vector<AnnotatedBox>& boxes,
+                                         const PositiveCropOptions& o, const std::string& file, int frame,
+                                         const std::string& group) {
+  std::vector<LabelledCrop> out;
+  if (image.empty() || !validate(o).ok()) return out;
+  const cv::Rect whole(0, 0, image.cols, image.rows);
+  for (const AnnotatedBox& b : boxes) {
+    const cv::Rect2d& box = b.box_px;
+    if (!b.must_detect || box.height < o.min_height_px) continue;
+    if (box.x < o.edge_margin_px || box.y < o.edge_margin_px || box.x + box.width > image.cols - o.edge_margin_px ||
+        box.y + box.height > image.rows - o.edge_margin_px) {
+      continue;
+    }
+    const cv::Rect2d w = positive_window(box, o.window_px, o.context);
+    const cv::Rect r(cvRound(w.x), cvRound(w.y), std::max(1, cvRound(w.width)), std::max(1, cvRound(w.height)));
+    if ((r & whole) != r) continue;
+    LabelledCrop c;
+    c.image = image(r).clone();
+    c.label = 1;
+    c.file = file;
+    c.frame = frame;
+    c.box_px = r;
+    c.group = group;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
 }  // namespace surround::detect

@@ -5,6 +5,12 @@
 // hard-negative windows cut from the vehicle-free parts of frames annotated in MOTChallenge form
 // (udacity-clips/gt/: gt.txt + frames.txt; don't-care boxes count as vehicles here).
 //
+// Positives can also be cut from frames with exact vehicle boxes (synthetic drives rendered by
+// core/sim, whose ground truth gives each vehicle's image box and visible fraction): the caller
+// turns the boxes into AnnotatedBox lists (must_detect = good enough to learn from) and
+// positive_crops() cuts each box with the same convention as the pre-cut crops: the vehicle fills
+// the window.
+//
 // Every crop keeps its provenance (file, frame, box), so a trainer can report where a sample came
 // from and a test can prove that no window touches a labelled vehicle. Crops are returned at their
 // native size; the consumer resizes to its window.
@@ -131,6 +137,28 @@ Status validate(const HardNegativeOptions& options);
 // video, boxes from boxes_at(annotations, frame). Errors: kNotFound (video), kDataLoss (decode).
 Result<std::vector<LabelledCrop>> hard_negative_crops(const std::string& video_path, const Annotations& annotations,
                                                       const HardNegativeOptions& options);
+
+struct PositiveCropOptions {
+  cv::Size window_px{96, 72};  // [px] the classifier's window; only its aspect ratio is used here
+  double context = 0.0;        // [-] share of the window's size added on every side, in [0, 1)
+  double min_height_px = 24.0; // [px] boxes less tall are left out
+  double edge_margin_px = 1.0; // [px] boxes closer than this to an image edge (cut by it) are left out
+};
+
+Status validate(const PositiveCropOptions& options);
+
+// The window a positive is cut with for a vehicle box: centred on the box, the smallest rectangle
+// of window_px's aspect ratio that holds the box, then grown by `context` of its size on every side.
+// The real crops (vehicles-64) show the vehicle filling the crop, so a model trained on either has a
+// box calibration near the identity.
+cv::Rect2d positive_window(const cv::Rect2d& box_px, cv::Size window_px, double context = 0.0);
+
+// Positive crops (label +1, group `group`) of the must_detect boxes of one frame that are at least
+// min_height_px tall, away from the image edges, and whose window lies inside the image. box_px of
+// each crop is its window (rounded to pixels).
+std::vector<LabelledCrop> positive_crops(const cv::Mat& image, const std::vector<AnnotatedBox>& boxes,
+                                         const PositiveCropOptions& options, const std::string& file, int frame,
+                                         const std::string& group);
 
 // Calls visit(frame, image) for the listed 1-based frames of a video in ascending order (all frames
 // when `frames` is empty), decoding only those. A listed frame beyond the end is kOutOfRange; an

@@ -1,0 +1,71 @@
+// Positive crops cut from frames with exact vehicle boxes (synthetic drives): the window convention
+// (the vehicle fills a window of the classifier's aspect ratio) and which boxes are left out.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "surround/detect/training_samples.hpp"
+
+namespace surround::detect {
+namespace {
+
+TEST(PositiveWindow, HoldsTheBoxCentredWithTheWindowsAspectRatio) {
+  const cv::Size window(32, 24);
+  for (const cv::Rect2d& box : {cv::Rect2d(100, 50, 30, 30), cv::Rect2d(10, 20, 80, 20), cv::Rect2d(5.5, 7.25, 12, 40)}) {
+    const cv::Rect2d w = positive_window(box, window);
+    EXPECT_NEAR(w.width / w.height, 32.0 / 24.0, 1e-9);
+    EXPECT_NEAR(w.x + 0.5 * w.width, box.x + 0.5 * box.width, 1e-9);
+    EXPECT_NEAR(w.y + 0.5 * w.height, box.y + 0.5 * box.height, 1e-9);
+    EXPECT_LE(w.x, box.x + 1e-9);
+    EXPECT_LE(w.y, box.y + 1e-9);
+    EXPECT_GE(w.x + w.width, box.x + box.width - 1e-9);
+    EXPECT_GE(w.y + w.height, box.y + box.height - 1e-9);
+    // Smallest such window: one side touches the box.
+    EXPECT_TRUE(std::abs(w.width - box.width) < 1e-9 || std::abs(w.height - box.height) < 1e-9);
+    const cv::Rect2d wider = positive_window(box, window, 0.1);
+    EXPECT_NEAR(wider.width, 1.2 * w.width, 1e-9);
+    EXPECT_NEAR(wider.height, 1.2 * w.height, 1e-9);
+  }
+}
+
+TEST(PositiveCrops, CutsOnlyMustDetectBoxesTallEnoughAndInsideTheImage) {
+  cv::Mat image(120, 200, CV_8UC3, cv::Scalar(90, 90, 90));
+  cv::rectangle(image, cv::Rect(60, 40, 36, 30), cv::Scalar(30, 30, 200), cv::FILLED);
+  const std::vector<AnnotatedBox> boxes = {
+      {1, cv::Rect2d(60, 40, 36, 30), true},    // kept
+      {2, cv::Rect2d(120, 40, 30, 20), true},   // 20 px tall: too small
+      {3, cv::Rect2d(20, 60, 40, 30), false},   // not fit to learn from (e.g. mostly hidden)
+      {4, cv::Rect2d(0, 50, 30, 30), true},     // cut by the left image edge
+      {5, cv::Rect2d(175, 40, 20, 36), true},   // its (wider) window would leave the image at the right
+  };
+  PositiveCropOptions options;
+  options.window_px = {32, 24};
+  options.min_height_px = 24;
+  const std::vector<LabelledCrop> crops = positive_crops(image, boxes, options, "frame.jpg", 7, "dense-1");
+  ASSERT_EQ(crops.size(), 1u);
+  const LabelledCrop& c = crops.front();
+  EXPECT_EQ(c.label, 1);
+  EXPECT_EQ(c.frame, 7);
+  EXPECT_EQ(c.file, "frame.jpg");
+  EXPECT_EQ(c.group, "dense-1");
+  EXPECT_EQ(c.image.size(), c.box_px.size());
+  EXPECT_NEAR(static_cast<double>(c.box_px.width) / c.box_px.height, 4.0 / 3.0, 0.05);
+  // The vehicle fills the crop: its colour covers most of it (the box is 36x30 in a 40x30 window).
+  cv::Mat red;
+  cv::inRange(c.image, cv::Scalar(20, 20, 190), cv::Scalar(40, 40, 210), red);
+  EXPECT_GT(cv::countNonZero(red), 0.85 * c.image.total());
+  EXPECT_TRUE(c.image.data != image.data) << "a deep copy, not a view of the frame";
+}
+
+TEST(PositiveCrops, BadOptionsAreNamedAndGiveNoCrops) {
+  PositiveCropOptions options;
+  options.context = 1.5;
+  const Status st = validate(options);
+  EXPECT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("PositiveCropOptions.context"), std::string::npos) << st.message();
+  const cv::Mat image(50, 50, CV_8UC3, cv::Scalar::all(0));
+  EXPECT_TRUE(positive_crops(image, {{1, cv::Rect2d(10, 10, 30, 30), true}}, options, "f", 1, "g").empty());
+}
+
+}  // namespace
+}  // namespace surround::detect
