@@ -14,3 +14,8 @@ target_link_libraries(surround-bench-dpdm-lcm PRIVATE surround::dpdm surround::l
 # Vehicle detection ms/frame at 704x480, our HOG-SVM model and the peer Haar cascade (plain CLI).
 add_executable(surround-bench-detect detect_bench.cpp)
 target_link_libraries(surround-bench-detect PRIVATE surround::detect ${OpenCV_LIBS})
+
+# The whole camera path per 704x480 frame (seed Table 5.7): decode, lanes, detection, image tracking,
+# integration, mean and p95 per stage (plain CLI).
+add_executable(surround-bench-camera camera_bench.cpp)
+target_link_libraries(surround-bench-camera PRIVATE surround_camera_path surround_tool_common surround_cli ${OpenCV_LIBS})

@@ -16,7 +16,7 @@ Result<std::unique_ptr<CameraPath>> CameraPath::create(const CameraPathParams& p
   std::unique_ptr<CameraPath> path(new CameraPath());
   path->params_ = params;
   path->params_.pipeline.enable_map = false;
-  path->params_.pipeline.enable_image_tracking = true;
+  path->params_.pipeline.enable_image_tracking = params.pipeline_integration;
   path->params_.pipeline.decode_camera = true;
   auto p = pipeline::Pipeline::create(path->params_.pipeline, std::nullopt);
   if (!p.ok()) return p.status();
@@ -42,7 +42,7 @@ Result<CameraFrame> CameraPath::process(const cv::Mat& bgr, std::uint64_t frame_
   CameraFrame out;
   out.detections = result->detections;
   out.timings = result->timings;
-  if (result->vehicles_valid) {
+  if (params_.pipeline_integration && result->vehicles_valid) {
     out.vehicles = result->vehicles;
     out.horizon_row_px = result->horizon_row_px;
     out.from_pipeline = true;

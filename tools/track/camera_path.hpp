@@ -20,6 +20,10 @@ namespace surround::tools {
 
 struct CameraPathParams {
   pipeline::PipelineParams pipeline;  // detection must be enabled; the map is switched off here
+  // true: the pipeline's image_tracking and integration stages (core/fusion) give the vehicles;
+  // false: the pipeline runs decode, lanes and detection only, and the interim integration below
+  // tracks and gates (for when the pipeline's integration cannot be used).
+  bool pipeline_integration = true;
 };
 
 struct CameraFrame {

@@ -38,6 +38,9 @@ constexpr const char* kUsage =
     "                        pipeline.lane_config or section `lane`); the flags override it\n"
     "  --score-threshold P   detections scoring less are dropped, in [0, 1] (default 0.5, or the config's)\n"
     "  --tracker METHOD      kalman (Eq. 6.6-6.7, default) or particle (Condensation, Eq. 3.2-3.4)\n"
+    "  --integration WHERE   pipeline (default: the pipeline's image_tracking + integration stages, as\n"
+    "                        the server) or tool (the pipeline detects, this tool tracks and applies the\n"
+    "                        horizon gate: bottom edge below the lanes' vanishing-point row)\n"
     "  --help                this text\n";
 
 int fail(const std::string& m, int code = 2) {
@@ -75,7 +78,7 @@ Result<pipeline::PipelineParams> load_config(const std::string& path) {
 int main(int argc, char** argv) {
   auto args = cli::Args::parse(argc, argv,
                                {{"video"}, {"mot-out"}, {"frames"}, {"no-lanes", false}, {"model"}, {"config"},
-                                {"score-threshold"}, {"tracker"}, {"help", false}});
+                                {"score-threshold"}, {"tracker"}, {"integration"}, {"help", false}});
   if (!args.ok()) return fail(args.status().message());
   if (args->has("help")) {
     std::cout << kUsage;
@@ -126,7 +129,11 @@ int main(int argc, char** argv) {
   double fps = capture.get(cv::CAP_PROP_FPS);
   if (!(fps > 0 && fps < 1000)) fps = 25.0;  // [1/s] frame times only need to increase
 
-  auto path = tools::CameraPath::create({params});
+  const std::string integration = args->get_or("integration", "pipeline");
+  if (integration != "pipeline" && integration != "tool") {
+    return fail("--integration: '" + integration + "' is not pipeline or tool");
+  }
+  auto path = tools::CameraPath::create({params, integration == "pipeline"});
   if (!path.ok()) return fail(path.status().message());
 
   std::vector<eval::MotRecord> records;
@@ -161,7 +168,7 @@ int main(int argc, char** argv) {
               << frame << " frames\n";
   }
   if (const Status st = eval::write_motchallenge_file(*mot_out, records); !st.ok()) return fail(st.message(), 1);
-  std::printf("frames %d  written %ld  vehicle boxes %zu  (vehicles from the pipeline's integration stage: %s)\n",
-              frame, written_frames, records.size(), from_pipeline == frame ? "yes" : from_pipeline ? "partly" : "no, interim");
+  std::printf("frames %d  written %ld  vehicle boxes %zu  (integration: %s)\n",
+              frame, written_frames, records.size(), from_pipeline == frame ? "pipeline" : from_pipeline ? "partly pipeline" : "tool (interim)");
   return 0;
 }
