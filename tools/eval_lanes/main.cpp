@@ -4,20 +4,24 @@
 //   surround-eval-lanes --tusimple-pred pred.json --tusimple-gt gt.json
 //   surround-eval-lanes --types /tmp/types.csv --expect-left dashed --expect-right solid
 //   surround-eval-lanes --synthetic-drive /tmp/lanes-free-flow --out /tmp/free-flow.json
+//   surround-eval-lanes --synthetic-drive /tmp/lane-dense-100 --mask-vehicles truth
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "surround/common/config.hpp"
 #include "surround/drive/drive.hpp"
 #include "surround/lane/lane_metrics.hpp"
+#include "surround/lane/lane_params.hpp"
 #include "surround/lane/synthetic_evaluation.hpp"
 
 namespace fs = std::filesystem;
@@ -46,6 +50,11 @@ constexpr const char* kUsage =
     "  --synthetic-drive DIR   runs the lane tracker over the drive's frames with its CAN speed\n"
     "  --camera FILE           calibration YAML overriding the drive's calibration.yaml\n"
     "  --warm-up S             seconds from the first frame processed but not scored, default 0\n"
+    "  --mask-vehicles M      none | truth: give the tracker no vehicle boxes (default) or the ground\n"
+    "                          truth's image boxes, whose marking candidates are then not fitted\n"
+    "                          (Section 5.4.1, Eq. 5.7-5.8)\n"
+    "  --lane-config FILE      YAML whose `lane` section overrides the lane parameters (as\n"
+    "                          deploy/config/lane.yaml), e.g. lane.vehicle_mask.mask_ridge\n"
     "  --out FILE.json         also write the figures as JSON\n"
     "  Prints MAE and std of |x_est - x_true| at 10, 20, 40 m [cm], detected and typed-right shares.\n"
     "  --help\n";
@@ -180,7 +189,8 @@ const char* boundary_name(BoundaryPosition p) {
   return "?";
 }
 
-int eval_synthetic(const std::string& dir, const std::string& camera_path, double warm_up, const std::string& out) {
+int eval_synthetic(const std::string& dir, const std::string& camera_path, double warm_up, const std::string& out,
+                   lane::VehicleMasking masking, const std::string& lane_config) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return fail("--synthetic-drive '" + dir + "' is not a readable directory");
   auto drive = drive::read_drive(dir);
@@ -194,9 +204,19 @@ int eval_synthetic(const std::string& dir, const std::string& camera_path, doubl
     if (!c.ok()) return fail(c.status().message());
     cam = *c;
   }
+  lane::LaneParams params;
+  if (!lane_config.empty()) {
+    auto cfg = ConfigReader::from_file(lane_config);
+    if (!cfg.ok()) return fail(cfg.status().message());
+    auto p = lane::load_lane_params(cfg->section("lane"));
+    if (!p.ok()) return fail(lane_config + ": " + p.status().message());
+    if (Status s = cfg->finish(); !s.ok()) return fail(lane_config + ": " + s.message());
+    params = *p;
+  }
   lane::SyntheticEvaluationOptions options;
   options.warm_up = warm_up;
-  auto eval = lane::evaluate_synthetic_drive(*drive, lane::LaneParams{}, cam, options);
+  options.mask_vehicles = masking;
+  auto eval = lane::evaluate_synthetic_drive(*drive, params, cam, options);
   if (!eval.ok()) return fail(eval.status().message());
 
   const bool calibrated = cam || drive->camera;
@@ -204,6 +224,10 @@ int eval_synthetic(const std::string& dir, const std::string& camera_path, doubl
               dir.c_str(), drive->info.preset.c_str(), static_cast<unsigned long long>(drive->info.seed),
               drive->info.duration, eval->frames, eval->frames_scored, eval->frames_without_can,
               calibrated ? "calibrated" : "estimated");
+  std::printf("Vehicle masking %s: %lld vehicle boxes given, %lld of %lld marking candidates removed (%.2f%%)\n\n",
+              lane::vehicle_masking_name(masking), static_cast<long long>(eval->vehicle_boxes),
+              static_cast<long long>(eval->candidates_on_vehicles), static_cast<long long>(eval->candidates),
+              eval->candidates ? 100.0 * eval->candidates_on_vehicles / eval->candidates : 0.0);
   std::printf("| boundary | MAE 10 m [cm] | std 10 m | MAE 20 m [cm] | std 20 m | MAE 40 m [cm] | std 40 m "
               "| MAE 40 m, Eq. 7.1 only [cm] | detected | type right |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
@@ -216,6 +240,11 @@ int eval_synthetic(const std::string& dir, const std::string& camera_path, doubl
   j["frames_without_can"] = eval->frames_without_can;
   j["warm_up_s"] = warm_up;
   j["calibrated"] = calibrated;
+  j["mask_vehicles"] = lane::vehicle_masking_name(masking);
+  j["lane_config"] = lane_config;
+  j["vehicle_boxes"] = eval->vehicle_boxes;
+  j["candidates"] = eval->candidates;
+  j["candidates_on_vehicles"] = eval->candidates_on_vehicles;
   j["boundaries"] = nlohmann::json::array();
   auto cm = [](double m) { return 100.0 * m; };
   for (const auto& b : eval->boundaries) {
@@ -266,6 +295,8 @@ int eval_synthetic(const std::string& dir, const std::string& camera_path, doubl
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   std::string culane_pred, culane_gt, ts_pred, ts_gt, types, exp_left, exp_right, synthetic, camera_path, out;
+  std::string lane_config;
+  std::optional<lane::VehicleMasking> masking;
   bool per_frame = false;
   double warm_up = 0.0;
   int w = 1640, h = 590, width_px = 30;
@@ -300,6 +331,12 @@ int main(int argc, char** argv) {
       if (!value(synthetic)) return fail("--synthetic-drive needs a directory (see --help)");
     } else if (a == "--camera") {
       if (!value(camera_path)) return fail("--camera needs a calibration YAML file (see --help)");
+    } else if (a == "--mask-vehicles") {
+      if (!value(v) || !(masking = lane::parse_vehicle_masking(v))) {
+        return fail("--mask-vehicles needs none or truth (see --help)");
+      }
+    } else if (a == "--lane-config") {
+      if (!value(lane_config)) return fail("--lane-config needs a YAML file (see --help)");
     } else if (a == "--out") {
       if (!value(out)) return fail("--out needs a file (see --help)");
     } else if (a == "--warm-up") {
@@ -324,10 +361,13 @@ int main(int argc, char** argv) {
     return fail(
         "choose one mode: --culane-pred/--culane-gt, --tusimple-pred/--tusimple-gt, --types or --synthetic-drive");
   }
-  if (synthetic.empty() && (!camera_path.empty() || !out.empty())) {
-    return fail("--camera and --out belong to --synthetic-drive");
+  if (synthetic.empty() && (!camera_path.empty() || !out.empty() || masking || !lane_config.empty())) {
+    return fail("--camera, --mask-vehicles, --lane-config and --out belong to --synthetic-drive");
   }
-  if (!synthetic.empty()) return eval_synthetic(synthetic, camera_path, warm_up, out);
+  if (!synthetic.empty()) {
+    return eval_synthetic(synthetic, camera_path, warm_up, out, masking.value_or(lane::VehicleMasking::kNone),
+                          lane_config);
+  }
   if (!culane_pred.empty() || !culane_gt.empty()) {
     if (culane_pred.empty() || culane_gt.empty()) return fail("CULane needs both --culane-pred and --culane-gt");
     return eval_culane(culane_pred, culane_gt, w, h, width_px, per_frame);

@@ -56,6 +56,14 @@ double abs_seconds(TimestampNs a, TimestampNs b) { return std::abs(static_cast<d
 
 }  // namespace
 
+std::optional<VehicleMasking> parse_vehicle_masking(const std::string& name) {
+  if (name == "none") return VehicleMasking::kNone;
+  if (name == "truth") return VehicleMasking::kTruth;
+  return std::nullopt;
+}
+
+const char* vehicle_masking_name(VehicleMasking m) { return m == VehicleMasking::kTruth ? "truth" : "none"; }
+
 const BoundaryEvaluation* SyntheticEvaluation::find(BoundaryPosition p) const {
   for (const auto& b : boundaries) {
     if (b.position == p) return &b;
@@ -74,12 +82,16 @@ Result<SyntheticEvaluation> evaluate_synthetic_drive(const drive::Drive& drive, 
   if (!(options.warm_up >= 0.0) || !(options.max_truth_skew >= 0.0) || !(options.max_can_skew >= 0.0)) {
     return invalid_argument("warm_up, max_truth_skew and max_can_skew must be finite and >= 0 [s]");
   }
+  if (!(options.min_visible_fraction >= 0.0 && options.min_visible_fraction < 1.0)) {
+    return invalid_argument("min_visible_fraction must lie in [0, 1)");
+  }
   auto tracker = LaneTracker::create(params, camera ? camera : drive.camera);
   if (!tracker.ok()) return tracker.status().with_context(where);
 
   SyntheticEvaluation eval;
   std::map<int, BoundaryAccumulator> acc;  // keyed by BoundaryPosition, which sorts left to right
   const TimestampNs t0 = drive.camera_frames.front().timestamp_ns;
+  std::vector<VehicleBox> boxes;
   for (std::size_t k = 0; k < drive.camera_frames.size(); ++k) {
     const drive::CameraFrame& frame = drive.camera_frames[k];
     const std::string frame_name = where + "camera frame " + std::to_string(k) + " ('" + frame.image_path + "'): ";
@@ -94,13 +106,25 @@ Result<SyntheticEvaluation> evaluate_synthetic_drive(const drive::Drive& drive, 
     } else {
       ++eval.frames_without_can;
     }
-    auto out = (*tracker)->process(*image, frame.timestamp_ns, speed, yaw_rate);
+    const drive::GroundTruthFrame* truth = nearest_by_time(drive.ground_truth, frame.timestamp_ns);
+    if (truth && abs_seconds(truth->timestamp_ns, frame.timestamp_ns) > options.max_truth_skew) truth = nullptr;
+    boxes.clear();
+    if (truth && options.mask_vehicles == VehicleMasking::kTruth) {
+      for (const drive::VehicleTruth& v : truth->vehicles) {
+        if (!v.image_box || !(v.image_box->visible_fraction > options.min_visible_fraction)) continue;
+        const drive::ImageBoxTruth& b = *v.image_box;
+        boxes.push_back({b.left_px, b.top_px, b.width_px, b.height_px});
+      }
+    }
+    auto out = (*tracker)->process(*image, frame.timestamp_ns, speed, yaw_rate, boxes);
     if (!out.ok()) return out.status().with_context(frame_name);
     ++eval.frames;
+    eval.candidates += out->candidates;
+    eval.candidates_on_vehicles += out->candidates_on_vehicles;
+    eval.vehicle_boxes += static_cast<std::int64_t>(boxes.size());
 
     if (abs_seconds(frame.timestamp_ns, t0) < options.warm_up) continue;
-    const drive::GroundTruthFrame* truth = nearest_by_time(drive.ground_truth, frame.timestamp_ns);
-    if (!truth || abs_seconds(truth->timestamp_ns, frame.timestamp_ns) > options.max_truth_skew) continue;
+    if (!truth) continue;
     ++eval.frames_scored;
 
     for (const LaneBoundary& gt : truth->boundaries) {

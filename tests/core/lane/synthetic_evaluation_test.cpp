@@ -100,6 +100,69 @@ TEST_F(SyntheticFreeFlow, SameDriveGivesSameFigures) {
   }
 }
 
+// One seeded 3 s dense drive (vehicles in every lane, with ground-truth image boxes).
+class SyntheticDense : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir("surround-lane-synthetic-dense");
+    auto config = sim::preset("dense", 3);
+    ASSERT_TRUE(config.ok()) << config.status().to_string();
+    sim::DriveOptions options;
+    options.duration = 3.0;  // [s]
+    auto summary = sim::write_drive(*config, options, dir_->drive_dir());
+    ASSERT_TRUE(summary.ok()) << summary.status().to_string();
+    auto drive = drive::read_drive(dir_->drive_dir());
+    ASSERT_TRUE(drive.ok()) << drive.status().to_string();
+    drive_ = new drive::Drive(std::move(*drive));
+  }
+  static void TearDownTestSuite() {
+    delete drive_;
+    delete dir_;
+    drive_ = nullptr;
+    dir_ = nullptr;
+  }
+  static TempDir* dir_;
+  static drive::Drive* drive_;
+};
+
+TempDir* SyntheticDense::dir_ = nullptr;
+drive::Drive* SyntheticDense::drive_ = nullptr;
+
+TEST_F(SyntheticDense, TruthMaskingGivesTheBoxesAndRemovesCandidatesOnVehicles) {
+  ASSERT_NE(drive_, nullptr);
+  SyntheticEvaluationOptions none, truth;
+  truth.mask_vehicles = VehicleMasking::kTruth;
+  auto plain = evaluate_synthetic_drive(*drive_, LaneParams{}, std::nullopt);
+  auto a = evaluate_synthetic_drive(*drive_, LaneParams{}, std::nullopt, none);
+  auto b = evaluate_synthetic_drive(*drive_, LaneParams{}, std::nullopt, truth);
+  ASSERT_TRUE(plain.ok() && a.ok() && b.ok()) << b.status().to_string();
+  EXPECT_EQ(a->vehicle_boxes, 0);
+  EXPECT_EQ(a->candidates_on_vehicles, 0);
+  EXPECT_GT(b->vehicle_boxes, b->frames);  // more than one visible vehicle per frame in dense traffic
+  EXPECT_GT(b->candidates_on_vehicles, 0);
+  EXPECT_LT(b->candidates_on_vehicles, b->candidates);
+  EXPECT_EQ(b->candidates, a->candidates);  // the extraction itself is unchanged
+  // kNone is the default: the same figures as without options.
+  ASSERT_EQ(a->boundaries.size(), plain->boundaries.size());
+  for (std::size_t i = 0; i < a->boundaries.size(); ++i) {
+    EXPECT_DOUBLE_EQ(a->boundaries[i].at[2].mean_abs_error, plain->boundaries[i].at[2].mean_abs_error);
+  }
+  // The ego boundaries stay tracked with the mask.
+  for (BoundaryPosition p : {BoundaryPosition::kEgoLeft, BoundaryPosition::kEgoRight}) {
+    const BoundaryEvaluation* e = b->find(p);
+    ASSERT_NE(e, nullptr);
+    EXPECT_GE(e->detected_share(), 0.9);
+    EXPECT_LT(e->at[1].mean_abs_error, 0.10);
+  }
+}
+
+TEST(SyntheticEvaluation, VehicleMaskingNamesParse) {
+  EXPECT_EQ(parse_vehicle_masking("none"), VehicleMasking::kNone);
+  EXPECT_EQ(parse_vehicle_masking("truth"), VehicleMasking::kTruth);
+  EXPECT_FALSE(parse_vehicle_masking("tracker").has_value());
+  EXPECT_STREQ(vehicle_masking_name(VehicleMasking::kTruth), "truth");
+}
+
 TEST(SyntheticEvaluation, RejectsDriveWithoutGroundTruth) {
   drive::Drive d;
   d.directory = "/nowhere";

@@ -9,7 +9,9 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "surround/camera/pinhole_camera.hpp"
@@ -24,9 +26,9 @@ namespace surround::lane {
 constexpr std::array<double, 3> kEvaluationDistances = {10.0, 20.0, 40.0};  // [m]
 
 struct ErrorStats {
-  int samples = 0;               // frames in which both the estimate and the truth exist
-  double mean_abs_error = 0.0;   // [m] mean of |x_est(z) - x_true(z)|
-  double std_abs_error = 0.0;    // [m] population standard deviation of |x_est(z) - x_true(z)|
+  int samples = 0;              // frames in which both the estimate and the truth exist
+  double mean_abs_error = 0.0;  // [m] mean of |x_est(z) - x_true(z)|
+  double std_abs_error = 0.0;   // [m] population standard deviation of |x_est(z) - x_true(z)|
 };
 
 struct BoundaryEvaluation {
@@ -47,9 +49,12 @@ struct BoundaryEvaluation {
 };
 
 struct SyntheticEvaluation {
-  int frames = 0;              // camera frames processed
-  int frames_scored = 0;       // ... with ground truth within max_truth_skew, after the warm-up
-  int frames_without_can = 0;  // processed without a CAN speed (none within max_can_skew)
+  int frames = 0;                           // camera frames processed
+  std::int64_t candidates = 0;              // marking candidates found over all frames
+  std::int64_t candidates_on_vehicles = 0;  // ... removed as falling on a vehicle box (Section 5.4.1)
+  std::int64_t vehicle_boxes = 0;           // vehicle boxes given to the tracker over all frames
+  int frames_scored = 0;                    // ... with ground truth within max_truth_skew, after the warm-up
+  int frames_without_can = 0;               // processed without a CAN speed (none within max_can_skew)
   // Left to right: left of the left lane, ego left, ego right, right of the right lane; a
   // boundary absent from every ground-truth frame is left out.
   std::vector<BoundaryEvaluation> boundaries;
@@ -57,16 +62,29 @@ struct SyntheticEvaluation {
   const BoundaryEvaluation* find(BoundaryPosition p) const;
 };
 
+// Which vehicle boxes the tracker gets (Section 5.4.1): none (the lane tracker alone, Table 5.2's
+// first row) or the ground truth's image boxes (an ideal vehicle tracker: every vehicle at least
+// partly visible, no misses).
+enum class VehicleMasking { kNone, kTruth };
+
+// "none" / "truth"; nullopt for anything else.
+std::optional<VehicleMasking> parse_vehicle_masking(const std::string& name);
+const char* vehicle_masking_name(VehicleMasking m);
+
 struct SyntheticEvaluationOptions {
-  double warm_up = 0.0;           // [s] from the first frame, processed but not scored
-  double max_truth_skew = 0.02;   // [s] a frame's ground truth must be this close in time
-  double max_can_skew = 0.1;      // [s] the nearest CAN sample must be this close, else no speed is passed
+  double warm_up = 0.0;          // [s] from the first frame, processed but not scored
+  double max_truth_skew = 0.02;  // [s] a frame's ground truth must be this close in time
+  double max_can_skew = 0.1;     // [s] the nearest CAN sample must be this close, else no speed is passed
+  VehicleMasking mask_vehicles = VehicleMasking::kNone;
+  double min_visible_fraction = 0.0;  // [-] with kTruth, a vehicle's box is given when more than this share
+                                      // of its silhouette is visible (0: every vehicle not wholly hidden)
 };
 
 // Runs a fresh LaneTracker over every camera frame of the drive, in order, passing the speed and
-// yaw rate of the CAN sample nearest each frame. `camera` overrides drive.camera; with neither the
-// tracker estimates its camera. Errors: a drive without camera frames or ground truth, an
-// unreadable image, a tracker error (each names the frame).
+// yaw rate of the CAN sample nearest each frame (and, with kTruth, the image boxes of the ground-truth
+// frame within max_truth_skew; a drive written before image boxes existed gives none). `camera` overrides drive.camera;
+// with neither the tracker estimates its camera. Errors: a drive without camera frames or ground truth, an unreadable
+// image, a tracker error (each names the frame).
 Result<SyntheticEvaluation> evaluate_synthetic_drive(const drive::Drive& drive, const LaneParams& params,
                                                      const std::optional<camera::PinholeCamera>& camera,
                                                      const SyntheticEvaluationOptions& options = {});
