@@ -8,4 +8,5 @@ surround_test(sim_test
     camera_renderer_test.cpp
     drive_export_test.cpp
     image_box_test.cpp
-  DEPS surround::sim)
+    synthetic_crops_test.cpp
+  DEPS surround::sim surround::detect)
