@@ -16,6 +16,7 @@ pipeline:
   nominal_lane_width: 3.7       # [m] lane width for track lane indices when no lanes are known; [2, 6]
   decode_camera: true           # decode camera images (camera stages and HUD watchers need them)
   enable_lanes: true            # run the camera lane tracker (core/lane) on frames with an image
+  lane_vehicle_mask: true       # lanes ignore markings under last frame's camera vehicles (seed 5.4.1)
   tracker_config: tracker.yaml  # tracker parameters, relative to this file (section `tracker`)
   lane_config: lane.yaml        # lane tracker parameters, relative to this file (section `lane`)
   enable_map: true              # the drivability map (core/dpdm) and recommender (core/lcm)

@@ -17,6 +17,7 @@ Result<PipelineParams> load_pipeline_params(const ConfigReader& root) {
   p.read("nominal_lane_width", params.nominal_lane_width, 2.0, 6.0);
   p.read("decode_camera", params.decode_camera);
   p.read("enable_lanes", params.enable_lanes);
+  p.read("lane_vehicle_mask", params.lane_vehicle_mask);
   p.read("enable_map", params.enable_map);
   p.read("enable_detection", params.enable_detection);
   p.read("detection_model", params.detection_model);

@@ -80,7 +80,14 @@ class LaneStage final : public Stage {
       speed = context.result.ego_speed;
       yaw_rate = context.result.ego_yaw_rate;
     }
-    auto out = shared_->lanes->process(context.image, context.input->timestamp_ns, speed, yaw_rate);
+    // Seed 5.4.1: markings under the vehicles of the last integration (moved to this frame) are not fitted.
+    std::vector<lane::VehicleBox> vehicles;
+    if (shared_->params.lane_vehicle_mask) {
+      for (const cv::Rect2d& b : shared_->predicted_vehicle_boxes(context.input->timestamp_ns)) {
+        vehicles.push_back({b.x, b.y, b.width, b.height});
+      }
+    }
+    auto out = shared_->lanes->process(context.image, context.input->timestamp_ns, speed, yaw_rate, vehicles);
     if (!out.ok()) return out.status();
     context.result.lanes = out->lanes;
     context.result.lanes_valid = out->valid;
@@ -281,9 +288,11 @@ std::unique_ptr<Stage> make_tracking_stage(std::shared_ptr<SharedState> s) {
 }
 
 std::vector<cv::Rect2d> SharedState::predicted_vehicle_boxes(TimestampNs t) const {
+  constexpr double kMaxPredictionTime = 0.5;  // [s] older boxes are not moved on (the vehicles may be gone)
   std::vector<cv::Rect2d> boxes;
   if (!last_vehicle_boxes_ns) return boxes;
   const double dt = ns_to_seconds(t - *last_vehicle_boxes_ns);  // [s]
+  if (dt < 0.0 || dt > kMaxPredictionTime) return boxes;
   for (const VehicleBox& b : last_vehicle_boxes) {
     boxes.emplace_back(b.box.x + b.velocity_u_px_per_s * dt, b.box.y + b.velocity_v_px_per_s * dt, b.box.width,
                        b.box.height);

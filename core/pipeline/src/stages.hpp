@@ -44,8 +44,9 @@ struct SharedState {
   std::vector<VehicleBox> last_vehicle_boxes;
   std::optional<TimestampNs> last_vehicle_boxes_ns;  // [ns] the frame they belong to
 
-  // The last frame's confirmed vehicle boxes moved to time t (box + velocity (t - t_last)), e.g. for
-  // the lane tracker to drop markings under vehicles (seed 5.4.1); empty before any integration.
+  // The last frame's confirmed vehicle boxes moved to time t (box + velocity (t - t_last)), for the
+  // lane stage to drop markings under vehicles (seed 5.4.1); empty before any integration, and
+  // when t is before the boxes or more than 0.5 s after them.
   std::vector<cv::Rect2d> predicted_vehicle_boxes(TimestampNs t) const;
 };
 

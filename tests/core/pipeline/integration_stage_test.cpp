@@ -161,12 +161,43 @@ TEST(IntegrationStage, KeepsLastFramesVehicleBoxesPredictedForTheLaneTracker) {
   EXPECT_TRUE(f.shared->predicted_vehicle_boxes(seconds_to_ns(1.0)).empty());
   const track::ImageTrack t = track_at(f.cam, 1, 0.0, 20.0);
   ASSERT_TRUE(f.run(1.0, {t}).ok());
-  const auto boxes = f.shared->predicted_vehicle_boxes(seconds_to_ns(1.5));
+  const auto boxes = f.shared->predicted_vehicle_boxes(seconds_to_ns(1.4));
   ASSERT_EQ(boxes.size(), 1u);
-  EXPECT_NEAR(boxes[0].x, t.left_px + 10.0 * 0.5, 1e-9);  // + velocity dt
-  EXPECT_NEAR(boxes[0].y, t.top_px - 4.0 * 0.5, 1e-9);
+  EXPECT_NEAR(boxes[0].x, t.left_px + 10.0 * 0.4, 1e-6);  // + velocity dt
+  EXPECT_NEAR(boxes[0].y, t.top_px - 4.0 * 0.4, 1e-6);
   EXPECT_NEAR(boxes[0].width, t.width_px, 1e-9);
   EXPECT_NEAR(boxes[0].height, t.height_px, 1e-9);
+  EXPECT_TRUE(f.shared->predicted_vehicle_boxes(seconds_to_ns(2.0)).empty());  // too old to move on
+  EXPECT_TRUE(f.shared->predicted_vehicle_boxes(seconds_to_ns(0.9)).empty());  // before them
+}
+
+TEST(LaneStage, HandsThePredictedVehicleBoxesToTheLaneTracker) {
+  auto shared = std::make_shared<SharedState>(PipelineParams{}, camera::PinholeCamera());
+  auto lanes = lane::LaneTracker::create(shared->params.lanes, shared->camera);
+  ASSERT_TRUE(lanes.ok()) << lanes.status().to_string();
+  shared->lanes = std::move(lanes).value();
+  auto stage = make_lane_stage(shared);
+  FrameInput input;
+  input.timestamp_ns = seconds_to_ns(1.1);
+  FrameContext context;
+  context.input = &input;
+  context.image = cv::Mat(480, 704, CV_8UC3, cv::Scalar(80, 80, 80));
+  shared->lane_change = 1;  // left over from an earlier frame
+  // A box the lane tracker must refuse proves the boxes reach it.
+  shared->last_vehicle_boxes = {SharedState::VehicleBox{cv::Rect2d(100, 300, -5, 40)}};
+  shared->last_vehicle_boxes_ns = seconds_to_ns(1.0);
+  const Status refused = stage->process(context);
+  EXPECT_EQ(refused.code(), StatusCode::kInvalidArgument) << refused.to_string();
+  // A plausible box is accepted, and the stage's lane change is this frame's.
+  shared->last_vehicle_boxes = {SharedState::VehicleBox{cv::Rect2d(100, 300, 60, 40)}};
+  const Status ok = stage->process(context);
+  EXPECT_TRUE(ok.ok()) << ok.to_string();
+  EXPECT_EQ(shared->lane_change, 0);
+  // Off: the bad box is not passed.
+  shared->params.lane_vehicle_mask = false;
+  shared->last_vehicle_boxes = {SharedState::VehicleBox{cv::Rect2d(100, 300, -5, 40)}};
+  input.timestamp_ns = seconds_to_ns(1.2);
+  EXPECT_TRUE(stage->process(context).ok());
 }
 
 }  // namespace

@@ -52,6 +52,9 @@ struct PipelineParams {
   tracking::TrackerParams tracker;
   lane::LaneParams lanes;
   bool enable_lanes = true;         // run the camera lane tracker on frames with an image
+  // Seed 5.4.1: the lane tracker ignores marking candidates under the previous frame's camera
+  // vehicles (predicted to this frame); only has an effect when the integration stage runs.
+  bool lane_vehicle_mask = true;
   dpdm::DpdmParams map;
   lcm::LcmParams recommender;
   bool enable_map = true;           // the drivability map and the lane-change/merge recommender
@@ -74,7 +77,7 @@ struct PipelineParams {
   fusion::FusionParams fusion;
 };
 
-// Reads the `pipeline` (nominal_lane_width, decode_camera, enable_lanes, enable_map,
+// Reads the `pipeline` (nominal_lane_width, decode_camera, enable_lanes, lane_vehicle_mask, enable_map,
 // enable_detection, detection_model, detection_score_threshold, detection_min_width_px,
 // enable_image_tracking, image_tracker_method), `tracker`,
 // `lane`, `dpdm`, `lcm` and `fusion` sections. detection_model is returned as written (a caller that knows
