@@ -3,6 +3,7 @@
 // integration (tools/track's CameraPath, as surround-track and the server run them).
 //
 //   surround-bench-camera [--video FILE] [--frames N] [--size WxH] [--score-threshold P] [--no-lanes]
+//                         [--integration pipeline|tool]
 // Prints mean and p95 ms/frame per stage and in total, with the machine load, and checks the result
 // is still sane: some vehicles must be tracked over the run (exit 1 if none).
 #include <algorithm>
@@ -63,7 +64,7 @@ fs::path data_dir() {
 int main(int argc, char** argv) {
   auto args = cli::Args::parse(argc, argv,
                                {{"video"}, {"frames"}, {"size"}, {"model"}, {"score-threshold"}, {"tracker"},
-                                {"no-lanes", false}, {"help", false}});
+                                {"integration"}, {"no-lanes", false}, {"help", false}});
   if (!args.ok()) return fail(args.status().message());
   if (args->has("help")) {
     std::cout << "usage: surround-bench-camera [--video FILE] [--frames N] [--size WxH] [--model FILE]\n"
@@ -72,7 +73,9 @@ int main(int argc, char** argv) {
                  "  --frames N            frames read (in order, tracking needs them consecutive), default 150\n"
                  "  --size WxH            every frame resized to this first, default 704x480\n"
                  "  --model FILE          detector, default models/hog_svm_vehicle.yml\n"
-                 "  --score-threshold P   detection threshold, default 0.5 (the pipeline's default)\n";
+                 "  --score-threshold P   detection threshold, default 0.5 (the pipeline's default)\n"
+                 "  --integration WHERE   pipeline (default: the pipeline's image_tracking + integration\n"
+                 "                        stages) or tool (surround-track's interim tracker + horizon gate)\n";
     return 0;
   }
   const std::string video =
@@ -116,7 +119,11 @@ int main(int argc, char** argv) {
   }
   if (jpegs.empty()) return fail("no frame decoded from '" + video + "'");
 
-  auto path = tools::CameraPath::create({params});
+  const std::string integration = args->get_or("integration", "pipeline");
+  if (integration != "pipeline" && integration != "tool") {
+    return fail("--integration: '" + integration + "' is not pipeline or tool");
+  }
+  auto path = tools::CameraPath::create({params, integration == "pipeline"});
   if (!path.ok()) return fail(path.status().message());
 
   std::printf("frames %zu of %s at %dx%d, lanes %s, tracker %s, score threshold %.2f, OpenCV threads %d, cores %d\n",

@@ -39,7 +39,10 @@ constexpr const char* kUsage =
     "                  threshold are one point of `series`; the runs of one (series, threshold) on\n"
     "                  several clips are summed. Series named 'detection' are the baseline.\n"
     "  --curve-out CSV every point: series,threshold,frames,vehicles,tp,fp,recall,fp_per_frame,mota,motp,idf1,switches\n"
-    "  --plot PNG      recall vs FP/frame, one curve per series (x axis up to --x-max, default 3)\n";
+    "  --baseline-out CSV  the dense detection curve (every distinct score as threshold) the matched\n"
+    "                  operating points are read from: the least FP/frame reaching each recall\n"
+    "  --plot PNG      recall vs FP/frame, one curve per series (x axis up to --x-max, default 3);\n"
+    "                  the detection series is drawn from its dense curve\n";
 
 int fail(const std::string& m, int code = 2) {
   std::cerr << "surround-eval-image-tracking: " << m << "\n";
@@ -83,25 +86,21 @@ Result<std::vector<Run>> read_runs(const std::string& path) {
   return runs;
 }
 
-// FP/frame of a curve at `recall`, interpolated linearly between the points around it (NaN when the
-// curve never reaches that recall).
-double fp_at_recall(std::vector<const Point*> curve, double recall) {
-  std::sort(curve.begin(), curve.end(), [](const Point* a, const Point* b) { return a->counts.tpr() < b->counts.tpr(); });
-  for (std::size_t i = 0; i < curve.size(); ++i) {
-    const double r = curve[i]->counts.tpr();
-    if (r < recall) continue;
-    if (i == 0 || r == recall) return curve[i]->counts.fp_per_frame();
-    const double r0 = curve[i - 1]->counts.tpr();
-    const double w = (recall - r0) / (r - r0);
-    return (1 - w) * curve[i - 1]->counts.fp_per_frame() + w * curve[i]->counts.fp_per_frame();
+// The least FP/frame of the baseline's dense curve (every distinct score as threshold) among its
+// points with recall >= `recall`: what detection alone needs to reach that recall (NaN if it never does).
+double fp_at_recall(const std::vector<detect::CurvePoint>& curve, double recall) {
+  double best = NAN;
+  for (const auto& p : curve) {
+    if (p.counts.tpr() + 1e-12 < recall) continue;
+    if (!(p.counts.fp_per_frame() >= best)) best = p.counts.fp_per_frame();
   }
-  return NAN;
+  return best;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  auto args = cli::Args::parse(argc, argv, {{"runs"}, {"curve-out"}, {"plot"}, {"x-max"}, {"help", false}});
+  auto args = cli::Args::parse(argc, argv, {{"runs"}, {"curve-out"}, {"baseline-out"}, {"plot"}, {"x-max"}, {"help", false}});
   if (!args.ok()) return fail(args.status().message());
   if (args->has("help")) {
     std::cout << kUsage;
@@ -185,12 +184,17 @@ int main(int argc, char** argv) {
   }
 
   // Matched operating points: each tracking point against detection at the same recall.
-  std::vector<const Point*> baseline;
-  for (const Point& p : points) {
-    if (p.series == "detection") baseline.push_back(&p);
+  // The baseline's dense curve from its lowest-threshold runs (a detector's boxes at threshold t are its
+  // boxes at a lower threshold with score >= t).
+  std::vector<detect::CurvePoint> baseline;
+  for (const auto& [key, frames] : det_frames) {
+    if (key.first == "detection") {
+      baseline = detect::detection_curve(frames);
+      break;
+    }
   }
   if (!baseline.empty()) {
-    std::printf("\n| series | threshold | recall | FP/frame | detection FP/frame at that recall | FP/frame reduction |\n");
+    std::printf("\n| series | threshold | recall | FP/frame | detection alone: least FP/frame at >= that recall | FP/frame reduction |\n");
     std::printf("|---|---|---|---|---|---|\n");
     for (const Point& p : points) {
       if (p.series == "detection") continue;
@@ -214,6 +218,12 @@ int main(int argc, char** argv) {
     }
     if (!f) return fail("cannot write '" + *out + "'", 1);
   }
+  if (auto out = args->get("baseline-out"); out && !baseline.empty()) {
+    std::ofstream f(*out);
+    f << "score_threshold,recall,fp_per_frame\n";
+    for (const auto& p : baseline) f << p.score_threshold << ',' << p.counts.tpr() << ',' << p.counts.fp_per_frame() << '\n';
+    if (!f) return fail("cannot write '" + *out + "'", 1);
+  }
   if (auto png = args->get("plot")) {
     const std::vector<cv::Scalar> colours = {{200, 80, 0}, {0, 140, 255}, {40, 160, 40}, {180, 0, 180}};
     std::map<std::string, al::Series> series;
@@ -221,6 +231,11 @@ int main(int argc, char** argv) {
       auto& s = series[p.series];
       s.name = p.series;
       s.points.emplace_back(p.counts.fp_per_frame(), p.counts.tpr());
+    }
+    if (!baseline.empty()) {
+      auto& s = series["detection"];
+      s.points.clear();
+      for (const auto& p : baseline) s.points.emplace_back(p.counts.fp_per_frame(), p.counts.tpr());
     }
     std::vector<al::Series> list;
     for (auto& [name, s] : series) {
