@@ -26,10 +26,6 @@ Status check_box(const track::ImageTrack& t) {
                               " px); the image tracker must only report finite boxes");
     }
   }
-  if (t.width_px <= 0 || t.height_px <= 0) {
-    return invalid_argument(at + " has a non-positive box size (" + num(t.width_px) + " x " + num(t.height_px) +
-                            " px)");
-  }
   return Status::ok_status();
 }
 
@@ -81,6 +77,10 @@ class VehicleFusionImpl final : public VehicleFusion {
     for (const track::ImageTrack& t : in.image_tracks) {
       if (!t.confirmed) continue;
       const BoxPx box{t.left_px, t.top_px, t.width_px, t.height_px};
+      if (t.width_px <= 0 || t.height_px <= 0) {  // a coasting prediction that collapsed: no vehicle to place
+        ++out.rejected_degenerate;
+        continue;
+      }
       if (have_horizon && !below_horizon(box, out.horizon_row_px, params_.horizon_margin_px)) {
         ++out.rejected_above_horizon;
         continue;

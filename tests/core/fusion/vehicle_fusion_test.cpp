@@ -278,12 +278,14 @@ TEST(VehicleFusion, ANaNBoxIsAClearErrorAndLeavesTheStateAlone) {
   EXPECT_EQ(out.status().code(), StatusCode::kInvalidArgument);
   EXPECT_NE(out.status().message().find("image track 9"), std::string::npos) << out.status().message();
   EXPECT_NE(out.status().message().find("NaN"), std::string::npos) << out.status().message();
+  // A collapsed box (a coasting prediction can shrink below zero) is no vehicle, but not an error.
   BoxPx flat = box_of_vehicle(cam, 0, 20);
-  flat.height_px = 0;
-  auto zero = fusion->process(frame(0, {image_track(9, flat)}), tracks);
-  ASSERT_FALSE(zero.ok());
-  EXPECT_NE(zero.status().message().find("non-positive"), std::string::npos) << zero.status().message();
-  // The same timestamp is still accepted afterwards (the failed calls did not advance the clock).
+  flat.width_px = -1.5;
+  auto collapsed = fusion->process(frame(0, {image_track(9, flat)}), tracks);
+  ASSERT_TRUE(collapsed.ok()) << collapsed.status().to_string();
+  EXPECT_TRUE(collapsed->vehicles.empty());
+  EXPECT_EQ(collapsed->rejected_degenerate, 1);
+  // The same timestamp is still accepted afterwards (the failed call did not advance the clock).
   EXPECT_TRUE(fusion->process(frame(0, {image_track(9, box_of_vehicle(cam, 0, 20))}), tracks).ok());
 }
 

@@ -44,6 +44,7 @@ struct FusionOutput {
   double horizon_row_px = -1;          // [px] the horizon used: lanes' vanishing point, else the camera's; -1 none
   int rejected_above_horizon = 0;      // confirmed tracks dropped by the horizon gate this frame
   int rejected_by_size = 0;            // ... by the size gate
+  int rejected_degenerate = 0;         // ... for a non-positive box size (a coasting prediction that collapsed)
   int fused = 0;                       // vehicles associated with a radar/lidar track
   int camera_only = 0;                 // camera-only tracks appended
 };
@@ -55,9 +56,10 @@ class VehicleFusion {
   static Result<std::unique_ptr<VehicleFusion>> create(const FusionParams& params);
 
   // One frame. `tracks` are the radar/lidar tracks at input.timestamp_ns: a fused track may take
-  // the camera lane index; camera-only tracks are appended. Errors (state unchanged): a confirmed
-  // image track with a non-finite or non-positive box (INVALID_ARGUMENT naming the track), time
-  // going backwards (OUT_OF_RANGE), ego_lane_change outside -1..1 (INVALID_ARGUMENT).
+  // the camera lane index; camera-only tracks are appended. A confirmed track whose box has a
+  // non-positive size is skipped (counted in rejected_degenerate). Errors (state unchanged): a
+  // confirmed image track with a NaN or infinite box or velocity (INVALID_ARGUMENT naming the
+  // track), time going backwards (OUT_OF_RANGE), ego_lane_change outside -1..1 (INVALID_ARGUMENT).
   virtual Result<FusionOutput> process(const FusionInput& input, std::vector<TrackedObject>& tracks) = 0;
 };
 
