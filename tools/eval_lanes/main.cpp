@@ -56,6 +56,8 @@ constexpr const char* kUsage =
     "  --lane-config FILE      YAML whose `lane` section overrides the lane parameters (as\n"
     "                          deploy/config/lane.yaml), e.g. lane.vehicle_mask.mask_ridge\n"
     "  --out FILE.json         also write the figures as JSON\n"
+    "  --frames-csv FILE       also write each scored frame: time, candidates, removed, boxes and the\n"
+    "                          estimated and true x at 20 m of the four boundaries [m]\n"
     "  Prints MAE and std of |x_est - x_true| at 10, 20, 40 m [cm], detected and typed-right shares.\n"
     "  --help\n";
 
@@ -190,7 +192,7 @@ const char* boundary_name(BoundaryPosition p) {
 }
 
 int eval_synthetic(const std::string& dir, const std::string& camera_path, double warm_up, const std::string& out,
-                   lane::VehicleMasking masking, const std::string& lane_config) {
+                   lane::VehicleMasking masking, const std::string& lane_config, const std::string& frames_csv) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return fail("--synthetic-drive '" + dir + "' is not a readable directory");
   auto drive = drive::read_drive(dir);
@@ -216,6 +218,7 @@ int eval_synthetic(const std::string& dir, const std::string& camera_path, doubl
   lane::SyntheticEvaluationOptions options;
   options.warm_up = warm_up;
   options.mask_vehicles = masking;
+  options.keep_frames = !frames_csv.empty();
   auto eval = lane::evaluate_synthetic_drive(*drive, params, cam, options);
   if (!eval.ok()) return fail(eval.status().message());
 
@@ -281,6 +284,20 @@ int eval_synthetic(const std::string& dir, const std::string& camera_path, doubl
     jb["type_right_share"] = b.type_right_share();
     j["boundaries"].push_back(jb);
   }
+  if (!frames_csv.empty()) {
+    std::ofstream f(frames_csv);
+    if (!f) return fail("cannot write --frames-csv '" + frames_csv + "'");
+    f << "t_s,candidates,candidates_on_vehicles,vehicle_boxes,est_ll,est_l,est_r,est_rr,true_ll,true_l,true_r,true_rr\n";
+    const TimestampNs t0 = drive->camera_frames.front().timestamp_ns;
+    for (const auto& fe : eval->scored_frames) {
+      f << ns_to_seconds(fe.timestamp_ns - t0) << ',' << fe.candidates << ',' << fe.candidates_on_vehicles << ','
+        << fe.vehicle_boxes;
+      for (double x : fe.estimated_20m) f << ',' << x;
+      for (double x : fe.true_20m) f << ',' << x;
+      f << '\n';
+    }
+    if (!f) return fail("writing --frames-csv '" + frames_csv + "' failed");
+  }
   if (!out.empty()) {
     std::ofstream f(out);
     if (!f) return fail("cannot write --out '" + out + "'");
@@ -295,7 +312,7 @@ int eval_synthetic(const std::string& dir, const std::string& camera_path, doubl
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   std::string culane_pred, culane_gt, ts_pred, ts_gt, types, exp_left, exp_right, synthetic, camera_path, out;
-  std::string lane_config;
+  std::string lane_config, frames_csv;
   std::optional<lane::VehicleMasking> masking;
   bool per_frame = false;
   double warm_up = 0.0;
@@ -335,6 +352,8 @@ int main(int argc, char** argv) {
       if (!value(v) || !(masking = lane::parse_vehicle_masking(v))) {
         return fail("--mask-vehicles needs none or truth (see --help)");
       }
+    } else if (a == "--frames-csv") {
+      if (!value(frames_csv)) return fail("--frames-csv needs a file (see --help)");
     } else if (a == "--lane-config") {
       if (!value(lane_config)) return fail("--lane-config needs a YAML file (see --help)");
     } else if (a == "--out") {
@@ -361,12 +380,12 @@ int main(int argc, char** argv) {
     return fail(
         "choose one mode: --culane-pred/--culane-gt, --tusimple-pred/--tusimple-gt, --types or --synthetic-drive");
   }
-  if (synthetic.empty() && (!camera_path.empty() || !out.empty() || masking || !lane_config.empty())) {
-    return fail("--camera, --mask-vehicles, --lane-config and --out belong to --synthetic-drive");
+  if (synthetic.empty() && (!camera_path.empty() || !out.empty() || masking || !lane_config.empty() || !frames_csv.empty())) {
+    return fail("--camera, --mask-vehicles, --lane-config, --frames-csv and --out belong to --synthetic-drive");
   }
   if (!synthetic.empty()) {
     return eval_synthetic(synthetic, camera_path, warm_up, out, masking.value_or(lane::VehicleMasking::kNone),
-                          lane_config);
+                          lane_config, frames_csv);
   }
   if (!culane_pred.empty() || !culane_gt.empty()) {
     if (culane_pred.empty() || culane_gt.empty()) return fail("CULane needs both --culane-pred and --culane-gt");

@@ -34,6 +34,7 @@ constexpr int kVanishingPointFrames = 15;
 constexpr int kInitialHypotheses = 8;
 constexpr double kBendGain = 1.2;       // a first fit keeps its curvature only with this much more inlier weight
 constexpr double kVpConsensus = 0.02;   // [-] vanishing points closer than this share of the width agree
+constexpr double kMinSlopeSpan = 12.0;  // [m] z extent of an outer boundary's inliers that measures its slope
 constexpr int kConfirmFrames = 5;       // frames a track must last before its lanes refine the vanishing point   // ego-pair hypotheses fitted when no lane is tracked  // frames with an image-based vanishing point before lanes take over
 
 // An outer boundary relative to its ego neighbour: X_outer(z) = X_ego(z) -+ (d + e z).
@@ -79,6 +80,7 @@ class LaneTrackerImpl final : public LaneTracker {
   Status update_camera(const cv::Mat& bgr);
   void find_candidates();
   int remove_vehicle_candidates(const VehicleMask& mask);
+  bool alive(int slot, double now) const { return now - slots_[slot].last_seen <= p_.track.max_coast; }
   bool initialise_ego(double now);
   void track_ego(double now);
   void track_outer(double now);
@@ -464,7 +466,7 @@ void LaneTrackerImpl::track_outer(double now) {
     st.seen_this_frame = false;
     st.fit = BoundaryFit{};
     // Inner boundary must be tracked (seen recently) for its neighbour to be searched.
-    if (now - slots_[inner].last_seen > p_.track.max_coast) {
+    if (!alive(inner, now)) {
       ob.active = false;
       continue;
     }
@@ -514,12 +516,20 @@ void LaneTrackerImpl::track_outer(double now) {
       st.marking.reset();
       st.confidence = 0;
     } else {
-      // Scalar Kalman update of d (random walk); e low-passed.
+      // Scalar Kalman update of d (random walk); e low-passed. A short piece of the boundary (the rest
+      // hidden, e.g. by vehicles) fixes its position where it was seen, not its slope: then only d moves,
+      // so that the measured distance holds at the piece's centre z_c.
       const double r = p_.track.meas_sigma_offset * p_.track.meas_sigma_offset * 2.0;
       const double k = ob.var_d / (ob.var_d + r);
-      ob.d += k * (d_meas - ob.d);
+      if (bf.z_max - bf.z_min >= kMinSlopeSpan) {
+        ob.d += k * (d_meas - ob.d);
+        ob.e += 0.3 * (e_meas - ob.e);
+      } else {
+        const double z_c = 0.5 * (bf.z_min + bf.z_max);
+        const double dist_meas = sign * (bf.x(z_c, C) - inner_model.x(z_c, C));
+        ob.d += k * (dist_meas - ob.e * z_c - ob.d);
+      }
       ob.var_d *= (1 - k);
-      ob.e += 0.3 * (e_meas - ob.e);
     }
     st.fit = bf;
     st.seen_this_frame = true;
@@ -528,7 +538,7 @@ void LaneTrackerImpl::track_outer(double now) {
   for (int side = 0; side < 2; ++side) {
     OuterBoundary& ob = outer_[side];
     ob.var_d = std::min(1.0, ob.var_d + p_.track.sigma_width * p_.track.sigma_width * dt_ * 4.0);
-    if (ob.active && now - slots_[side == 0 ? kLeftLeft : kRightRight].last_seen > p_.track.max_coast) ob.active = false;
+    if (ob.active && !alive(side == 0 ? kLeftLeft : kRightRight, now)) ob.active = false;
   }
 }
 
@@ -780,7 +790,7 @@ Result<LaneFrameOutput> LaneTrackerImpl::process(const cv::Mat& bgr, TimestampNs
     track_outer(now);
     check_lane_change(out);
     // Both ego sides unseen for too long: the lane is lost.
-    if (now - slots_[kLeft].last_seen > p_.track.max_coast && now - slots_[kRight].last_seen > p_.track.max_coast) {
+    if (!alive(kLeft, now) && !alive(kRight, now)) {
       reset_tracks();
       has_time_ = true;
       last_t_ = t;
@@ -790,7 +800,7 @@ Result<LaneFrameOutput> LaneTrackerImpl::process(const cv::Mat& bgr, TimestampNs
 
   if (kf_.initialised()) classify_markings();
   for (int s = 0; s < kSlots; ++s) {
-    if (now - slots_[s].last_seen > p_.track.max_coast) slots_[s].confidence = 0;
+    if (!alive(s, now)) slots_[s].confidence = 0;
   }
   lap("marking");
 

@@ -126,6 +126,20 @@ Result<SyntheticEvaluation> evaluate_synthetic_drive(const drive::Drive& drive, 
     if (abs_seconds(frame.timestamp_ns, t0) < options.warm_up) continue;
     if (!truth) continue;
     ++eval.frames_scored;
+    FrameEvaluation fe;
+    fe.timestamp_ns = frame.timestamp_ns;
+    fe.candidates = out->candidates;
+    fe.candidates_on_vehicles = out->candidates_on_vehicles;
+    fe.vehicle_boxes = static_cast<int>(boxes.size());
+    fe.estimated_20m.fill(std::nan(""));
+    fe.true_20m.fill(std::nan(""));
+    auto slot = [](BoundaryPosition p) {  // -2, -1, 1, 2 -> 0..3
+      const int v = static_cast<int>(p);
+      return v < 0 ? v + 2 : v + 1;
+    };
+    for (const LaneEstimate& e : out->lanes) fe.estimated_20m[slot(e.boundary.position)] = lane_boundary_x(e.boundary, 20.0);
+    for (const LaneBoundary& gt : truth->boundaries) fe.true_20m[slot(gt.position)] = lane_boundary_x(gt, 20.0);
+    if (options.keep_frames) eval.scored_frames.push_back(fe);
 
     for (const LaneBoundary& gt : truth->boundaries) {
       BoundaryAccumulator& a = acc[static_cast<int>(gt.position)];

@@ -48,6 +48,18 @@ struct BoundaryEvaluation {
   double type_right_share() const { return frames_with_truth ? double(frames_type_right) / frames_with_truth : 0.0; }
 };
 
+// One scored frame, for plots and diagnosis (SyntheticEvaluationOptions::keep_frames).
+struct FrameEvaluation {
+  TimestampNs timestamp_ns = 0;    // [ns]
+  int candidates = 0;              // marking candidates found
+  int candidates_on_vehicles = 0;  // ... removed as on a vehicle box
+  int vehicle_boxes = 0;           // boxes given to the tracker
+  // Lateral position at 20 m of each boundary (left of left lane, ego left, ego right, right of right
+  // lane) as estimated and as true [m]; NaN when not reported / not in the truth.
+  std::array<double, 4> estimated_20m{};
+  std::array<double, 4> true_20m{};
+};
+
 struct SyntheticEvaluation {
   int frames = 0;                           // camera frames processed
   std::int64_t candidates = 0;              // marking candidates found over all frames
@@ -58,6 +70,8 @@ struct SyntheticEvaluation {
   // Left to right: left of the left lane, ego left, ego right, right of the right lane; a
   // boundary absent from every ground-truth frame is left out.
   std::vector<BoundaryEvaluation> boundaries;
+
+  std::vector<FrameEvaluation> scored_frames;  // with keep_frames only
 
   const BoundaryEvaluation* find(BoundaryPosition p) const;
 };
@@ -76,6 +90,7 @@ struct SyntheticEvaluationOptions {
   double max_truth_skew = 0.02;  // [s] a frame's ground truth must be this close in time
   double max_can_skew = 0.1;     // [s] the nearest CAN sample must be this close, else no speed is passed
   VehicleMasking mask_vehicles = VehicleMasking::kNone;
+  bool keep_frames = false;           // fill SyntheticEvaluation::scored_frames
   double min_visible_fraction = 0.0;  // [-] with kTruth, a vehicle's box is given when more than this share
                                       // of its silhouette is visible (0: every vehicle not wholly hidden)
 };
