@@ -41,6 +41,8 @@ constexpr const char* kUsage =
     "  --curve-out CSV every point: series,threshold,frames,vehicles,tp,fp,recall,fp_per_frame,mota,motp,idf1,switches\n"
     "  --baseline-out CSV  the dense detection curve (every distinct score as threshold) the matched\n"
     "                  operating points are read from: the least FP/frame reaching each recall\n"
+    "  --fp-levels L   FP/frame levels of the best-recall table (seed Table 5.4), default 0.04,0.08,0.15,0.2,0.5\n"
+    "  --recall-levels L  recall levels of the least-FP/frame table (Table 5.5), default 0.6,0.65,0.7,0.75\n"
     "  --plot PNG      recall vs FP/frame, one curve per series (x axis up to --x-max, default 3);\n"
     "                  the detection series is drawn from its dense curve\n";
 
@@ -100,7 +102,7 @@ double fp_at_recall(const std::vector<detect::CurvePoint>& curve, double recall)
 }  // namespace
 
 int main(int argc, char** argv) {
-  auto args = cli::Args::parse(argc, argv, {{"runs"}, {"curve-out"}, {"baseline-out"}, {"plot"}, {"x-max"}, {"help", false}});
+  auto args = cli::Args::parse(argc, argv, {{"runs"}, {"curve-out"}, {"baseline-out"}, {"plot"}, {"x-max"}, {"fp-levels"}, {"recall-levels"}, {"help", false}});
   if (!args.ok()) return fail(args.status().message());
   if (args->has("help")) {
     std::cout << kUsage;
@@ -205,6 +207,52 @@ int main(int argc, char** argv) {
                       ? (std::to_string(static_cast<int>(std::lround(100.0 * (1.0 - p.counts.fp_per_frame() / base)))) + " %").c_str()
                       : "n/a");
     }
+  }
+
+  // Seed Tables 5.4 / 5.5: each series' best recall at <= an FP/frame, and least FP/frame at >= a
+  // recall, over its points (detection: its dense curve).
+  auto fp_levels = args->list_or("fp-levels", {"0.04", "0.08", "0.15", "0.2", "0.5"});
+  auto recall_levels = args->list_or("recall-levels", {"0.6", "0.65", "0.7", "0.75"});
+  if (!fp_levels.ok()) return fail(fp_levels.status().message());
+  if (!recall_levels.ok()) return fail(recall_levels.status().message());
+  std::map<std::string, std::vector<std::pair<double, double>>> curves;  // series -> (recall, fp/frame)
+  for (const Point& p : points) {
+    if (p.series != "detection" || baseline.empty()) curves[p.series].emplace_back(p.counts.tpr(), p.counts.fp_per_frame());
+  }
+  for (const auto& p : baseline) curves["detection"].emplace_back(p.counts.tpr(), p.counts.fp_per_frame());
+  std::printf("\n| best recall at FP/frame <= |");
+  for (const auto& [name, c] : curves) std::printf(" %s |", name.c_str());
+  std::printf("\n|---|");
+  for (std::size_t i = 0; i < curves.size(); ++i) std::printf("---|");
+  std::printf("\n");
+  for (const std::string& level : *fp_levels) {
+    const double x = std::atof(level.c_str());
+    std::printf("| %s |", level.c_str());
+    for (const auto& [name, c] : curves) {
+      double best = NAN;
+      for (const auto& [r, fp] : c) {
+        if (fp <= x + 1e-12 && !(r <= best)) best = r;
+      }
+      std::printf(" %.3f |", best);
+    }
+    std::printf("\n");
+  }
+  std::printf("\n| least FP/frame at recall >= |");
+  for (const auto& [name, c] : curves) std::printf(" %s |", name.c_str());
+  std::printf("\n|---|");
+  for (std::size_t i = 0; i < curves.size(); ++i) std::printf("---|");
+  std::printf("\n");
+  for (const std::string& level : *recall_levels) {
+    const double y = std::atof(level.c_str());
+    std::printf("| %s |", level.c_str());
+    for (const auto& [name, c] : curves) {
+      double best = NAN;
+      for (const auto& [r, fp] : c) {
+        if (r + 1e-12 >= y && !(fp >= best)) best = fp;
+      }
+      std::printf(" %.3f |", best);
+    }
+    std::printf("\n");
   }
 
   if (auto out = args->get("curve-out")) {
