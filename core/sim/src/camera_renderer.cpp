@@ -294,6 +294,7 @@ cv::Mat CameraRenderer::render(const World& world, std::vector<RenderedVehicle>*
     // The box: every vertex of the six faces clipped in front of the camera, projected.
     double u_min = 1e9, u_max = -1e9, v_min = 1e9, v_max = -1e9;
     bool any = false;
+    std::vector<cv::Point2f> outline;  // every projected vertex; their hull is the silhouette
     const std::array<std::vector<Point3>, 2> caps{
         std::vector<Point3>{corner(-hl, -hw, 0), corner(-hl, hw, 0), corner(hl, hw, 0), corner(hl, -hw, 0)},
         std::vector<Point3>{corner(-hl, -hw, h), corner(-hl, hw, h), corner(hl, hw, h), corner(hl, -hw, h)}};
@@ -302,6 +303,8 @@ cv::Mat CameraRenderer::render(const World& world, std::vector<RenderedVehicle>*
         const auto uv = camera_.project(p.x(), p.y(), p.z());
         if (!uv) continue;
         any = true;
+        outline.emplace_back(static_cast<float>(std::clamp(uv->x(), -1e5, 1e5)),
+                             static_cast<float>(std::clamp(uv->y(), -1e5, 1e5)));
         u_min = std::min(u_min, uv->x());
         u_max = std::max(u_max, uv->x());
         v_min = std::min(v_min, uv->y());
@@ -327,6 +330,16 @@ cv::Mat CameraRenderer::render(const World& world, std::vector<RenderedVehicle>*
     cv::Mat area = silhouette(window);
     out.silhouette_pixels = cv::countNonZero(area);
     area.setTo(0);
+    // Share of the whole silhouette inside the image (a vehicle cut by the image edge is partly
+    // invisible, as in the hand-made boxes of udacity-clips/gt).
+    std::vector<cv::Point2f> hull, inside;
+    cv::convexHull(outline, hull);
+    const std::vector<cv::Point2f> frame{{0.0f, 0.0f}, {static_cast<float>(image.cols), 0.0f},
+                                         {static_cast<float>(image.cols), static_cast<float>(image.rows)},
+                                         {0.0f, static_cast<float>(image.rows)}};
+    const double hull_area = cv::contourArea(hull);
+    const double inside_area = hull.size() >= 3 ? cv::intersectConvexConvex(hull, frame, inside, true) : 0.0;
+    out.in_image_fraction = hull_area > 0.0 ? std::clamp(inside_area / hull_area, 0.0, 1.0) : 0.0;
     boxes[index] = out;
   }
 
@@ -339,8 +352,9 @@ cv::Mat CameraRenderer::render(const World& world, std::vector<RenderedVehicle>*
     for (std::size_t index = 0; index < boxes.size(); ++index) {
       if (!boxes[index]) continue;
       RenderedVehicle& r = *boxes[index];
-      r.box.visible_fraction =
+      const double uncovered =
           r.silhouette_pixels > 0 ? std::min(1.0, static_cast<double>(visible[index + 1]) / r.silhouette_pixels) : 0.0;
+      r.box.visible_fraction = uncovered * r.in_image_fraction;
       rendered->push_back(r);
     }
   }

@@ -94,6 +94,21 @@ TEST(ImageBoxes, PartlyCoveredVehicleHasAnIntermediateFraction) {
   EXPECT_GT(far->box.visible_fraction, 0.3);
 }
 
+TEST(ImageBoxes, VehicleCutByTheImageEdgeCountsThePartOutsideAsHidden) {
+  World world = empty_world(3);
+  add_vehicle(world, 1, world.ego_lane() + 1, 6.0, world.ego().speed);
+  CameraRenderer renderer = renderer_for_boxes();
+  std::vector<RenderedVehicle> rendered;
+  const cv::Mat image = renderer.render(world, &rendered);
+  ASSERT_EQ(rendered.size(), 1u);
+  const RenderedVehicle& r = rendered.front();
+  EXPECT_NEAR(r.box.left_px + r.box.width_px, image.cols, 1e-9) << "the box is clipped at the right edge";
+  EXPECT_LT(r.in_image_fraction, 0.9);
+  EXPECT_GT(r.in_image_fraction, 0.05);
+  // Nothing covers it: what is hidden is what lies outside the image.
+  EXPECT_NEAR(r.box.visible_fraction, r.in_image_fraction, 0.03);
+}
+
 TEST(ImageBoxes, VehiclesBehindTheCameraGetNoBoxAndTheImageIsUnchanged) {
   World world = empty_world(3);
   add_vehicle(world, 1, world.ego_lane(), -20.0, world.ego().speed);

@@ -36,13 +36,13 @@ struct CameraFrame {
 
 // Where a vehicle appears in the camera image as rendered (synthetic drives with a camera): the
 // projection of its 3D box, clipped in front of the camera and to the image, and the share of its
-// silhouette's pixels that nearer vehicles do not cover.
+// silhouette that is seen: not covered by nearer vehicles and not beyond the image edge.
 struct ImageBoxTruth {
   double left_px = 0.0;           // [px] column of the box's left edge, 0 = the image's left edge
   double top_px = 0.0;            // [px] row of the box's top edge, 0 = the image's top edge
   double width_px = 0.0;          // [px] > 0
   double height_px = 0.0;         // [px] > 0
-  double visible_fraction = 1.0;  // [-] in [0, 1]; 0 = hidden behind nearer vehicles
+  double visible_fraction = 1.0;  // [-] in [0, 1]; 0 = hidden behind nearer vehicles or outside the image
 };
 
 // One vehicle of the ground truth, in the ego frame at the frame's timestamp.

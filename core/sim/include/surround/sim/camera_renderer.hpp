@@ -32,13 +32,15 @@ struct CameraRenderParams {
 Status validate(const CameraRenderParams& params);
 
 // A vehicle as drawn in one frame. The box is the projection of the vehicle's 3D box (clipped in
-// front of the camera) clipped to the image; visible_fraction counts, with a per-vehicle label
-// mask drawn in the same painter's order, the pixels of its silhouette that nearer vehicles (and
-// their shadow patches) do not cover.
+// front of the camera) clipped to the image. visible_fraction = in_image_fraction x the share of
+// its in-image silhouette pixels that nearer vehicles (and their shadow patches) do not cover,
+// counted on a per-vehicle label mask drawn in the same painter's order: the part of a vehicle
+// beyond the image edge counts as hidden, as in the hand-made udacity-clips/gt boxes.
 struct RenderedVehicle {
   std::int32_t id = 0;
   drive::ImageBoxTruth box;
-  int silhouette_pixels = 0;  // [px^2] of the unoccluded silhouette inside the image
+  int silhouette_pixels = 0;       // [px^2] of the unoccluded silhouette inside the image
+  double in_image_fraction = 1.0;  // [-] area share of the whole projected silhouette inside the image
 };
 
 class CameraRenderer {
