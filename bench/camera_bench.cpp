@@ -19,6 +19,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <string>
+#include <sys/resource.h>
 #include <vector>
 
 #include "camera_path.hpp"
@@ -52,6 +53,13 @@ std::string load_average() {
   std::string a, b, c;
   in >> a >> b >> c;
   return a + " " + b + " " + c;
+}
+
+// [s] CPU time of all threads of this process: what the work costs without the machine's other load.
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 fs::path data_dir() {
@@ -135,6 +143,8 @@ int main(int argc, char** argv) {
   std::vector<double> total;
   long vehicles = 0;
   bool from_pipeline = false;
+  const double cpu0 = cpu_seconds();
+  const auto wall0 = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < jpegs.size(); ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const cv::Mat bgr = cv::imdecode(jpegs[k], cv::IMREAD_COLOR);
@@ -153,7 +163,11 @@ int main(int argc, char** argv) {
     vehicles += static_cast<long>(out->vehicles.size());
     from_pipeline = out->from_pipeline;
   }
+  const double cpu_ms = 1e3 * (cpu_seconds() - cpu0) / static_cast<double>(jpegs.size());
+  const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall0).count() /
+                         static_cast<double>(jpegs.size());
   std::printf("load average after: %s\n", load_average().c_str());
+  std::printf("whole loop: wall %.2f ms/frame, CPU (all threads) %.2f ms/frame\n", wall_ms, cpu_ms);
   std::printf("| stage | mean ms/frame | p95 ms/frame |\n|---|---|---|\n");
   for (const std::string& s : order) std::printf("| %s | %.2f | %.2f |\n", s.c_str(), mean(ms[s]), percentile(ms[s], 0.95));
   std::printf("| total | %.2f | %.2f |\n", mean(total), percentile(total, 0.95));
