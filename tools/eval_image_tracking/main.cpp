@@ -287,7 +287,7 @@ int main(int argc, char** argv) {
     }
     std::vector<al::Series> list;
     for (auto& [name, s] : series) {
-      std::sort(s.points.begin(), s.points.end(), [](const cv::Point2d& a, const cv::Point2d& b) { return a.x < b.x; });
+      std::sort(s.points.begin(), s.points.end(), [](const cv::Point2d& a, const cv::Point2d& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
       s.colour = colours[list.size() % colours.size()];
       list.push_back(s);
     }
