@@ -195,8 +195,14 @@ void HudRenderer::draw_camera_view(cv::Mat& view, const PerceptionResult& result
   }
 
   // Tracks far to near, so nearer boxes are drawn over farther ones.
+  // A camera-only track of a vehicle drawn below is not drawn again as a 3D box (the panel shows it).
   std::vector<const TrackedObject*> tracks;
-  for (const auto& t : result.tracks) tracks.push_back(&t);
+  for (const auto& t : result.tracks) {
+    if (t.track_id >= fusion::kCameraTrackIdBase &&
+        is_vehicle_track(result, static_cast<std::int32_t>(t.track_id - fusion::kCameraTrackIdBase)))
+      continue;
+    tracks.push_back(&t);
+  }
   std::sort(tracks.begin(), tracks.end(),
             [](const TrackedObject* a, const TrackedObject* b) { return a->position.y() > b->position.y(); });
 

@@ -101,6 +101,32 @@ TEST(HudRenderer, CameraVehiclesAreThickBoxesInTheirLaneColourOverThinDetections
   }
 }
 
+TEST(HudRenderer, ACameraVehiclesOwnTrackIsNotDrawnTwiceInTheCameraView) {
+  HudRenderer hud(HudParams{}, level_camera());
+  const cv::Mat image(480, 704, CV_8UC3, cv::Scalar(90, 90, 90));
+  PerceptionResult r;
+  TrackedObject t = track_ahead(20.0, 0);
+  t.track_id = 0x40000000u + 3u;  // core/fusion's camera-only track of image track 3
+  r.tracks.push_back(t);
+  const cv::Mat as_track = hud.render(image, r);  // no vehicle 3: drawn as a track
+  ImageVehicle v;
+  v.track_id = 3;
+  v.left_px = 10;
+  v.top_px = 10;
+  v.width_px = 20;
+  v.height_px = 20;
+  v.lane_index = 0;
+  r.vehicles.push_back(v);
+  const cv::Mat as_vehicle = hud.render(image, r);
+  const auto rear = hud.camera_pixel(0.0, 20.0 - t.length / 2, 0.0, image.size());
+  ASSERT_TRUE(rear.has_value());
+  EXPECT_EQ(pixel(as_track, *rear), as_vec(lane_color(0)));
+  EXPECT_EQ(pixel(as_vehicle, *rear), pixel(image, {0, 0}));  // no 3D box over the road
+  // The panel still shows it.
+  const cv::Point2d in_panel = hud.panel_pixel(0.0, 20.0, image.size());
+  EXPECT_EQ(pixel(as_vehicle, in_panel), pixel(as_track, in_panel));
+}
+
 TEST(HudRenderer, TrackAheadIsDrawnInItsLaneColourInCameraViewAndPanel) {
   HudRenderer hud(HudParams{}, level_camera());
   const cv::Mat image(480, 704, CV_8UC3, cv::Scalar(100, 100, 100));
