@@ -511,8 +511,12 @@ void LaneTrackerImpl::track_outer(double now) {
     const double d_meas = sign * (bf.a - inner_model.a);
     const double e_meas = sign * (bf.b - inner_model.b);
     if (d_meas < p_.track.min_lane_width || d_meas > p_.track.max_lane_width || std::abs(e_meas) > 0.1) continue;
+    const bool slope_seen = bf.z_max - bf.z_min >= kMinSlopeSpan;
     if (!ob.active) {
-      ob = OuterBoundary{true, d_meas, e_meas, 0.05};
+      // A short first piece says where the boundary is, not its slope: parallel to the inner one.
+      const double z_c = 0.5 * (bf.z_min + bf.z_max);
+      ob = slope_seen ? OuterBoundary{true, d_meas, e_meas, 0.05}
+                      : OuterBoundary{true, sign * (bf.x(z_c, C) - inner_model.x(z_c, C)), 0.0, 0.05};
       st.marking.reset();
       st.confidence = 0;
     } else {
@@ -521,7 +525,7 @@ void LaneTrackerImpl::track_outer(double now) {
       // so that the measured distance holds at the piece's centre z_c.
       const double r = p_.track.meas_sigma_offset * p_.track.meas_sigma_offset * 2.0;
       const double k = ob.var_d / (ob.var_d + r);
-      if (bf.z_max - bf.z_min >= kMinSlopeSpan) {
+      if (slope_seen) {
         ob.d += k * (d_meas - ob.d);
         ob.e += 0.3 * (e_meas - ob.e);
       } else {
