@@ -4,6 +4,8 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
+#include <string>
 #include <unordered_map>
 
 #include "surround/tracking/assignment.hpp"
@@ -72,6 +74,28 @@ std::vector<int> match_frame(const DistanceFrame& f,
 }
 
 }  // namespace
+
+Status validate(const std::vector<DistanceFrame>& frames) {
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const DistanceFrame& f = frames[k];
+    const std::string at = "distance frame " + std::to_string(k) + ": ";
+    if (f.distance.rows() != static_cast<Eigen::Index>(f.truth_ids.size()) ||
+        f.distance.cols() != static_cast<Eigen::Index>(f.track_ids.size())) {
+      return invalid_argument(at + "distance is " + std::to_string(f.distance.rows()) + " x " +
+                              std::to_string(f.distance.cols()) + ", expected truth x tracks = " +
+                              std::to_string(f.truth_ids.size()) + " x " + std::to_string(f.track_ids.size()));
+    }
+    if (!f.track_ignored_if_unmatched.empty() && f.track_ignored_if_unmatched.size() != f.track_ids.size()) {
+      return invalid_argument(at + "track_ignored_if_unmatched has " + std::to_string(f.track_ignored_if_unmatched.size()) +
+                              " entries for " + std::to_string(f.track_ids.size()) + " tracks");
+    }
+    std::set<std::int64_t> seen;
+    for (std::int64_t id : f.truth_ids) {
+      if (!seen.insert(id).second) return invalid_argument(at + "truth id " + std::to_string(id) + " appears twice");
+    }
+  }
+  return Status::ok_status();
+}
 
 IdentityMetrics evaluate_identity(const std::vector<DistanceFrame>& frames) {
   // Dense indices for the ids, detections per id, and co-occurrence counts (frames where the pair

@@ -113,6 +113,18 @@ TEST(EvaluateIdentity, IgnoredUnmatchableTracksDoNotCountAsIdentityFalsePositive
   EXPECT_EQ(s.identity.idf1, 1.0);
 }
 
+TEST(EvaluateDistances, ValidateNamesTheFrameAndTheMismatch) {
+  EXPECT_TRUE(validate(readme_example()).ok());
+  auto frames = readme_example();
+  frames[1].distance.resize(1, 1);
+  const Status wrong_size = validate(frames);
+  EXPECT_FALSE(wrong_size.ok());
+  EXPECT_NE(wrong_size.message().find("distance frame 1"), std::string::npos);
+  frames = readme_example();
+  frames[2].truth_ids = {1, 1};
+  EXPECT_NE(validate(frames).message().find("truth id 1 appears twice"), std::string::npos);
+}
+
 TEST(EvaluateDistances, RatiosAreNanWithoutGroundTruthOrTracks) {
   const MotSummary s = evaluate_distances({DistanceFrame{}});
   EXPECT_TRUE(std::isnan(s.mota));

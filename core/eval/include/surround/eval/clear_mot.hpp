@@ -15,6 +15,8 @@
 #include <utility>
 #include <vector>
 
+#include "surround/common/status.hpp"
+
 namespace surround::eval {
 
 // One frame: the truth objects and tracks present and every pair's distance (any unit; NaN or
@@ -62,7 +64,12 @@ struct MotSummary {
   std::vector<std::vector<std::pair<int, int>>> matched_pairs;
 };
 
-// CLEAR-MOT per frame: a truth object keeps the track it was matched to in the previous frame while
+// OK, or INVALID_ARGUMENT naming the first frame (0-based) whose distance matrix is not
+// truth_ids.size() x track_ids.size(), whose track_ignored_if_unmatched is neither empty nor one per
+// track, or that lists a truth id twice (track ids may repeat: that is a tracker bug to be scored).
+Status validate(const std::vector<DistanceFrame>& frames);
+
+// CLEAR-MOT per frame (frames must pass validate): a truth object keeps the track it was matched to in the previous frame while
 // their distance is finite (the first unmatched track with that id); the remaining pairs are matched
 // by an optimal assignment minimising the total distance. Identity switches count against the last
 // matched track id over all earlier frames. Ratios with a zero denominator are NaN.
