@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <random>
 
 #include "surround/fusion/vehicle_fusion.hpp"
 #include "surround/sim/camera_renderer.hpp"
@@ -28,7 +29,11 @@ struct Counts {
   int ego_lane_changes = 0;
   int index_changes = 0, truth_changes = 0;  // per matched vehicle, frame to frame
   std::vector<double> range_errors;          // [m] |placed z - true rear z|, relative
+  int fused = 0, fused_right = 0;            // vehicles fused with a radar track, with the right one
+  int fusable = 0;                           // matched vehicles whose true vehicle had a radar track
 };
+
+constexpr std::uint32_t kRadarIdOffset = 1000;  // radar track id = true id + this
 
 Counts run_drive(const std::string& preset, std::uint64_t seed, double seconds) {
   auto config = sim::preset(preset, seed);
@@ -48,6 +53,8 @@ Counts run_drive(const std::string& preset, std::uint64_t seed, double seconds) 
   const int steps_per_frame = static_cast<int>(std::lround(1.0 / (kFrameRate * config->step)));
   const int frames = static_cast<int>(seconds * kFrameRate);
   std::optional<int> ego_lane;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, 0.3);  // [m]
   std::map<std::int32_t, std::pair<int, int>> last;  // image id -> (reported, true) lane
   for (int f = 0; f < frames; ++f) {
     // The ego changes lane: left a third of the way in, back right at two thirds.
@@ -86,7 +93,19 @@ Counts run_drive(const std::string& preset, std::uint64_t seed, double seconds) 
     ego_lane = truth.ego.lane;
     in.ego_speed = truth.ego.speed;
     in.ego_yaw_rate = truth.ego.yaw_rate;
+    // Radar tracks: every true vehicle within 80 m, centre with 0.3 m noise (x and z).
     std::vector<TrackedObject> objects;
+    for (const auto& t : truth.vehicles) {
+      if (t.position.norm() > 80.0) continue;
+      TrackedObject o;
+      o.track_id = static_cast<std::uint32_t>(t.id) + kRadarIdOffset;
+      o.position = t.position + Eigen::Vector2d(noise(rng), noise(rng));
+      o.heading = t.heading;
+      o.length = t.length;
+      o.width = t.width;
+      o.confirmed = true;
+      objects.push_back(o);
+    }
     auto out = (*fusion)->process(in, objects);
     EXPECT_TRUE(out.ok()) << out.status().to_string();
     for (const ImageVehicle& v : out->vehicles) {
@@ -108,6 +127,11 @@ Counts run_drive(const std::string& preset, std::uint64_t seed, double seconds) 
         c.right += v.lane_index == best->lane_index;
       }
       c.range_errors.push_back(std::abs(v.ground_position.y() - rear_z) / rear_z);
+      c.fusable += best->position.norm() <= 80.0;
+      if (v.fused_track_id >= 0) {
+        ++c.fused;
+        c.fused_right += v.fused_track_id == best->id + kRadarIdOffset;
+      }
       auto it = last.find(v.track_id);
       if (it != last.end()) {
         c.index_changes += it->second.first != v.lane_index;
@@ -132,7 +156,11 @@ TEST(FusionScenario, LaneIndicesOfSimulatedTrafficMatchTheTruth) {
               "relative range error median %.3f p90 %.3f, ego lane changes %d, index changes %d (truth %d)\n",
               c.compared, accuracy, c.unknown, median_range_error, p90_range_error, c.ego_lane_changes,
               c.index_changes, c.truth_changes);
+  std::printf("fusion with noisy radar tracks of every vehicle within 80 m: %d of %d fused, %d with the right track\n",
+              c.fused, c.fusable, c.fused_right);
   EXPECT_GE(accuracy, 0.9);
+  EXPECT_GE(static_cast<double>(c.fused) / c.fusable, 0.9);
+  EXPECT_GE(static_cast<double>(c.fused_right) / c.fused, 0.95);
   EXPECT_LE(median_range_error, 0.1);
   EXPECT_LE(c.index_changes, c.truth_changes + 5);  // hysteresis: no flicker beyond the real changes
 }
