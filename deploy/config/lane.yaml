@@ -64,3 +64,9 @@ lane:
     min_confidence: 0.3        # boundaries below this confidence are not reported, range [0, 1]
     polyline_z_max: 80.0       # [m] the image polyline runs up to this distance, range [5, 500]
     polyline_step: 1.0         # [m] largest spacing of polyline points on the ground, range [0.05, 20]
+  # Seed 5.4.1: marking candidates on tracked vehicles (the pipeline passes the last frame's camera
+  # vehicles when pipeline.lane_vehicle_mask is on) are removed before the road model fit
+  vehicle_mask:
+    marking_size_px: 5.0       # [px] n: a candidate mapped into the image (Eq. 5.7) is an n x n box there, range [1, 100]
+    box_margin_px: 0.0         # [px] vehicle boxes grow by this on every side first, range [0, 200]
+    mask_ridge: false          # also zero the ridge image under the boxes (marking types ignore vehicles)
