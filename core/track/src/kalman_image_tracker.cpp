@@ -78,7 +78,13 @@ class KalmanImageTracker final : public ImageTracker {
     std::vector<KalmanTrack> kept;
     kept.reserve(tracks_.size() + detections.size());
     for (std::size_t t = 0; t < tracks_.size(); ++t) {
-      if (track_matched[t] || internal::record_miss(tracks_[t].lifecycle, params_.max_missed_frames)) {
+      if (track_matched[t]) {
+        kept.push_back(tracks_[t]);
+        continue;
+      }
+      // A coasting box that collapsed (its width or height rate drove the size to ~0) is no vehicle.
+      const bool collapsed = tracks_[t].V(2) < internal::kMinimumBoxSizePx || tracks_[t].V(3) < internal::kMinimumBoxSizePx;
+      if (internal::record_miss(tracks_[t].lifecycle, params_.max_missed_frames) && !collapsed) {
         kept.push_back(tracks_[t]);
       }
     }

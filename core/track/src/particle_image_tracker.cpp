@@ -27,7 +27,6 @@
 namespace surround::track {
 namespace {
 
-constexpr double kMinimumBoxSizePx = 1.0;  // [px] particles never shrink below this
 
 struct VehicleEstimate {
   internal::TrackLifecycle lifecycle;
@@ -179,8 +178,8 @@ class CondensationImageTracker final : public ParticleImageTracker {
         Particle p;
         p.center_u_px = z.box.center_u() + gaussian(spread);
         p.center_v_px = z.box.center_v() + gaussian(spread);
-        p.width_px = std::max(kMinimumBoxSizePx, z.box.width_px + gaussian(spread));
-        p.height_px = std::max(kMinimumBoxSizePx, z.box.height_px + gaussian(spread));
+        p.width_px = std::max(internal::kMinimumBoxSizePx, z.box.width_px + gaussian(spread));
+        p.height_px = std::max(internal::kMinimumBoxSizePx, z.box.height_px + gaussian(spread));
         p.velocity_u_px_per_s = owner->mean.velocity_u_px_per_s + gaussian(params_.particle_velocity_noise_px_per_s);
         p.velocity_v_px_per_s = owner->mean.velocity_v_px_per_s + gaussian(params_.particle_velocity_noise_px_per_s);
         p.track_id = z.track_id;
@@ -197,8 +196,8 @@ class CondensationImageTracker final : public ParticleImageTracker {
     for (Particle& p : particles_) {
       p.center_u_px += p.velocity_u_px_per_s * dt_s + gaussian(params_.particle_position_noise_px);
       p.center_v_px += p.velocity_v_px_per_s * dt_s + gaussian(params_.particle_position_noise_px);
-      p.width_px = std::max(kMinimumBoxSizePx, p.width_px + gaussian(params_.particle_size_noise_px));
-      p.height_px = std::max(kMinimumBoxSizePx, p.height_px + gaussian(params_.particle_size_noise_px));
+      p.width_px = std::max(internal::kMinimumBoxSizePx, p.width_px + gaussian(params_.particle_size_noise_px));
+      p.height_px = std::max(internal::kMinimumBoxSizePx, p.height_px + gaussian(params_.particle_size_noise_px));
       p.velocity_u_px_per_s += gaussian(params_.particle_velocity_noise_px_per_s);
       p.velocity_v_px_per_s += gaussian(params_.particle_velocity_noise_px_per_s);
     }

@@ -12,6 +12,10 @@
 
 namespace surround::track::internal {
 
+// [px] no box is reported narrower or lower than this: a track whose coasting prediction shrinks
+// below it (a vehicle leaving the image, a box collapsing) is dropped.
+constexpr double kMinimumBoxSizePx = 1.0;
+
 struct Box {
   double left_px = 0, top_px = 0, width_px = 0, height_px = 0;
   double center_u() const { return left_px + 0.5 * width_px; }

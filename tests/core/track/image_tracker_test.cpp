@@ -162,6 +162,28 @@ TEST_P(BothTrackers, DropsAConfirmedTrackAfterMaxMissedFrames) {
   }
 }
 
+TEST_P(BothTrackers, AShrinkingBoxThatStopsBeingDetectedNeverReportsANonPositiveSize) {
+  // A car leaving the image: its box narrows by 15 px a frame (450 px/s), then detections stop.
+  // Coasting on that rate, the prediction would reach a negative width within two frames.
+  ImageTrackerParams p = params();
+  p.max_missed_frames = 30;
+  auto tracker = make(p);
+  ASSERT_NE(tracker, nullptr);
+  int frame = 0;
+  for (; frame < 8; ++frame) {
+    const double width = 130.0 - 15.0 * frame;
+    ASSERT_TRUE(tracker->update({box(600 - width, 200, width, 60)}, frame * kFrameStepS).ok());
+  }
+  for (int miss = 0; miss < 30; ++miss, ++frame) {
+    auto tracks = tracker->update({}, frame * kFrameStepS);
+    ASSERT_TRUE(tracks.ok()) << tracks.status().to_string();
+    for (const ImageTrack& t : *tracks) {
+      EXPECT_GE(t.width_px, 1.0) << "miss " << miss;
+      EXPECT_GE(t.height_px, 1.0) << "miss " << miss;
+    }
+  }
+}
+
 TEST_P(BothTrackers, TwoCarsFarApartKeepTwoDistinctConfirmedTracks) {
   auto tracker = make(params());
   ASSERT_NE(tracker, nullptr);
