@@ -62,6 +62,9 @@ constexpr const char* kUsage =
     "  --parts-per-frame N    false positives on parts of vehicles (0 < IoU < 0.3) kept per frame and\n"
     "                         round, default 60\n"
     "  --random-per-frame N   random vehicle-free windows per mining frame, default 30\n"
+    "  --mining-max-iou F     a scanned window is a false positive when its box overlaps every vehicle\n"
+    "                         box by IoU < F, (0, 0.5], default 0.3 (0.5 = every window the IoU > 0.5\n"
+    "                         evaluation would count as a false positive)\n"
     "  --no-box-calibration   keep the detection box = the window\n"
     "  --seed S               default 1\n"
     "Synthetic drives (instead of every real set above; --data is then not needed):\n"
@@ -94,6 +97,7 @@ struct Options {
   double c = 1.0, positive_weight = 1.0, mining_margin = 16, truncate_share = 0.25;
   unsigned seed = 1;
   bool mining_horizon_given = false;
+  double mining_max_iou = 0.3;
   std::vector<std::string> synthetic_drives;  // empty = the real data sets
   int synthetic_frame_step = 5, synthetic_mining_step = 25;
   double min_visible = 0.7, min_height_px = 24.0, context = 0.0;
@@ -148,6 +152,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     else if (a == "--synthetic-mining-step") r = integer(o.synthetic_mining_step, 1, 100000);
     else if (a == "--min-visible") { if (!is_num || num < 0 || num > 1) return fail("--min-visible must be in [0, 1]"); o.min_visible = num; }
     else if (a == "--min-height") { if (!is_num || num < 1) return fail("--min-height must be >= 1 px"); o.min_height_px = num; }
+    else if (a == "--mining-max-iou") { if (!is_num || num <= 0 || num > 0.5) return fail("--mining-max-iou must be in (0, 0.5]"); o.mining_max_iou = num; }
     else if (a == "--context") { if (!is_num || num < 0 || num >= 1) return fail("--context must be in [0, 1)"); o.context = num; }
     else if (a == "--cell-size") r = integer(o.hog.cell_size_px, 2, 64);
     else if (a == "--orientation-bins") r = integer(o.hog.orientation_bins, 2, 18);
@@ -244,7 +249,7 @@ double iou(const cv::Rect2d& a, const cv::Rect2d& b) {
 }
 
 // Windows of the model's scan on a mining frame whose detection box overlaps every vehicle box by
-// IoU < 0.3: the false positives, on the background and on parts of vehicles (0 < IoU < 0.3).
+// IoU < --mining-max-iou (0.3): the false positives, on the background and on parts of vehicles.
 std::vector<ScoredWindow> false_positives(const HogSvmModel& m, const MiningFrame& f, const Options& o) {
   DetectOptions opt;
   opt.search_region = below_horizon(o.mining_horizon, f.image.size());
@@ -257,7 +262,7 @@ std::vector<ScoredWindow> false_positives(const HogSvmModel& m, const MiningFram
     const cv::Rect2d box = calibrated_box(w.window_px, m.box, f.image.size());
     double best = 0;
     for (const auto& b : f.boxes) best = std::max(best, iou(box, b.box_px));
-    if (best >= 0.3) continue;
+    if (best >= o.mining_max_iou) continue;
     (best > 0 ? parts : background).push_back(w);
   }
   // Best first, spread (no two kept windows overlap by IoU > 0.5), a quota for each kind.
@@ -643,7 +648,9 @@ int main(int argc, char** argv) {
 
   std::ostringstream prov;
   if (!o.synthetic_drives.empty()) {
-    prov << "surround-train-hog --synthetic-drives (" << o.synthetic_drives.size() << " entries), window "
+    prov << "surround-train-hog --synthetic-drives";
+    for (const auto& d : o.synthetic_drives) prov << " " << d;
+    prov << " (every " << o.validation_every << "th drive held out), mining max IoU " << o.mining_max_iou << ", window "
          << hog.window_px.width << "x" << hog.window_px.height << ", cell " << hog.cell_size_px << ", "
          << hog.orientation_bins << " bins, positives visible >= " << o.min_visible << " and >= " << o.min_height_px
          << " px tall every " << o.synthetic_frame_step << "th frame, mining every " << o.synthetic_mining_step
