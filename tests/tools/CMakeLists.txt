@@ -1,1 +1,2 @@
 surround_test(cli_args_test SOURCES cli_args_test.cpp DEPS surround_cli)
+surround_test(tool_support_test SOURCES tool_support_test.cpp DEPS surround_tool_common)

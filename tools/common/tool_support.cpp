@@ -53,7 +53,8 @@ Result<std::string> default_model_path(const char* argv0, const std::string& nam
 Result<std::set<int>> read_frame_list(const std::string& arg) {
   std::string text;
   std::string origin = "--frames";
-  if (fs::is_regular_file(arg)) {
+  std::error_code ec;  // a long list is no valid file name: the non-throwing check says "no file"
+  if (fs::is_regular_file(arg, ec)) {
     std::ifstream in(arg);
     std::stringstream ss;
     ss << in.rdbuf();
