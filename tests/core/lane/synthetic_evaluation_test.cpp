@@ -33,15 +33,17 @@ class TempDir {
   fs::path path_;
 };
 
-// One seeded 5 s free-flow drive, rendered once for every test of the suite.
-class SyntheticFreeFlow : public ::testing::Test {
+// A seeded drive of one preset, rendered once for every test of a suite (Drive names the preset,
+// seed and duration).
+template <typename Drive>
+class RenderedDrive : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new TempDir("surround-lane-synthetic");
-    auto config = sim::preset("free-flow", 1);
+    dir_ = new TempDir(std::string("surround-lane-synthetic-") + Drive::kPreset);
+    auto config = sim::preset(Drive::kPreset, Drive::kSeed);
     ASSERT_TRUE(config.ok()) << config.status().to_string();
     sim::DriveOptions options;
-    options.duration = 5.0;  // [s]
+    options.duration = Drive::kDuration;  // [s]
     auto summary = sim::write_drive(*config, options, dir_->drive_dir());
     ASSERT_TRUE(summary.ok()) << summary.status().to_string();
     auto drive = drive::read_drive(dir_->drive_dir());
@@ -54,12 +56,17 @@ class SyntheticFreeFlow : public ::testing::Test {
     drive_ = nullptr;
     dir_ = nullptr;
   }
-  static TempDir* dir_;
-  static drive::Drive* drive_;
+  static inline TempDir* dir_ = nullptr;
+  static inline drive::Drive* drive_ = nullptr;
 };
 
-TempDir* SyntheticFreeFlow::dir_ = nullptr;
-drive::Drive* SyntheticFreeFlow::drive_ = nullptr;
+// One seeded 5 s free-flow drive.
+struct FreeFlowDrive {
+  static constexpr const char* kPreset = "free-flow";
+  static constexpr std::uint64_t kSeed = 1;
+  static constexpr double kDuration = 5.0;  // [s]
+};
+using SyntheticFreeFlow = RenderedDrive<FreeFlowDrive>;
 
 TEST_F(SyntheticFreeFlow, EgoBoundariesWithinTenCentimetresAtTwentyMetres) {
   ASSERT_NE(drive_, nullptr);
@@ -101,32 +108,12 @@ TEST_F(SyntheticFreeFlow, SameDriveGivesSameFigures) {
 }
 
 // One seeded 3 s dense drive (vehicles in every lane, with ground-truth image boxes).
-class SyntheticDense : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    dir_ = new TempDir("surround-lane-synthetic-dense");
-    auto config = sim::preset("dense", 3);
-    ASSERT_TRUE(config.ok()) << config.status().to_string();
-    sim::DriveOptions options;
-    options.duration = 3.0;  // [s]
-    auto summary = sim::write_drive(*config, options, dir_->drive_dir());
-    ASSERT_TRUE(summary.ok()) << summary.status().to_string();
-    auto drive = drive::read_drive(dir_->drive_dir());
-    ASSERT_TRUE(drive.ok()) << drive.status().to_string();
-    drive_ = new drive::Drive(std::move(*drive));
-  }
-  static void TearDownTestSuite() {
-    delete drive_;
-    delete dir_;
-    drive_ = nullptr;
-    dir_ = nullptr;
-  }
-  static TempDir* dir_;
-  static drive::Drive* drive_;
+struct DenseDrive {
+  static constexpr const char* kPreset = "dense";
+  static constexpr std::uint64_t kSeed = 3;
+  static constexpr double kDuration = 3.0;  // [s]
 };
-
-TempDir* SyntheticDense::dir_ = nullptr;
-drive::Drive* SyntheticDense::drive_ = nullptr;
+using SyntheticDense = RenderedDrive<DenseDrive>;
 
 TEST_F(SyntheticDense, TruthMaskingGivesTheBoxesAndRemovesCandidatesOnVehicles) {
   ASSERT_NE(drive_, nullptr);
