@@ -37,6 +37,8 @@ constexpr const char* kUsage =
     "  --no-lane-mask         do not remove lane markings under tracked vehicles (seed 5.4.1)\n"
     "  --no-fusion            no camera/radar fusion and no camera-only tracks\n"
     "  --warm-up SEC          seconds processed but not scored, default 1\n"
+    "  --min-visible F        a truth box must be found when at least this visible, default 0.5\n"
+    "  --min-height PX        ... and at least this tall [px], default 20 (others: don't care)\n"
     "  --out FILE.json        also write the report here\n"
     "  --help                 this text\n";
 
@@ -50,7 +52,7 @@ int fail(const std::string& m) {
 int main(int argc, char** argv) {
   auto args = cli::Args::parse(argc, argv,
                                {{"drive"}, {"model"}, {"config"}, {"score-threshold"}, {"tracker"}, {"out"},
-                                {"warm-up"}, {"no-lane-mask", false}, {"no-fusion", false}, {"help", false}});
+                                {"warm-up"}, {"min-visible"}, {"min-height"}, {"no-lane-mask", false}, {"no-fusion", false}, {"help", false}});
   if (!args.ok()) return fail(args.status().message());
   if (args->has("help")) {
     std::cout << kUsage;
@@ -81,11 +83,15 @@ int main(int argc, char** argv) {
   }
   auto threshold = args->number_or("score-threshold", options.pipeline.detection_score_threshold, 0.0, 1.0);
   auto warm_up = args->number_or("warm-up", options.warm_up, 0.0, 3600.0);
-  for (const Status& s : {threshold.status(), warm_up.status()}) {
+  auto min_visible = args->number_or("min-visible", options.min_visible_fraction, 0.0, 1.0);
+  auto min_height = args->number_or("min-height", options.min_height_px, 0.0, 10000.0);
+  for (const Status& s : {threshold.status(), warm_up.status(), min_visible.status(), min_height.status()}) {
     if (!s.ok()) return fail(s.message());
   }
   options.pipeline.detection_score_threshold = *threshold;
   options.warm_up = *warm_up;
+  options.min_visible_fraction = *min_visible;
+  options.min_height_px = *min_height;
   if (auto tracker = args->get("tracker")) {
     if (*tracker != "kalman" && *tracker != "particle") return fail("--tracker must be kalman or particle, got '" + *tracker + "'");
     options.pipeline.image_tracker.method = *tracker;
