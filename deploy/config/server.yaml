@@ -34,8 +34,8 @@ pipeline:
 fusion:
   horizon_margin_px: 2.0        # [px] a box's bottom edge must be this far below the horizon (5.4.2); [0, 200]
   enable_size_gate: true        # our extension: the box's bottom edge on the ground must be a vehicle's width
-  min_vehicle_width: 1.2        # [m] narrower boxes are dropped (poles, signs); [0.1, 10]
-  max_vehicle_width: 3.5        # [m] wider boxes are dropped (two cars in one box); [0.1, 10], >= min
+  min_vehicle_width: 1.0        # [m] narrower boxes are dropped (poles, signs); [0.1, 10]
+  max_vehicle_width: 5.0        # [m] wider boxes are dropped (two cars in one box); [0.1, 10], >= min
   nominal_lane_width: 3.7       # [m] lane width when only one boundary is tracked; [2, 6]
   max_extrapolated_lanes: 1     # [lanes] indexed beyond the outermost tracked boundary; [0, 2]
   max_lane_range: 80.0          # [m] farther vehicles get no lane index; [1, 300]

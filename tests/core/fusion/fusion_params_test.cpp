@@ -20,7 +20,7 @@ TEST(FusionParams, BadValuesAreInvalidArgumentNamingTheKey) {
   EXPECT_NE(created.status().message().find("fusion.gate_lateral"), std::string::npos);
 
   p = {};
-  p.max_vehicle_width = 1.0;  // below min_vehicle_width
+  p.max_vehicle_width = 0.9;  // below min_vehicle_width
   s = validate(p);
   EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
   EXPECT_NE(s.message().find("fusion.max_vehicle_width"), std::string::npos) << s.message();

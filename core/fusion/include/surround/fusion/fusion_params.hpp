@@ -16,8 +16,8 @@ struct FusionParams {
   // the placed distance must be a plausible vehicle width. The upper bound leaves room for trucks
   // (2.55 m), mirrors and the margin detector windows keep around a vehicle.
   bool enable_size_gate = true;
-  double min_vehicle_width = 1.2;  // [m] in [0.1, 10]
-  double max_vehicle_width = 3.5;  // [m] in [0.1, 10], >= min_vehicle_width
+  double min_vehicle_width = 1.0;  // [m] in [0.1, 10]
+  double max_vehicle_width = 5.0;  // [m] in [0.1, 10], >= min_vehicle_width (a side-and-rear view of a truck beside the ego)
 
   // Lane-level localization (seed 5.4.3, xi of Eq. 5.9 extended to -2..2).
   double nominal_lane_width = 3.7;  // [m] in [2, 6]; lane width when only one boundary is tracked
