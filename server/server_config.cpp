@@ -34,52 +34,9 @@ Result<ServerConfig> from_reader(ConfigReader& cfg, const std::string& path) {
   if (!pipeline.ok()) return pipeline.status();
   out.pipeline = *pipeline;
   SURROUND_RETURN_IF_ERROR(cfg.finish());
-  // pipeline.tracker_config and pipeline.lane_config name further files (relative to this one)
-  // holding the `tracker` and `lane` sections.
-  auto resolve = [&](const std::string& file) {
-    std::filesystem::path fp(file);
-    return (fp.is_relative() ? std::filesystem::path(path).parent_path() / fp : fp).string();
-  };
-  std::string tracker_file, lane_file;
-  cfg.section("pipeline").read("tracker_config", tracker_file);
-  cfg.section("pipeline").read("lane_config", lane_file);
-  if (!tracker_file.empty()) {
-    auto tcfg = ConfigReader::from_file(resolve(tracker_file));
-    if (!tcfg.ok()) return tcfg.status().with_context(path + ": pipeline.tracker_config");
-    auto tracker = tracking::load_tracker_params(tcfg->section("tracker"));
-    if (!tracker.ok()) return tracker.status();
-    SURROUND_RETURN_IF_ERROR(tcfg->finish());
-    out.pipeline.tracker = *tracker;
-  }
-  std::string dpdm_file, lcm_file;
-  cfg.section("pipeline").read("dpdm_config", dpdm_file);
-  cfg.section("pipeline").read("lcm_config", lcm_file);
-  if (!dpdm_file.empty()) {
-    auto dcfg = ConfigReader::from_file(resolve(dpdm_file));
-    if (!dcfg.ok()) return dcfg.status().with_context(path + ": pipeline.dpdm_config");
-    auto map = dpdm::load_dpdm_params(dcfg->section("dpdm"));
-    if (!map.ok()) return map.status();
-    SURROUND_RETURN_IF_ERROR(dcfg->finish());
-    out.pipeline.map = *map;
-  }
-  if (!lcm_file.empty()) {
-    auto rcfg = ConfigReader::from_file(resolve(lcm_file));
-    if (!rcfg.ok()) return rcfg.status().with_context(path + ": pipeline.lcm_config");
-    auto rec = lcm::load_lcm_params(rcfg->section("lcm"));
-    if (!rec.ok()) return rec.status();
-    SURROUND_RETURN_IF_ERROR(rcfg->finish());
-    out.pipeline.recommender = *rec;
-  }
-  if (!lane_file.empty()) {
-    auto lcfg = ConfigReader::from_file(resolve(lane_file));
-    if (!lcfg.ok()) return lcfg.status().with_context(path + ": pipeline.lane_config");
-    auto lanes = lane::load_lane_params(lcfg->section("lane"));
-    if (!lanes.ok()) return lanes.status();
-    SURROUND_RETURN_IF_ERROR(lcfg->finish());
-    out.pipeline.lanes = *lanes;
-  }
-  // pipeline.detection_model, like the other files, is relative to this one.
-  if (!out.pipeline.detection_model.empty()) out.pipeline.detection_model = resolve(out.pipeline.detection_model);
+  // pipeline.tracker_config, lane_config, dpdm_config, lcm_config and detection_model name further
+  // files, relative to this one.
+  SURROUND_RETURN_IF_ERROR(pipeline::load_pipeline_files(cfg, path, out.pipeline));
   if (out.pipeline.enable_detection && !std::filesystem::is_regular_file(out.pipeline.detection_model)) {
     return not_found(path + ": pipeline.detection_model = '" + out.pipeline.detection_model +
                      "' is not a file (a path relative to this config file, or set enable_detection: false)");

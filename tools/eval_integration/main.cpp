@@ -5,7 +5,6 @@
 //   surround-sim --preset dense --seed 100 --duration 60 --out /tmp/dense-100
 //   surround-eval-integration --drive /tmp/dense-100 --model models/hog_svm_synthetic.yml --out /tmp/int.json
 //   surround-eval-integration --drive /tmp/dense-100 --model models/hog_svm_synthetic.yml --no-lane-mask
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -15,7 +14,6 @@
 #include "surround/fusion_eval/evaluation.hpp"
 #include "tool_support.hpp"
 
-namespace fs = std::filesystem;
 using namespace surround;
 
 namespace {
@@ -68,9 +66,9 @@ int main(int argc, char** argv) {
     auto params = pipeline::load_pipeline_params(*cfg);
     if (!params.ok()) return fail("--config '" + *config + "': " + params.status().message());
     options.pipeline = *params;
-    const fs::path model(options.pipeline.detection_model);
-    if (!options.pipeline.detection_model.empty() && model.is_relative()) {
-      options.pipeline.detection_model = (fs::path(*config).parent_path() / model).lexically_normal().string();
+    // The files it names (lane_config, tracker_config, ..., detection_model), relative to it.
+    if (const Status s = pipeline::load_pipeline_files(*cfg, *config, options.pipeline); !s.ok()) {
+      return fail("--config '" + *config + "': " + s.message());
     }
   }
   options.pipeline.enable_detection = true;

@@ -48,28 +48,14 @@ int fail(const std::string& m, int code = 2) {
   return code;
 }
 
-// Pipeline params from a server-style YAML: `pipeline`, plus the lane file it names (relative paths
-// are relative to the config file).
+// Pipeline params from a server-style YAML: `pipeline`, plus the files it names (relative paths are
+// relative to the config file).
 Result<pipeline::PipelineParams> load_config(const std::string& path) {
   auto cfg = ConfigReader::from_file(path);
   if (!cfg.ok()) return cfg.status();
   auto params = pipeline::load_pipeline_params(*cfg);
   if (!params.ok()) return params.status().with_context(path);
-  auto resolve = [&](const std::string& file) {
-    const fs::path fp(file);
-    return (fp.is_relative() ? fs::path(path).parent_path() / fp : fp).lexically_normal().string();
-  };
-  std::string lane_file;
-  cfg->section("pipeline").read("lane_config", lane_file);
-  if (!lane_file.empty()) {
-    auto lcfg = ConfigReader::from_file(resolve(lane_file));
-    if (!lcfg.ok()) return lcfg.status().with_context(path + ": pipeline.lane_config");
-    auto lanes = lane::load_lane_params(lcfg->section("lane"));
-    if (!lanes.ok()) return lanes.status();
-    SURROUND_RETURN_IF_ERROR(lcfg->finish());
-    params->lanes = *lanes;
-  }
-  if (!params->detection_model.empty()) params->detection_model = resolve(params->detection_model);
+  SURROUND_RETURN_IF_ERROR(pipeline::load_pipeline_files(*cfg, path, *params));
   return params;
 }
 

@@ -1,6 +1,7 @@
 #include "surround/pipeline/pipeline.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <sstream>
 
@@ -53,6 +54,33 @@ Result<PipelineParams> load_pipeline_params(const ConfigReader& root) {
     return invalid_argument("pipeline.detection_model must name a model file when pipeline.enable_detection is true");
   }
   return params;
+}
+
+Status load_pipeline_files(const ConfigReader& root, const std::string& config_path, PipelineParams& params) {
+  auto resolve = [&](const std::string& file) {
+    const std::filesystem::path fp(file);
+    return (fp.is_relative() ? std::filesystem::path(config_path).parent_path() / fp : fp).lexically_normal().string();
+  };
+  ConfigReader section = root.section("pipeline");
+  // One named file: its `name` section loaded by `load` into `into`.
+  auto load_file = [&](const char* key, const char* name, auto load, auto& into) -> Status {
+    std::string file;
+    section.read(key, file);
+    if (file.empty()) return Status::ok_status();
+    auto cfg = ConfigReader::from_file(resolve(file));
+    if (!cfg.ok()) return cfg.status().with_context(config_path + ": pipeline." + key);
+    auto loaded = load(cfg->section(name));
+    if (!loaded.ok()) return loaded.status();
+    SURROUND_RETURN_IF_ERROR(cfg->finish());
+    into = *loaded;
+    return Status::ok_status();
+  };
+  SURROUND_RETURN_IF_ERROR(load_file("tracker_config", "tracker", tracking::load_tracker_params, params.tracker));
+  SURROUND_RETURN_IF_ERROR(load_file("dpdm_config", "dpdm", dpdm::load_dpdm_params, params.map));
+  SURROUND_RETURN_IF_ERROR(load_file("lcm_config", "lcm", lcm::load_lcm_params, params.recommender));
+  SURROUND_RETURN_IF_ERROR(load_file("lane_config", "lane", lane::load_lane_params, params.lanes));
+  if (!params.detection_model.empty()) params.detection_model = resolve(params.detection_model);
+  return Status::ok_status();
 }
 
 namespace {

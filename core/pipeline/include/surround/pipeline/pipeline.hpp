@@ -84,6 +84,12 @@ struct PipelineParams {
 // the config file's folder resolves a relative path).
 Result<PipelineParams> load_pipeline_params(const ConfigReader& root);
 
+// The files a config's `pipeline` section names (tracker_config, lane_config, dpdm_config,
+// lcm_config: their `tracker`, `lane`, `dpdm`, `lcm` sections replace those of `params`) and its
+// detection_model, all relative to `config_path`'s folder; detection_model becomes that resolved
+// path. Errors name the config file and the key (e.g. "server.yaml: pipeline.lane_config").
+Status load_pipeline_files(const ConfigReader& root, const std::string& config_path, PipelineParams& params);
+
 // Sanity gate on one frame before it enters the pipeline: finite values, sensible ranges, and
 // timestamps that do not go backwards (relative to `previous_timestamp_ns`, and within the
 // frame: CAN and scans in time order, none later than the frame itself). The message names the
