@@ -54,7 +54,11 @@ constexpr const char* kUsage =
     "  --curve-out FILE      with --gt: CSV of the metrics at every score threshold\n"
     "Detector options:\n"
     "  --horizon ROW         search only rows >= ROW [px] (default: whole image)\n"
-    "  --min-width PX        narrowest window [px], default 24\n"
+    "  --min-width PX        narrowest window [px], default 24 (HOG-SVM: not below the model's 96 px\n"
+    "                        window except inside --upsample-rows)\n"
+    "  --upsample-rows A:B   HOG-SVM: also search windows narrower than the model's (down to\n"
+    "                        --min-width, at most 4x upsampled) in image rows [A, B) [px], on\n"
+    "                        upsampled copies of that band; default: never upsample\n"
     "  --max-width PX        widest window [px], default 0 = no limit\n"
     "  --scale-factor F      pyramid step, default 1.1\n"
     "  --min-neighbors N     raw windows per kept group, default 3\n"
@@ -88,6 +92,7 @@ std::optional<long> parse_long(const std::string& t) {
 struct Options {
   std::string model, video, images, mot_out, gt, curve_out, frames;
   std::optional<long> horizon;
+  std::optional<std::pair<int, int>> upsample_rows;  // [px] first row, one past the last row
   detect::DetectOptions detect;
 };
 
@@ -121,6 +126,14 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     else if (a == "--frames") o.frames = v;
     else if (a == "--horizon") { o.horizon = parse_long(v); ok = o.horizon.has_value() && *o.horizon >= 0; }
     else if (a == "--min-width") ok = integer(o.detect.min_width_px);
+    else if (a == "--upsample-rows") {
+      const auto colon = v.find(':');
+      const auto top = colon == std::string::npos ? std::nullopt : parse_long(v.substr(0, colon));
+      const auto bottom = colon == std::string::npos ? std::nullopt : parse_long(v.substr(colon + 1));
+      ok = top && bottom && *top >= 0 && *bottom > *top && *bottom <= 1000000;
+      if (ok) o.upsample_rows = std::make_pair(static_cast<int>(*top), static_cast<int>(*bottom));
+      if (!ok) return fail("--upsample-rows: '" + v + "' must be A:B with 0 <= A < B (rows [px])");
+    }
     else if (a == "--max-width") ok = integer(o.detect.max_width_px);
     else if (a == "--scale-factor") ok = number(o.detect.scale_factor);
     else if (a == "--min-neighbors") ok = integer(o.detect.min_neighbors);
@@ -248,6 +261,9 @@ int main(int argc, char** argv) {
     if (!peek_wanted) continue;
     detect::DetectOptions options = o.detect;
     if (o.horizon) options.search_region = detect::below_horizon(static_cast<int>(*o.horizon), image.size());
+    if (o.upsample_rows) {
+      options.upsample_region = cv::Rect(0, o.upsample_rows->first, image.cols, o.upsample_rows->second - o.upsample_rows->first);
+    }
     const auto t0 = std::chrono::steady_clock::now();
     auto dets = (*detector)->detect(image, options);
     detect_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

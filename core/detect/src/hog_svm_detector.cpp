@@ -21,6 +21,8 @@ constexpr double kMinReportedProbability = 0.01;  // windows below this are neve
 // repeated) by this share of the window width, so a vehicle cut by the image edge still fits a
 // window; boxes are clipped to the image afterwards.
 constexpr double kEdgePadFraction = 0.35;
+// Upsampled levels (DetectOptions::upsample_region) enlarge the region at most this much.
+constexpr int kMaxUpsampling = 4;
 
 Status bad(const std::string& what, const std::string& range, double value) {
   std::ostringstream m;
@@ -435,44 +437,78 @@ Result<std::vector<ScoredWindow>> scan(const HogSvmModel& model, const cv::Mat& 
   const cv::Rect region = options.search_region.area() > 0 ? (options.search_region & whole) : whole;
   std::vector<ScoredWindow> out;
   const HogParams& p = model.hog;
-  if (region.width < p.window_px.width || region.height < p.window_px.height) return out;
-  const cv::Mat grey = to_grey(image(region));
+  // Upsampled levels (window narrower than the model's) only inside the upsample region.
+  const cv::Rect up_region = options.upsample_region.area() > 0 ? (options.upsample_region & region) : cv::Rect();
+  if (up_region.area() > 0 && options.min_width_px * kMaxUpsampling < p.window_px.width) {
+    std::ostringstream m;
+    m << "DetectOptions.min_width_px = " << options.min_width_px << " with an upsample_region needs up to "
+      << static_cast<double>(p.window_px.width) / options.min_width_px << "x upsampling; it must be >= "
+      << (p.window_px.width + kMaxUpsampling - 1) / kMaxUpsampling << " px for this model's " << p.window_px.width
+      << " px window (at most " << kMaxUpsampling << "x)";
+    return invalid_argument(m.str());
+  }
+  const bool fits = region.width >= p.window_px.width && region.height >= p.window_px.height;
+  if (!fits && up_region.area() == 0) return out;
 
-  // Pyramid scales: window width = window_px.width * scale, from max(min_width, window) up to
-  // max_width (or the region), step scale_factor.
-  std::vector<double> scales;
-  const double min_scale = std::max(1.0, static_cast<double>(options.min_width_px) / p.window_px.width);
-  const double fit_scale = std::min(static_cast<double>(region.width) / p.window_px.width,
-                                    static_cast<double>(region.height) / p.window_px.height);
+  // Pyramid scales: window width = window_px.width * scale, from max(min_width, window) (or from
+  // min_width on the upsample region) up to max_width (or the region), step scale_factor. A level
+  // with scale < 1 is an upsampled copy of the upsample region only.
+  struct Level {
+    double scale;
+    bool upsampled;
+  };
+  std::vector<Level> levels;
+  const double window_w = p.window_px.width;
+  const double min_scale = std::max(1.0, options.min_width_px / window_w);
+  const double fit_scale = std::min(region.width / window_w, static_cast<double>(region.height) / p.window_px.height);
   const double max_scale =
-      options.max_width_px > 0 ? std::min(fit_scale, static_cast<double>(options.max_width_px) / p.window_px.width) : fit_scale;
-  for (double s = min_scale; s <= max_scale + 1e-9; s *= options.scale_factor) scales.push_back(s);
+      options.max_width_px > 0 ? std::min(fit_scale, options.max_width_px / window_w) : fit_scale;
+  if (up_region.area() > 0) {
+    // Below scale 1, same geometric step, counted down from 1 so the plain levels are unchanged.
+    const double up_fit = std::min(up_region.width / window_w, static_cast<double>(up_region.height) / p.window_px.height);
+    const double up_min = options.min_width_px / window_w;
+    const double up_max = std::min(1.0, options.max_width_px > 0 ? options.max_width_px / window_w : 1.0);
+    std::vector<double> small;
+    for (double s = 1.0 / options.scale_factor; s >= up_min - 1e-9; s /= options.scale_factor) {
+      if (s <= up_fit + 1e-9 && s <= up_max + 1e-9) small.push_back(s);
+    }
+    for (auto it = small.rbegin(); it != small.rend(); ++it) levels.push_back({*it, true});
+  }
+  if (fits) {
+    for (double s = min_scale; s <= max_scale + 1e-9; s *= options.scale_factor) levels.push_back({s, false});
+  }
+  if (levels.empty()) return out;
+  const cv::Mat grey = fits ? to_grey(image(region)) : cv::Mat();
+  const cv::Mat grey_up = up_region.area() > 0 ? to_grey(image(up_region)) : cv::Mat();
 
   // Decision value at min_probability: Platt is monotone, so compare f instead of p.
   const double p_min = std::clamp(min_probability, 1e-9, 1.0 - 1e-9);
   const double f_min = model.platt.decision_value_at(p_min);
   const bool larger_is_better = model.platt.a < 0;
 
-  std::vector<std::vector<ScoredWindow>> per_level(scales.size());
-  if (scratch.size() < scales.size()) scratch.resize(scales.size());
-  cv::parallel_for_(cv::Range(0, static_cast<int>(scales.size())), [&](const cv::Range& range) {
+  std::vector<std::vector<ScoredWindow>> per_level(levels.size());
+  if (scratch.size() < levels.size()) scratch.resize(levels.size());
+  cv::parallel_for_(cv::Range(0, static_cast<int>(levels.size())), [&](const cv::Range& range) {
     for (int li = range.start; li < range.end; ++li) {
-      const double s = scales[static_cast<std::size_t>(li)];
+      const Level& lv = levels[static_cast<std::size_t>(li)];
+      const double s = lv.scale;
+      const cv::Mat& src = lv.upsampled ? grey_up : grey;
+      const cv::Rect& src_rect = lv.upsampled ? up_region : region;
       LevelScratch& sc = scratch[static_cast<std::size_t>(li)];
       cv::Mat level;
-      const cv::Size size(static_cast<int>(grey.cols / s), static_cast<int>(grey.rows / s));
+      const cv::Size size(static_cast<int>(src.cols / s), static_cast<int>(src.rows / s));
       if (size.width < p.window_px.width || size.height < p.window_px.height) continue;
-      if (size == grey.size()) {
-        level = grey;
+      if (size == src.size()) {
+        level = src;
       } else {
-        cv::resize(grey, sc.level, size, 0, 0, cv::INTER_LINEAR);
+        cv::resize(src, sc.level, size, 0, 0, cv::INTER_LINEAR);
         level = sc.level;
       }
-      const double sx = static_cast<double>(grey.cols) / size.width, sy = static_cast<double>(grey.rows) / size.height;
+      const double sx = static_cast<double>(src.cols) / size.width, sy = static_cast<double>(src.rows) / size.height;
       // Pad by whole cells so the cell grid stays aligned with the unpadded level.
       const int pad_px = p.cell_size_px * static_cast<int>(std::lround(kEdgePadFraction * p.window_px.width / p.cell_size_px));
-      const int pad_left = region.x == 0 ? pad_px : 0;
-      const int pad_right = region.x + region.width == image.cols ? pad_px : 0;
+      const int pad_left = src_rect.x == 0 ? pad_px : 0;
+      const int pad_right = src_rect.x + src_rect.width == image.cols ? pad_px : 0;
       if (pad_left > 0 || pad_right > 0) {
         cv::copyMakeBorder(level, sc.padded, 0, 0, pad_left, pad_right, cv::BORDER_REPLICATE);
         level = sc.padded;
@@ -486,7 +522,7 @@ Result<std::vector<ScoredWindow>> scan(const HogSvmModel& model, const cv::Mat& 
           const double f = window_score(m, bx, by, p, model.svm);
           if (larger_is_better ? f < f_min : f > f_min) continue;
           ScoredWindow w;
-          w.window_px = cv::Rect2d(region.x + (bx * p.cell_size_px - pad_left) * sx, region.y + by * p.cell_size_px * sy,
+          w.window_px = cv::Rect2d(src_rect.x + (bx * p.cell_size_px - pad_left) * sx, src_rect.y + by * p.cell_size_px * sy,
                                    p.window_px.width * sx, p.window_px.height * sy);
           w.decision_value = f;
           w.probability = model.platt.probability(f);

@@ -22,6 +22,11 @@ Status validate(const DetectOptions& o) {
                std::min(o.search_region.width, o.search_region.height));
   }
   if (o.min_width_px < 1) return bad("min_width_px", ">= 1", o.min_width_px);
+  if (o.upsample_region.width < 0 || o.upsample_region.height < 0 || o.upsample_region.x < 0 ||
+      o.upsample_region.y < 0) {
+    return bad("upsample_region", "a rectangle with x, y, width, height >= 0 (empty = no upsampling)",
+               std::min({o.upsample_region.x, o.upsample_region.y, o.upsample_region.width, o.upsample_region.height}));
+  }
   if (o.max_width_px < 0) return bad("max_width_px", ">= 0 (0 = no limit)", o.max_width_px);
   if (o.max_width_px > 0 && o.max_width_px < o.min_width_px) {
     return bad("max_width_px", ">= min_width_px (" + std::to_string(o.min_width_px) + ") or 0", o.max_width_px);

@@ -169,6 +169,67 @@ TEST(HogSvmDetector, FindsARenderedVehicleWithAModelTrainedOnSyntheticCrops) {
   EXPECT_GE(found, 3) << "the best detection should overlap the rendered vehicle by IoU > 0.5";
 }
 
+// A vehicle half the window's size (48x36 against 96x72): the plain pyramid (never below the
+// window) cannot frame it; upsampled levels on a band around it do, and nothing outside the band
+// is searched at those sizes.
+TEST(HogSvmDetector, UpsampledLevelsFindAVehicleSmallerThanTheWindow) {
+  const HogSvmModel model = train_synthetic_model(3);
+  auto detector = create_hog_svm_detector(model);
+  std::mt19937 rng(23);
+  int found_plain = 0, found_up = 0;
+  const int trials = 4;
+  for (int trial = 0; trial < trials; ++trial) {
+    cv::Mat scene = background({480, 320}, rng);
+    const cv::Rect truth(40 + 90 * trial, 120 + 10 * trial, 44, 32);  // window 48x36 after the calibration
+    render_vehicle(scene, truth, rng);
+    ImageDetection t;
+    t.left_px = truth.x;
+    t.top_px = truth.y;
+    t.width_px = truth.width;
+    t.height_px = truth.height;
+    auto best_iou = [&](const std::vector<ImageDetection>& dets) {
+      double best = 0;
+      for (const auto& d : dets) best = std::max(best, box_iou(d, t));
+      return best;
+    };
+    DetectOptions plain;
+    plain.score_threshold = 0.5;
+    plain.min_width_px = 40;
+    auto a = detector->detect(scene, plain);
+    ASSERT_TRUE(a.ok()) << a.status().message();
+    for (const auto& d : *a) EXPECT_GE(d.width_px, 0.9 * 88) << "the plain pyramid never goes below the window";
+    found_plain += best_iou(*a) > 0.5;
+
+    DetectOptions up = plain;
+    up.upsample_region = cv::Rect(0, 100, 480, 90);
+    auto b = detector->detect(scene, up);
+    ASSERT_TRUE(b.ok()) << b.status().message();
+    for (const auto& d : *b) {
+      if (d.width_px < 0.9 * 88) {  // from an upsampled level: inside the band
+        EXPECT_GE(d.top_px, 100 - 1e-6);
+        EXPECT_LE(d.top_px + d.height_px, 190 + 1e-6);
+        EXPECT_GE(d.width_px, 40 * 88.0 / 96 - 1e-6) << "narrower than min_width_px";
+      }
+    }
+    found_up += best_iou(*b) > 0.5;
+  }
+  EXPECT_EQ(found_plain, 0);
+  EXPECT_GE(found_up, trials - 1);
+}
+
+TEST(HogSvmDetector, UpsamplingBeyondFourTimesIsRejectedNamingMinWidth) {
+  auto detector = create_hog_svm_detector(train_synthetic_model(3));
+  cv::Mat scene(240, 320, CV_8UC3, cv::Scalar::all(100));
+  DetectOptions o;
+  o.upsample_region = cv::Rect(0, 100, 320, 60);
+  o.min_width_px = 20;  // 96 / 20 = 4.8x
+  auto r = detector->detect(scene, o);
+  ASSERT_EQ(r.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(r.status().message().find("min_width_px"), std::string::npos) << r.status().message();
+  o.min_width_px = 24;  // exactly 4x
+  EXPECT_TRUE(detector->detect(scene, o).ok());
+}
+
 TEST(HogSvmDetector, ScanScoreEqualsTheCropDescriptorScore) {
   // A 96x72 image: the one unpadded window is the crop itself (edge padding repeats the same
   // border pixels the crop descriptor's gradient uses).

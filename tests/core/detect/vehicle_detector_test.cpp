@@ -99,6 +99,13 @@ TEST(DetectOptions, DefaultsAreValidAndBadFieldsAreNamed) {
   o = {};
   o.nms_iou = std::nan("");
   EXPECT_EQ(validate(o).code(), StatusCode::kInvalidArgument);
+  o = {};
+  o.upsample_region = cv::Rect(0, 300, 640, -5);
+  EXPECT_NE(validate(o).message().find("upsample_region"), std::string::npos);
+  o.upsample_region = cv::Rect(-1, 300, 640, 50);
+  EXPECT_NE(validate(o).message().find("upsample_region"), std::string::npos);
+  o.upsample_region = cv::Rect(0, 300, 640, 50);
+  EXPECT_TRUE(validate(o).ok());
 }
 
 TEST(BelowHorizon, CoversRowsFromHorizonToBottom) {

@@ -97,7 +97,10 @@ struct ScoredWindow {
 };
 
 // Every window of the multi-scale scan (see DetectOptions: search region, min/max width, scale
-// factor) whose probability is >= min_probability. Features once per pyramid level, levels in
+// factor, upsample region) whose probability is >= min_probability. Window widths from
+// max(min_width_px, model width) up, plus, when DetectOptions::upsample_region is set, the widths
+// model width / scale_factor^k down to min_width_px on upsampled copies of that region (bilinear;
+// kInvalidArgument naming min_width_px if that needs more than 4x). Features once per pyramid level, levels in
 // parallel (cv::parallel_for_). Windows step one cell on every level. Where the region touches the
 // left or right image edge, windows may reach 35 % of the window width past it (edge pixels repeated),
 // so a vehicle cut by the image edge can still be found.

@@ -17,12 +17,18 @@ struct DetectOptions {
   // Only windows inside this region are searched [px]; an empty rectangle means the whole image.
   // A region that leaves the image is clipped to it. Use below_horizon() for "rows below v".
   cv::Rect search_region;
-  int min_width_px = 24;         // [px] narrowest window searched (never below the model's width)
+  int min_width_px = 24;         // [px] narrowest window searched (HOG-SVM: never below the model's
+                                 // width outside upsample_region)
   int max_width_px = 0;          // [px] widest window searched; 0 = no limit
   double scale_factor = 1.1;     // window growth between pyramid levels, > 1
   int min_neighbors = 3;         // raw windows needed to keep a group (Haar only: OpenCV grouping); 0 = none
   double nms_iou = 0.3;          // non-maximum suppression: drop a box overlapping a better one by more
   double score_threshold = 0.0;  // keep detections with score >= this, in [0, 1]
+  // HOG-SVM only: windows narrower than the model's window (down to min_width_px, at most 4x
+  // upsampling) are searched inside this region [px], on upsampled copies of it, so vehicles
+  // smaller than the window can be found (e.g. the band of rows near the horizon). Clipped to the
+  // search region. Empty (the default) = the pyramid never upsamples. Haar cascades ignore it.
+  cv::Rect upsample_region;
 };
 
 // The region of the rows from horizon_row_px to the bottom of an image of that size.
