@@ -64,6 +64,9 @@ constexpr const char* kUsage =
     "  --min-neighbors N     raw windows per kept group, default 3\n"
     "  --nms-iou F           non-maximum suppression IoU, default 0.3\n"
     "  --score-threshold S   keep detections with score >= S, default 0\n"
+    "  --max-inside F        drop a detection lying more than F of its area inside a larger one\n"
+    "                        (after NMS), in (0, 1], default 1 = off; --curve-out applies it at\n"
+    "                        every threshold\n"
     "  --help                this text\n";
 
 int fail(const std::string& m) {
@@ -139,6 +142,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     else if (a == "--min-neighbors") ok = integer(o.detect.min_neighbors);
     else if (a == "--nms-iou") ok = number(o.detect.nms_iou);
     else if (a == "--score-threshold") ok = number(o.detect.score_threshold);
+    else if (a == "--max-inside") ok = number(o.detect.max_inside_fraction);
     else return fail("unknown flag '" + a + "' (see --help)");
     if (!ok) return fail(a + ": '" + v + "' is not a valid value (see --help)");
   }
@@ -248,6 +252,7 @@ int main(int argc, char** argv) {
 
   std::vector<eval::MotRecord> records;
   std::vector<detect::EvalFrame> evaluated;
+  std::vector<detect::EvalFrame> raw_evaluated;  // before the containment rule (--curve-out with --max-inside)
   int frame = 0;
   long processed = 0;
   double detect_seconds = 0;  // [s]
@@ -265,9 +270,16 @@ int main(int argc, char** argv) {
       options.upsample_region = cv::Rect(0, o.upsample_rows->first, image.cols, o.upsample_rows->second - o.upsample_rows->first);
     }
     const auto t0 = std::chrono::steady_clock::now();
-    auto dets = (*detector)->detect(image, options);
+    // With a curve to write, detect at the lowest threshold without the containment rule and apply
+    // both per threshold (at_score_threshold gives detect()'s output at each).
+    const bool sweep = !o.curve_out.empty() && options.max_inside_fraction < 1.0;
+    if (sweep) options.max_inside_fraction = 1.0;
+    auto raw = (*detector)->detect(image, options);
+    if (!raw.ok()) return fail("frame " + std::to_string(frame) + ": " + raw.status().message());
+    std::vector<ImageDetection> dets_v =
+        sweep ? detect::at_score_threshold(*raw, o.detect.score_threshold, o.detect.max_inside_fraction) : *raw;
     detect_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (!dets.ok()) return fail("frame " + std::to_string(frame) + ": " + dets.status().message());
+    const std::vector<ImageDetection>* dets = &dets_v;
     ++processed;
     for (const auto& d : *dets) {
       eval::MotRecord r;
@@ -282,6 +294,7 @@ int main(int argc, char** argv) {
     if (eval_frames.count(frame)) {
       const auto it = truth.find(frame);
       evaluated.push_back({*dets, it == truth.end() ? std::vector<detect::TruthBox>{} : it->second});
+      if (sweep) raw_evaluated.push_back({*raw, evaluated.back().truth});
     }
   }
   if (!error.empty()) return fail(error);
@@ -311,7 +324,10 @@ int main(int argc, char** argv) {
       std::ofstream out(o.curve_out);
       if (!out) return fail("cannot write '" + o.curve_out + "'");
       out << "score_threshold,tpr,fdr,fp_per_frame,tp_per_frame,fp_per_object,tp,fp\n";
-      for (const auto& p : detect::detection_curve(evaluated)) {
+      const auto curve = raw_evaluated.empty()
+                             ? detect::detection_curve(evaluated)
+                             : detect::detection_curve(raw_evaluated, 0.5, o.detect.max_inside_fraction);
+      for (const auto& p : curve) {
         const auto& k = p.counts;
         out << p.score_threshold << ',' << k.tpr() << ',' << k.fdr() << ',' << k.fp_per_frame() << ','
             << k.tp_per_frame() << ',' << k.fp_per_object() << ',' << k.true_positives << ',' << k.false_positives

@@ -1,5 +1,7 @@
 #include "surround/detect/detection_metrics.hpp"
 
+#include "surround/detect/vehicle_detector.hpp"
+
 #include <algorithm>
 
 #include "surround/detect/vehicle_detector.hpp"
@@ -82,7 +84,8 @@ DetectionCounts count_frames(const std::vector<EvalFrame>& frames, double score_
   return total;
 }
 
-std::vector<CurvePoint> detection_curve(const std::vector<EvalFrame>& frames, double iou_threshold) {
+std::vector<CurvePoint> detection_curve(const std::vector<EvalFrame>& frames, double iou_threshold,
+                                        double max_inside_fraction) {
   std::vector<double> thresholds{0.0};
   for (const auto& f : frames) {
     for (const auto& d : f.detections) thresholds.push_back(d.score);
@@ -91,7 +94,18 @@ std::vector<CurvePoint> detection_curve(const std::vector<EvalFrame>& frames, do
   thresholds.erase(std::unique(thresholds.begin(), thresholds.end()), thresholds.end());
   std::vector<CurvePoint> curve;
   curve.reserve(thresholds.size());
-  for (double t : thresholds) curve.push_back({t, count_frames(frames, t, iou_threshold)});
+  if (max_inside_fraction >= 1.0) {
+    for (double t : thresholds) curve.push_back({t, count_frames(frames, t, iou_threshold)});
+    return curve;
+  }
+  std::vector<EvalFrame> reduced(frames.size());
+  for (double t : thresholds) {
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      reduced[i].detections = at_score_threshold(frames[i].detections, t, max_inside_fraction);
+      reduced[i].truth = frames[i].truth;
+    }
+    curve.push_back({t, count_frames(reduced, t, iou_threshold)});
+  }
   return curve;
 }
 

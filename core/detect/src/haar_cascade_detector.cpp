@@ -72,7 +72,7 @@ class HaarCascadeDetector final : public VehicleDetector {
       d.detector = name();
       if (d.score >= options.score_threshold) out.push_back(std::move(d));
     }
-    return non_max_suppression(std::move(out), options.nms_iou);
+    return suppress_contained(non_max_suppression(std::move(out), options.nms_iou), options.max_inside_fraction);
   }
 
   std::string name() const override { return "haar"; }

@@ -175,7 +175,7 @@ class HogSvmDetector final : public VehicleDetector {
       d.detector = name();
       out.push_back(std::move(d));
     }
-    return non_max_suppression(std::move(out), options.nms_iou);
+    return suppress_contained(non_max_suppression(std::move(out), options.nms_iou), options.max_inside_fraction);
   }
   std::string name() const override { return "hog-svm"; }
   cv::Size window_size() const override { return model_.hog.window_px; }

@@ -37,6 +37,9 @@ Status validate(const DetectOptions& o) {
   if (!(o.score_threshold >= 0.0 && o.score_threshold <= 1.0)) {
     return bad("score_threshold", "in [0, 1]", o.score_threshold);
   }
+  if (!(o.max_inside_fraction > 0.0 && o.max_inside_fraction <= 1.0)) {
+    return bad("max_inside_fraction", "in (0, 1] (1 = off)", o.max_inside_fraction);
+  }
   return {};
 }
 
@@ -67,6 +70,39 @@ std::vector<ImageDetection> non_max_suppression(std::vector<ImageDetection> dete
     if (!suppressed) kept.push_back(std::move(d));
   }
   return kept;
+}
+
+std::vector<ImageDetection> suppress_contained(std::vector<ImageDetection> detections, double max_inside_fraction) {
+  if (max_inside_fraction >= 1.0) return detections;
+  auto area = [](const ImageDetection& d) { return std::max(0.0, d.width_px) * std::max(0.0, d.height_px); };
+  std::vector<char> drop(detections.size(), 0);
+  for (std::size_t i = 0; i < detections.size(); ++i) {
+    const ImageDetection& a = detections[i];
+    const double own = area(a);
+    if (own <= 0) continue;
+    for (std::size_t j = 0; j < detections.size() && !drop[i]; ++j) {
+      const ImageDetection& b = detections[j];
+      if (j == i || area(b) <= own) continue;
+      const double ix = std::min(a.left_px + a.width_px, b.left_px + b.width_px) - std::max(a.left_px, b.left_px);
+      const double iy = std::min(a.top_px + a.height_px, b.top_px + b.height_px) - std::max(a.top_px, b.top_px);
+      if (ix > 0 && iy > 0 && ix * iy > max_inside_fraction * own) drop[i] = 1;
+    }
+  }
+  std::vector<ImageDetection> kept;
+  kept.reserve(detections.size());
+  for (std::size_t i = 0; i < detections.size(); ++i) {
+    if (!drop[i]) kept.push_back(std::move(detections[i]));
+  }
+  return kept;
+}
+
+std::vector<ImageDetection> at_score_threshold(const std::vector<ImageDetection>& detections, double score_threshold,
+                                               double max_inside_fraction) {
+  std::vector<ImageDetection> above;
+  for (const auto& d : detections) {
+    if (d.score >= score_threshold) above.push_back(d);
+  }
+  return suppress_contained(std::move(above), max_inside_fraction);
 }
 
 }  // namespace surround::detect

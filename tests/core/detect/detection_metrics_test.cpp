@@ -128,5 +128,21 @@ TEST(DetectionCurve, HandCountedPointsAndMonotone) {
   }
 }
 
+// With the containment rule, a part inside the whole vehicle is a false positive only at the
+// thresholds where the whole vehicle is not reported.
+TEST(DetectionCurve, ContainmentAppliedPerThreshold) {
+  EvalFrame f;
+  f.truth = {truth(0, 0, 200, 100)};
+  f.detections = {det(10, 50, 60, 40, 0.95), det(0, 0, 200, 100, 0.8)};
+  const auto plain = detection_curve({f});
+  const auto contained = detection_curve({f}, 0.5, 0.7);
+  ASSERT_EQ(contained.size(), 3u);  // 0, 0.8, 0.95
+  EXPECT_EQ(plain[1].counts.false_positives, 1);
+  EXPECT_EQ(contained[1].counts.true_positives, 1);  // p >= 0.8: the part is inside the vehicle
+  EXPECT_EQ(contained[1].counts.false_positives, 0);
+  EXPECT_EQ(contained[2].counts.true_positives, 0);  // p >= 0.95: the part alone
+  EXPECT_EQ(contained[2].counts.false_positives, 1);
+}
+
 }  // namespace
 }  // namespace surround::detect

@@ -84,6 +84,30 @@ TEST(NonMaxSuppression, KeepsBoxesOverlappingAtMostTheLimit) {
   EXPECT_EQ(non_max_suppression({box(0, 0, 10, 10, 0.9), box(5, 0, 10, 10, 0.8)}, 0.2).size(), 1u);
 }
 
+TEST(SuppressContained, DropsAPartInsideALargerBoxWhateverItsScore) {
+  // The part (0.99) lies fully inside the whole vehicle (0.9); the far box is elsewhere; the box
+  // only 40 % inside the vehicle stays.
+  const std::vector<ImageDetection> in{box(100, 100, 200, 100, 0.90), box(110, 150, 60, 40, 0.99),
+                                       box(500, 100, 40, 30, 0.95), box(280, 120, 50, 40, 0.97)};
+  const auto out = suppress_contained(in, 0.7);
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_DOUBLE_EQ(out[0].score, 0.90);
+  EXPECT_DOUBLE_EQ(out[1].score, 0.95);
+  EXPECT_DOUBLE_EQ(out[2].score, 0.97);
+  EXPECT_EQ(suppress_contained(in, 1.0).size(), 4u) << "1 = off";
+  // The same boxes in another order give the same survivors.
+  const std::vector<ImageDetection> reversed(in.rbegin(), in.rend());
+  EXPECT_EQ(suppress_contained(reversed, 0.7).size(), 3u);
+}
+
+TEST(AtScoreThreshold, ContainerBelowTheThresholdDoesNotSuppress) {
+  const std::vector<ImageDetection> in{box(110, 150, 60, 40, 0.99), box(100, 100, 200, 100, 0.60)};
+  EXPECT_EQ(at_score_threshold(in, 0.5, 0.7).size(), 1u);
+  const auto high = at_score_threshold(in, 0.8, 0.7);
+  ASSERT_EQ(high.size(), 1u);
+  EXPECT_DOUBLE_EQ(high[0].score, 0.99);
+}
+
 TEST(DetectOptions, DefaultsAreValidAndBadFieldsAreNamed) {
   EXPECT_TRUE(validate(DetectOptions{}).ok());
   DetectOptions o;
@@ -106,6 +130,11 @@ TEST(DetectOptions, DefaultsAreValidAndBadFieldsAreNamed) {
   EXPECT_NE(validate(o).message().find("upsample_region"), std::string::npos);
   o.upsample_region = cv::Rect(0, 300, 640, 50);
   EXPECT_TRUE(validate(o).ok());
+  o = {};
+  o.max_inside_fraction = 0.0;
+  EXPECT_NE(validate(o).message().find("max_inside_fraction"), std::string::npos);
+  o.max_inside_fraction = 1.2;
+  EXPECT_NE(validate(o).message().find("max_inside_fraction"), std::string::npos);
 }
 
 TEST(BelowHorizon, CoversRowsFromHorizonToBottom) {

@@ -50,7 +50,11 @@ struct CurvePoint {
 };
 
 // The counts at every distinct detection score used as threshold (plus 0), ascending threshold, so
-// TPR and FP/frame fall along the curve.
-std::vector<CurvePoint> detection_curve(const std::vector<EvalFrame>& frames, double iou_threshold = 0.5);
+// TPR and FP/frame fall along the curve. With max_inside_fraction < 1 the detections of each
+// threshold are first reduced by at_score_threshold (vehicle_detector.hpp), i.e. the curve is
+// what the detector with DetectOptions::max_inside_fraction would give at each threshold (the
+// frames must then hold the detector's output with max_inside_fraction = 1).
+std::vector<CurvePoint> detection_curve(const std::vector<EvalFrame>& frames, double iou_threshold = 0.5,
+                                        double max_inside_fraction = 1.0);
 
 }  // namespace surround::detect

@@ -29,6 +29,10 @@ struct DetectOptions {
   // smaller than the window can be found (e.g. the band of rows near the horizon). Clipped to the
   // search region. Empty (the default) = the pyramid never upsamples. Haar cascades ignore it.
   cv::Rect upsample_region;
+  // After NMS, a detection whose box lies inside the box of a larger detection by more than this
+  // share of its own area is dropped (a part of a vehicle reported beside the whole vehicle; see
+  // suppress_contained). In (0, 1]; 1 (the default) = off.
+  double max_inside_fraction = 1.0;
 };
 
 // The region of the rows from horizon_row_px to the bottom of an image of that size.
@@ -65,5 +69,18 @@ double box_iou(const ImageDetection& a, const ImageDetection& b);
 // Greedy non-maximum suppression: best score first; a box is dropped when its IoU with a kept box
 // exceeds max_iou. The result is sorted by descending score.
 std::vector<ImageDetection> non_max_suppression(std::vector<ImageDetection> detections, double max_iou);
+
+// Drops every detection whose box lies inside the box of a larger (by area) detection of the same
+// list by more than max_inside_fraction of its own area (intersection / own area). All at once:
+// the survivors do not depend on the order; the order of the survivors is kept. max_inside_fraction
+// >= 1 returns the list unchanged.
+std::vector<ImageDetection> suppress_contained(std::vector<ImageDetection> detections, double max_inside_fraction);
+
+// The detector's post-processing for one score threshold: NMS-kept detections (as detect() returns
+// them) with score >= score_threshold, then suppress_contained. Greedy NMS commutes with a score
+// threshold, so applying this to the output of a low-threshold detect() gives exactly what
+// detect() returns at score_threshold (used to sweep thresholds from one run).
+std::vector<ImageDetection> at_score_threshold(const std::vector<ImageDetection>& detections, double score_threshold,
+                                               double max_inside_fraction);
 
 }  // namespace surround::detect
