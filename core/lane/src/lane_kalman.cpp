@@ -40,7 +40,8 @@ Eigen::Matrix<double, kLaneMeasurementSize, kLaneMeasurementSize> LaneKalmanFilt
   return r.cwiseProduct(r).asDiagonal();
 }
 
-void LaneKalmanFilter::initialise(const LaneMeasurement& y, bool has_left, bool has_right) {
+void LaneKalmanFilter::initialise(const LaneMeasurement& y, bool has_left, bool has_right,
+                                  std::optional<double> prior_width) {
   const TrackParams& p = model_.params;
   l_.setZero();
   P_.setZero();
@@ -54,7 +55,7 @@ void LaneKalmanFilter::initialise(const LaneMeasurement& y, bool has_left, bool 
     P_(kWidth, kWidth) = 2 * so * so;
     P_(kSlopeLeft, kSlopeLeft) = P_(kSlopeRight, kSlopeRight) = ss * ss;
   } else {
-    const double w = p.prior_lane_width;
+    const double w = prior_width.value_or(p.prior_lane_width);
     l_(kWidth) = w;
     l_(kPhi) = has_left ? y(kOffsetLeft) + 0.5 * w : y(kOffsetRight) - 0.5 * w;
     const double b = has_left ? y(kMeasSlopeLeft) : y(kMeasSlopeRight);

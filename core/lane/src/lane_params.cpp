@@ -58,6 +58,7 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   output.read("min_confidence", p.output.min_confidence, 0.0, 1.0);
   output.read("polyline_z_max", p.output.polyline_z_max, 5.0, 500.0);
   output.read("polyline_step", p.output.polyline_step, 0.05, 20.0);
+  output.read("inferred_confidence", p.output.inferred_confidence, 0.0, 1.0);
   ConfigReader mask = section.section("vehicle_mask");
   mask.read("marking_size_px", p.vehicle_mask.marking_size_px, 1.0, 100.0);
   mask.read("box_margin_px", p.vehicle_mask.box_margin_px, 0.0, 200.0);

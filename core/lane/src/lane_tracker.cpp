@@ -35,7 +35,12 @@ constexpr int kInitialHypotheses = 8;
 constexpr double kBendGain = 1.2;       // a first fit keeps its curvature only with this much more inlier weight
 constexpr double kVpConsensus = 0.02;   // [-] vanishing points closer than this share of the width agree
 constexpr double kMinSlopeSpan = 12.0;  // [m] z extent of an outer boundary's inliers that measures its slope
-constexpr int kConfirmFrames = 5;       // frames a track must last before its lanes refine the vanishing point   // ego-pair hypotheses fitted when no lane is tracked  // frames with an image-based vanishing point before lanes take over
+constexpr int kConfirmFrames = 5;       // frames a track must last before its lanes refine the vanishing point
+constexpr std::size_t kWidthHistory = 21;  // lane widths measured with both ego sides that the width prior draws on
+constexpr double kWidthConsensus = 0.15;   // [m] measured widths closer than this agree
+constexpr int kMinWidthVotes = 5;          // agreeing widths needed before they replace track.prior_lane_width
+constexpr double kInferMinDistance = 0.9;  // [m] half a car's width: a seen boundary nearer the camera is under the
+                                           // vehicle (it straddles the line), so which lane it drives in is open
 
 // An outer boundary relative to its ego neighbour: X_outer(z) = X_ego(z) -+ (d + e z).
 struct OuterBoundary {
@@ -74,6 +79,7 @@ class LaneTrackerImpl final : public LaneTracker {
   }
   std::optional<camera::PinholeCamera> camera() const override { return camera_; }
   cv::Mat last_ipm() const override { return ipm_grey_; }
+  std::optional<double> measured_lane_width() const override;
   cv::Mat last_ridge() const override { return ridge_; }
 
  private:
@@ -88,6 +94,7 @@ class LaneTrackerImpl final : public LaneTracker {
   void classify_markings();
   void refine_vanishing_point();
   void add_vanishing_point(const Eigen::Vector2d& vp);
+  void add_lane_width();
   void output(LaneFrameOutput& out) const;
 
   double slot_x(int slot, double z) const;
@@ -105,6 +112,7 @@ class LaneTrackerImpl final : public LaneTracker {
 
   std::optional<Eigen::Vector2d> vp_;      // estimated vanishing point [px]
   std::deque<Eigen::Vector2d> vp_history_;  // recent estimates [px]
+  std::deque<double> width_history_;        // [m] recent ego lane widths seen with both sides (kept over resets)
   Eigen::Vector2d vp_used_{0, 0};          // the one the current camera was built with
   int vp_frames_ = 0;
   int frame_ = 0;
@@ -153,6 +161,7 @@ Status LaneTrackerImpl::update_camera(const cv::Mat& bgr) {
     mapper_.reset();
     vp_.reset();
     vp_history_.clear();
+    width_history_.clear();
     vp_frames_ = 0;
   }
   const bool estimate = !given_ || p_.calibration.refine_with_calibration;
@@ -302,6 +311,7 @@ bool LaneTrackerImpl::initialise_ego(double now) {
   const double z0 = p_.ipm.z_min, z1 = std::min(p_.ipm.z_max, p_.ipm.z_min + 20.0);
   std::vector<Hypothesis> hyps;
   std::vector<double> hist(nb);
+  const double prior_width = measured_lane_width().value_or(p_.track.prior_lane_width);  // [m]
   for (double h = -0.15; h <= 0.1501; h += 0.025) {
     std::fill(hist.begin(), hist.end(), 0.0);
     for (const Candidate& c : cands_) {
@@ -325,7 +335,7 @@ bool LaneTrackerImpl::initialise_ego(double now) {
         if (xr <= cx) continue;
         const double w = xr - xl;
         if (w < p_.track.min_lane_width || w > p_.track.max_lane_width) continue;
-        const double s = (vl + vr) * (1.0 - 0.15 * std::abs(w - p_.track.prior_lane_width));
+        const double s = (vl + vr) * (1.0 - 0.15 * std::abs(w - prior_width));
         if (s > 0) hyps.push_back({s, h, xl, xr});
       }
     }
@@ -399,7 +409,7 @@ bool LaneTrackerImpl::initialise_ego(double now) {
   const bool hl = fit.boundaries[0].valid, hr = fit.boundaries[1].valid;
   LaneMeasurement y;
   y << fit.boundaries[0].a, fit.boundaries[1].a, fit.boundaries[0].b, fit.boundaries[1].b, fit.C;
-  kf_.initialise(y, hl, hr);
+  kf_.initialise(y, hl, hr, measured_lane_width());
   ego_fit_C_ = fit.C;
   slots_[kLeft].fit = fit.boundaries[0];
   slots_[kRight].fit = fit.boundaries[1];
@@ -675,6 +685,37 @@ void LaneTrackerImpl::add_vanishing_point(const Eigen::Vector2d& vp) {
   vp_ = best;
 }
 
+// The width prior of Eq. 5.5's road model: the consensus (largest group within kWidthConsensus, averaged) of
+// the widths recently measured with both ego sides. Without a calibration the metric scale rests on the
+// assumed camera height, so a road's true width reads wider or narrower; the prior follows what is measured.
+void LaneTrackerImpl::add_lane_width() {
+  const double w = slots_[kRight].fit.a - slots_[kLeft].fit.a;  // [m] at z = 0
+  if (!std::isfinite(w) || w < p_.track.min_lane_width || w > p_.track.max_lane_width) return;
+  width_history_.push_back(w);
+  while (width_history_.size() > kWidthHistory) width_history_.pop_front();
+}
+
+std::optional<double> LaneTrackerImpl::measured_lane_width() const {
+  int best_count = 0;
+  double best = 0;
+  for (double c : width_history_) {
+    int count = 0;
+    double sum = 0;
+    for (double q : width_history_) {
+      if (std::abs(q - c) <= kWidthConsensus) {
+        ++count;
+        sum += q;
+      }
+    }
+    if (count > best_count) {
+      best_count = count;
+      best = sum / count;
+    }
+  }
+  if (best_count < kMinWidthVotes) return std::nullopt;
+  return best;
+}
+
 void LaneTrackerImpl::output(LaneFrameOutput& out) const {
   if (!kf_.initialised()) return;
   const auto& in = camera_->intrinsics();
@@ -684,8 +725,20 @@ void LaneTrackerImpl::output(LaneFrameOutput& out) const {
   const double C = kf_.state()(kCurvature);
   for (int s = 0; s < kSlots; ++s) {
     const SlotState& st = slots_[s];
-    const bool tracked = (s == kLeft || s == kRight) ? true : outer_[s == kLeftLeft ? 0 : 1].active;
-    if (!tracked || st.confidence < p_.output.min_confidence) continue;
+    const bool ego = s == kLeft || s == kRight;
+    const bool tracked = ego ? true : outer_[s == kLeftLeft ? 0 : 1].active;
+    double confidence = st.confidence;
+    if (ego && !st.seen_this_frame) {
+      // The lane-width prior of Eq. 5.5: a side hidden (by vehicles, wear) while the other is seen lies
+      // at the tracked width; reported with a lower confidence than the side it is inferred from, and
+      // only when the seen side is clear of the vehicle (else the ego lane itself is in doubt).
+      const int other_slot = s == kLeft ? kRight : kLeft;
+      const SlotState& other = slots_[other_slot];
+      if (other.seen_this_frame && std::abs(slot_x(other_slot, camera_z_) - camera_x_) >= kInferMinDistance) {
+        confidence = std::max(confidence, p_.output.inferred_confidence * other.confidence);
+      }
+    }
+    if (!tracked || confidence < p_.output.min_confidence) continue;
     LaneEstimate e;
     const BoundaryFit f = slot_fit_model(s);
     e.boundary.position = kSlotPosition[s];
@@ -694,7 +747,7 @@ void LaneTrackerImpl::output(LaneFrameOutput& out) const {
     e.boundary.curvature = 2.0 * C;  // Eq. 5.5's C Z^2 = C0 Z^2 / 2 of Eq. 7.1
     e.boundary.curvature_rate = 0.0;
     e.boundary.marking = st.marking.current();
-    e.boundary.confidence = std::clamp(st.confidence, 0.0, 1.0);
+    e.boundary.confidence = std::clamp(confidence, 0.0, 1.0);
     // Steps shrink near the camera, where a metre spans many rows; the first point inside the image
     // is joined to the image border along the segment from the previous one.
     std::optional<Eigen::Vector2d> prev;
@@ -788,6 +841,7 @@ Result<LaneFrameOutput> LaneTrackerImpl::process(const cv::Mat& bgr, TimestampNs
   } else {
     initialise_ego(now);
   }
+  if (slots_[kLeft].seen_this_frame && slots_[kRight].seen_this_frame) add_lane_width();
   lap("fit");
 
   if (kf_.initialised()) {

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 
 #include "surround/lane/lane_params.hpp"
 
@@ -40,8 +41,10 @@ class LaneKalmanFilter {
  public:
   explicit LaneKalmanFilter(const TrackParams& params) : model_{params} {}
 
-  // Starts from a measurement; a missing side takes the prior lane width with a large variance.
-  void initialise(const LaneMeasurement& y, bool has_left, bool has_right);
+  // Starts from a measurement; a missing side takes the prior lane width (TrackParams::prior_lane_width,
+  // or `prior_width` [m] when given, e.g. the width recently measured on this road) with a large variance.
+  void initialise(const LaneMeasurement& y, bool has_left, bool has_right,
+                  std::optional<double> prior_width = std::nullopt);
   // dt [s], speed [m/s], yaw_rate [rad/s] (positive left).
   void predict(double dt, double speed, double yaw_rate);
   // Partial update with the sides present; `noise_scale` >= 1 inflates R for a weak fit.

@@ -82,6 +82,10 @@ struct OutputParams {
   double min_confidence = 0.3;  // boundaries below this confidence are not reported
   double polyline_z_max = 80.0; // [m] the image polyline runs from the image bottom up to this distance
   double polyline_step = 1.0;   // [m] spacing of polyline points on the ground
+  // An ego boundary not seen this frame while the other one is (e.g. hidden under vehicles) is still
+  // reported at the tracked lane width (track.prior_lane_width for a fresh track), with this share of the
+  // seen side's confidence (0: never); it is reported only if that reaches min_confidence.
+  double inferred_confidence = 0.5;  // [-] in [0, 1]
 };
 
 // Section 5.4.1: marking candidates that fall on tracked vehicles are removed before the fit.

@@ -72,6 +72,11 @@ class LaneTracker {
   // The camera used for the last frame (estimated or given); nullopt before the first frame.
   virtual std::optional<camera::PinholeCamera> camera() const = 0;
 
+  // [m] The ego lane width this tracker has recently measured with both boundaries seen (the consensus of
+  // the last 21 such frames, kept over reset_tracks()); it replaces track.prior_lane_width for a lane
+  // found with one side only. nullopt until 5 measurements agree.
+  virtual std::optional<double> measured_lane_width() const = 0;
+
   // The last IPM grey image and its ridge strength (CV_8U, CV_32F), for debugging and tools.
   virtual cv::Mat last_ipm() const = 0;
   virtual cv::Mat last_ridge() const = 0;
