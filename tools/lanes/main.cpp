@@ -19,8 +19,10 @@
 #include <vector>
 
 #include "surround/common/config.hpp"
+#include "surround/detect/vehicle_detector.hpp"
 #include "surround/lane/lane_metrics.hpp"
 #include "surround/lane/lane_tracker.hpp"
+#include "tool_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace surround;
@@ -55,6 +57,12 @@ constexpr const char* kUsage =
     "  --fps F             frame rate for timestamps of --images --sequence, default 10\n"
     "  --speed V           ego speed [m/s] given to the tracker (default: none)\n"
     "  --max-frames N      stop after N frames\n"
+    "  --mask-vehicles detector  run the vehicle detector on each frame and pass its boxes to the tracker,\n"
+    "                      which drops marking candidates on them (seed 5.4.1; core/lane vehicle_mask)\n"
+    "  --model FILE        detector model for --mask-vehicles (default: hog_svm_vehicle.yml from\n"
+    "                      $SURROUND_MODELS or models/)\n"
+    "  --detect-threshold S  detections scoring below S in [0, 1] are not used (default 0.5)\n"
+    "  --detect-min-width W  [px] narrowest detector window (default 48)\n"
     "  --help              this text\n";
 
 int fail(const std::string& m) {
@@ -73,6 +81,9 @@ std::optional<double> parse_double(const std::string& t) {
 
 struct Options {
   std::string images, video, culane_out, tusimple_out, types_out, overlay_out, ipm_out, camera, config;
+  std::string mask_vehicles, model;
+  double detect_threshold = 0.5;
+  int detect_min_width = 48;
   bool sequence = false, timing = false, verbose = false, self_calibrate = false;
   double fps = 10.0;
   std::optional<double> speed;
@@ -144,6 +155,20 @@ int main(int argc, char** argv) {
       if (!value(o.camera)) return fail("--camera needs a file (see --help)");
     } else if (a == "--config") {
       if (!value(o.config)) return fail("--config needs a file (see --help)");
+    } else if (a == "--mask-vehicles") {
+      if (!value(o.mask_vehicles) || o.mask_vehicles != "detector") {
+        return fail("--mask-vehicles needs 'detector' (the only source of boxes here; see --help)");
+      }
+    } else if (a == "--model") {
+      if (!value(o.model)) return fail("--model needs a file (see --help)");
+    } else if (a == "--detect-threshold") {
+      auto d = value(v) ? parse_double(v) : std::nullopt;
+      if (!d || *d < 0 || *d > 1) return fail("--detect-threshold needs a number in [0, 1]");
+      o.detect_threshold = *d;
+    } else if (a == "--detect-min-width") {
+      auto d = value(v) ? parse_double(v) : std::nullopt;
+      if (!d || *d < 8 || *d > 4096 || *d != std::floor(*d)) return fail("--detect-min-width needs an integer in [8, 4096]");
+      o.detect_min_width = static_cast<int>(*d);
     } else if (a == "--sequence") {
       o.sequence = true;
     } else if (a == "--self-calibrate") {
@@ -188,6 +213,41 @@ int main(int argc, char** argv) {
   }
   auto tracker = lane::LaneTracker::create(params, cam);
   if (!tracker.ok()) return fail(tracker.status().message());
+  if (!o.model.empty() && o.mask_vehicles.empty()) return fail("--model is used only with --mask-vehicles detector");
+  std::unique_ptr<detect::VehicleDetector> detector;
+  if (!o.mask_vehicles.empty()) {
+    std::string model = o.model;
+    if (model.empty()) {
+      auto path = tools::default_model_path(argv[0]);
+      if (!path.ok()) return fail(path.status().message());
+      model = *path;
+    }
+    auto d = detect::load_detector(model);
+    if (!d.ok()) return fail("--model '" + model + "': " + d.status().message());
+    detector = std::move(d).value();
+  }
+  // This frame's vehicle boxes (none without --mask-vehicles): the detector below the horizon of the
+  // tracker's current camera, as the pipeline's detection stage searches.
+  auto vehicle_boxes = [&](const cv::Mat& img, std::vector<lane::VehicleBox>& boxes) -> Status {
+    boxes.clear();
+    if (!detector) return Status::ok_status();
+    detect::DetectOptions options;
+    options.min_width_px = o.detect_min_width;
+    options.score_threshold = o.detect_threshold;
+    if (const auto c = (*tracker)->camera()) {
+      const double horizon = c->horizon_row_px();
+      if (horizon > 0.0 && horizon < img.rows - 1) {
+        const int top = std::max(0, static_cast<int>(horizon) - img.rows / 10);
+        options.search_region = detect::below_horizon(top, img.size());
+      }
+    }
+    auto dets = detector->detect(img, options);
+    if (!dets.ok()) return dets.status();
+    for (const auto& d : *dets) boxes.push_back({d.left_px, d.top_px, d.width_px, d.height_px});
+    return Status::ok_status();
+  };
+  std::vector<lane::VehicleBox> boxes;
+  long boxes_total = 0, candidates_total = 0, candidates_masked = 0;
 
   // The frames: (relative name, reader).
   std::vector<fs::path> files;
@@ -232,14 +292,19 @@ int main(int argc, char** argv) {
       const cv::Mat img = cv::imread(files[k].string(), cv::IMREAD_COLOR);
       if (img.empty()) return fail("cannot read image '" + files[k].string() + "'");
       (*tracker)->reset_tracks();
-      auto out = (*tracker)->process(img, seconds_to_ns(10.0 * static_cast<double>(k)), o.speed, std::nullopt);
+      if (Status s = vehicle_boxes(img, boxes); !s.ok()) return fail(files[k].string() + ": " + s.message());
+      auto out = (*tracker)->process(img, seconds_to_ns(10.0 * static_cast<double>(k)), o.speed, std::nullopt, boxes);
       if (!out.ok()) return fail(files[k].string() + ": " + out.status().message());
     }
     cam = (*tracker)->camera();
     if (!cam) return fail("--self-calibrate: no camera could be estimated");
     const auto& ex = cam->extrinsics();
     std::cout << "surround-lanes: self-calibrated over " << files.size() << " images: pitch " << ex.pitch
-              << " rad, yaw " << ex.yaw << " rad\n";
+              << " rad, yaw " << ex.yaw << " rad";
+    // For information: the lane width measured with this camera (its metric scale rests on the assumed
+    // height). The detection pass measures it again (its tracker starts afresh apart from the camera).
+    if (const auto w = (*tracker)->measured_lane_width()) std::cout << ", lane width " << *w << " m";
+    std::cout << "\n";
     tracker = lane::LaneTracker::create(params, cam);
     if (!tracker.ok()) return fail(tracker.status().message());
   }
@@ -266,8 +331,12 @@ int main(int argc, char** argv) {
     const double fps = files.empty() ? video_fps : o.fps;
     // Independent images get timestamps 10 s apart so no motion model links them.
     const double t = (files.empty() || o.sequence) ? k / fps : k * 10.0;
-    auto out = (*tracker)->process(img, seconds_to_ns(t), o.speed, std::nullopt);
+    if (Status s = vehicle_boxes(img, boxes); !s.ok()) return fail(rel + ": " + s.message());
+    auto out = (*tracker)->process(img, seconds_to_ns(t), o.speed, std::nullopt, boxes);
     if (!out.ok()) return fail(rel + ": " + out.status().message());
+    boxes_total += static_cast<long>(boxes.size());
+    candidates_total += out->candidates;
+    candidates_masked += out->candidates_on_vehicles;
     ++frames;
     if (out->valid) ++with_lanes;
     for (const auto& st : out->timings) {
@@ -277,12 +346,13 @@ int main(int argc, char** argv) {
     }
     const std::vector<ImageLane> lanes = to_image_lanes(*out);
     if (o.verbose) {
-      std::printf("%s vp %.0f %.0f candidates %d lanes %zu:", rel.c_str(), out->vanishing_point_px.x(),
-                  out->vanishing_point_px.y(), out->candidates, out->lanes.size());
+      std::printf("%s vp %.0f %.0f candidates %d (on vehicles %d, boxes %zu) lanes %zu:", rel.c_str(),
+                  out->vanishing_point_px.x(), out->vanishing_point_px.y(), out->candidates,
+                  out->candidates_on_vehicles, boxes.size(), out->lanes.size());
       for (const auto& e : out->lanes) {
-        std::printf(" [%d a %.2f b %.3f C0 %.4f %s]", static_cast<int>(e.boundary.position),
+        std::printf(" [%d a %.2f b %.3f C0 %.4f %s conf %.2f]", static_cast<int>(e.boundary.position),
                     e.boundary.lateral_offset, std::tan(e.boundary.heading), e.boundary.curvature,
-                    marking_type_name(e.boundary.marking));
+                    marking_type_name(e.boundary.marking), e.boundary.confidence);
       }
       std::printf("\n");
     }
@@ -335,6 +405,11 @@ int main(int argc, char** argv) {
           }
         }
       }
+      for (const auto& b : boxes) {
+        cv::rectangle(img, cv::Rect(static_cast<int>(b.left_px), static_cast<int>(b.top_px), static_cast<int>(b.width_px),
+                                    static_cast<int>(b.height_px)),
+                      cv::Scalar(0, 0, 255), 2);
+      }
       draw_overlay(img, *out);
       fs::path p = fs::path(o.overlay_out) / rel;
       p.replace_extension(".png");
@@ -345,6 +420,10 @@ int main(int argc, char** argv) {
   }
   if (frames == 0) return fail("no frame could be read");
   std::cout << "surround-lanes: " << frames << " frames, " << with_lanes << " with at least one boundary\n";
+  if (detector) {
+    std::cout << "surround-lanes: " << boxes_total << " vehicle boxes, " << candidates_masked << " of "
+              << candidates_total << " marking candidates on them\n";
+  }
   if (o.timing) {
     std::printf("stage          ms/frame\n");
     for (const auto& s : stage_order) std::printf("%-14s %8.3f\n", s.c_str(), 1e3 * stage_total[s] / frames);
