@@ -17,6 +17,9 @@ pipeline:
   decode_camera: true           # decode camera images (camera stages and HUD watchers need them)
   enable_lanes: true            # run the camera lane tracker (core/lane) on frames with an image
   lane_vehicle_mask: true       # lanes ignore markings under last frame's camera vehicles (seed 5.4.1)
+  lane_mask_object_tracks: true # ... and under the radar/lidar tracks' projected 3-D boxes
+  lane_mask_car_height: 1.5     # [m] box height of a track that is not a truck; [0.5, 5]
+  lane_mask_truck_height: 3.5   # [m] box height of a truck track; [0.5, 6]
   tracker_config: tracker.yaml  # tracker parameters, relative to this file (section `tracker`)
   lane_config: lane.yaml        # lane tracker parameters, relative to this file (section `lane`)
   enable_map: true              # the drivability map (core/dpdm) and recommender (core/lcm)

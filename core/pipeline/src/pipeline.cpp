@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -19,6 +20,9 @@ Result<PipelineParams> load_pipeline_params(const ConfigReader& root) {
   p.read("decode_camera", params.decode_camera);
   p.read("enable_lanes", params.enable_lanes);
   p.read("lane_vehicle_mask", params.lane_vehicle_mask);
+  p.read("lane_mask_object_tracks", params.lane_mask_object_tracks);
+  p.read("lane_mask_car_height", params.lane_mask_car_height, 0.5, 5.0);
+  p.read("lane_mask_truck_height", params.lane_mask_truck_height, 0.5, 6.0);
   p.read("enable_map", params.enable_map);
   p.read("enable_detection", params.enable_detection);
   p.read("detection_model", params.detection_model);
@@ -220,6 +224,7 @@ class PipelineImpl final : public Pipeline {
   }
 
   const cv::Mat& last_image() const override { return last_image_; }
+  LaneMaskReport last_lane_mask() const override { return shared_->lane_mask; }
   void set_lane_tracker(std::unique_ptr<lane::LaneTracker> t) { shared_->lanes = std::move(t); }
   void set_map(dpdm::DrivabilityMap map) { shared_->map = std::move(map); }
   void set_detector(std::unique_ptr<detect::VehicleDetector> d) { shared_->detector = std::move(d); }
@@ -237,6 +242,13 @@ class PipelineImpl final : public Pipeline {
 Result<std::unique_ptr<Pipeline>> Pipeline::create(const PipelineParams& params,
                                                    const std::optional<camera::PinholeCamera>& camera) {
   SURROUND_RETURN_IF_ERROR(fusion::validate(params.fusion));
+  for (auto [key, value, max] : {std::tuple{"lane_mask_car_height", params.lane_mask_car_height, 5.0},
+                                 std::tuple{"lane_mask_truck_height", params.lane_mask_truck_height, 6.0}}) {
+    if (!(value >= 0.5 && value <= max)) {
+      return invalid_argument(std::string("pipeline.") + key + " = " + num(value) + " m is out of range [0.5, " +
+                              num(max) + "]");
+    }
+  }
   std::unique_ptr<PipelineImpl> p(new PipelineImpl(params, camera));
   if (params.decode_camera && params.enable_lanes) {
     auto lanes = lane::LaneTracker::create(params.lanes, camera);

@@ -1,5 +1,7 @@
 #include "stages.hpp"
 
+#include "object_image_box.hpp"
+
 #include <cmath>
 
 #include <opencv2/imgcodecs.hpp>
@@ -80,15 +82,24 @@ class LaneStage final : public Stage {
       speed = context.result.ego_speed;
       yaw_rate = context.result.ego_yaw_rate;
     }
-    // Seed 5.4.1: markings under the vehicles of the last integration (moved to this frame) are not fitted.
-    std::vector<lane::VehicleBox> vehicles;
+    // Seed 5.4.1: markings under the vehicles the pipeline knows are not fitted: the camera vehicles
+    // of the last integration and the radar/lidar tracks, both moved to this frame. The two lists
+    // overlap where a vehicle is seen by both; for a mask that does no harm.
+    const TimestampNs t = context.input->timestamp_ns;
+    LaneMaskReport& mask = shared_->lane_mask;
+    mask = LaneMaskReport{};
     if (shared_->params.lane_vehicle_mask) {
-      for (const cv::Rect2d& b : shared_->predicted_vehicle_boxes(context.input->timestamp_ns)) {
-        vehicles.push_back({b.x, b.y, b.width, b.height});
-      }
+      mask.camera_boxes = shared_->predicted_vehicle_boxes(t);
+      if (shared_->params.lane_mask_object_tracks) mask.object_boxes = shared_->object_track_boxes(t, context.image.size());
     }
-    auto out = shared_->lanes->process(context.image, context.input->timestamp_ns, speed, yaw_rate, vehicles);
+    std::vector<lane::VehicleBox> vehicles;
+    for (const auto* list : {&mask.camera_boxes, &mask.object_boxes}) {
+      for (const cv::Rect2d& b : *list) vehicles.push_back({b.x, b.y, b.width, b.height});
+    }
+    auto out = shared_->lanes->process(context.image, t, speed, yaw_rate, vehicles);
     if (!out.ok()) return out.status();
+    mask.candidates = out->candidates;
+    mask.candidates_on_vehicles = out->candidates_on_vehicles;
     context.result.lanes = out->lanes;
     context.result.lanes_valid = out->valid;
     shared_->lane_change = out->lane_change;
@@ -296,6 +307,19 @@ std::vector<cv::Rect2d> SharedState::predicted_vehicle_boxes(TimestampNs t) cons
   for (const VehicleBox& b : last_vehicle_boxes) {
     boxes.emplace_back(b.box.x + b.velocity_u_px_per_s * dt, b.box.y + b.velocity_v_px_per_s * dt, b.box.width,
                        b.box.height);
+  }
+  return boxes;
+}
+
+std::vector<cv::Rect2d> SharedState::object_track_boxes(TimestampNs t, const cv::Size& image_size) const {
+  std::vector<cv::Rect2d> boxes;
+  std::optional<camera::PinholeCamera> cam = camera;
+  if (!cam && lanes) cam = lanes->camera();  // as the integration stage picks it
+  if (!cam) return boxes;
+  for (const TrackedObject& o : tracker.tracks_at(t, ego)) {
+    const double height =
+        o.object_class == ObjectClass::kTruck ? params.lane_mask_truck_height : params.lane_mask_car_height;  // [m]
+    if (auto box = object_image_box(o, height, *cam, image_size)) boxes.push_back(*box);
   }
   return boxes;
 }

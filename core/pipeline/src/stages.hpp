@@ -48,6 +48,14 @@ struct SharedState {
   // lane stage to drop markings under vehicles (seed 5.4.1); empty before any integration, and
   // when t is before the boxes or more than 0.5 s after them.
   std::vector<cv::Rect2d> predicted_vehicle_boxes(TimestampNs t) const;
+
+  // The confirmed radar/lidar object tracks predicted to time t (the tracker's state is not
+  // changed), each as the image box of its 3-D box (object_image_box) in an image of image_size,
+  // with the calibrated camera, else the lane tracker's estimate; empty without either. Objects
+  // with no part in front of the camera and in the image give none.
+  std::vector<cv::Rect2d> object_track_boxes(TimestampNs t, const cv::Size& image_size) const;
+
+  LaneMaskReport lane_mask;  // the lane stage's mask of its last frame
 };
 
 std::unique_ptr<Stage> make_camera_decode_stage();

@@ -52,9 +52,15 @@ struct PipelineParams {
   tracking::TrackerParams tracker;
   lane::LaneParams lanes;
   bool enable_lanes = true;         // run the camera lane tracker on frames with an image
-  // Seed 5.4.1: the lane tracker ignores marking candidates under the previous frame's camera
-  // vehicles (predicted to this frame); only has an effect when the integration stage runs.
+  // Seed 5.4.1: the lane tracker ignores marking candidates under the vehicles the pipeline knows:
+  // the previous frame's camera vehicles of the integration stage (predicted to this frame) and,
+  // with lane_mask_object_tracks, the radar/lidar object tracks (predicted to this frame, their
+  // 3-D boxes projected into the image). Off: no mask at all.
   bool lane_vehicle_mask = true;
+  bool lane_mask_object_tracks = true;  // also mask the object tracks' image boxes (needs a camera:
+                                        // the calibration, else the lane tracker's estimate)
+  double lane_mask_car_height = 1.5;    // [m] box height of an object track that is not a truck; [0.5, 5]
+  double lane_mask_truck_height = 3.5;  // [m] box height of a truck track; [0.5, 6]
   dpdm::DpdmParams map;
   lcm::LcmParams recommender;
   bool enable_map = true;           // the drivability map and the lane-change/merge recommender
@@ -77,7 +83,8 @@ struct PipelineParams {
   fusion::FusionParams fusion;
 };
 
-// Reads the `pipeline` (nominal_lane_width, decode_camera, enable_lanes, lane_vehicle_mask, enable_map,
+// Reads the `pipeline` (nominal_lane_width, decode_camera, enable_lanes, lane_vehicle_mask,
+// lane_mask_object_tracks, lane_mask_car_height, lane_mask_truck_height, enable_map,
 // enable_detection, detection_model, detection_score_threshold, detection_min_width_px,
 // enable_image_tracking, image_tracker_method), `tracker`,
 // `lane`, `dpdm`, `lcm` and `fusion` sections. detection_model is returned as written (a caller that knows
@@ -103,6 +110,14 @@ struct FrameContext {
   PerceptionResult result;
 };
 
+// What the lane stage masked in the last frame with an image (seed 5.4.1), for evaluation.
+struct LaneMaskReport {
+  std::vector<cv::Rect2d> camera_boxes;  // [px] last integration's camera vehicles, predicted to the frame
+  std::vector<cv::Rect2d> object_boxes;  // [px] radar/lidar object tracks projected into the image
+  int candidates = 0;                    // marking candidates before the mask (LaneFrameOutput)
+  int candidates_on_vehicles = 0;        // ... removed as falling on a box
+};
+
 class Stage {
  public:
   virtual ~Stage() = default;
@@ -123,6 +138,8 @@ class Pipeline {
   virtual Status absorb_can_only(const FrameInput& frame) = 0;
   // The last decoded image (for watchers that asked for the camera).
   virtual const cv::Mat& last_image() const = 0;
+  // The lane stage's vehicle mask of the last frame it ran on (empty before, or without lanes).
+  virtual LaneMaskReport last_lane_mask() const { return {}; }
 };
 
 }  // namespace surround::pipeline
