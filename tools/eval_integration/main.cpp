@@ -5,6 +5,7 @@
 //   surround-sim --preset dense --seed 100 --duration 60 --out /tmp/dense-100
 //   surround-eval-integration --drive /tmp/dense-100 --model models/hog_svm_synthetic.yml --out /tmp/int.json
 //   surround-eval-integration --drive /tmp/dense-100 --model models/hog_svm_synthetic.yml --no-lane-mask
+//   surround-eval-integration --drive /tmp/dense-100 --model models/hog_svm_synthetic.yml --compare-lane-mask
 #include <fstream>
 #include <iostream>
 
@@ -33,6 +34,10 @@ constexpr const char* kUsage =
     "  --score-threshold P    detections scoring less are dropped, [0, 1] (default: the config's)\n"
     "  --tracker METHOD       kalman (default) or particle\n"
     "  --no-lane-mask         do not remove lane markings under tracked vehicles (seed 5.4.1)\n"
+    "  --no-object-mask       ... under the radar/lidar object tracks (camera vehicles only)\n"
+    "  --compare-lane-mask    run twice, with the mask and without, and print both reports and the\n"
+    "                         lane error on the frames both report each boundary in:\n"
+    "                         {\"with_mask\": ..., \"without_mask\": ..., \"common_frames\": ...}\n"
     "  --no-fusion            no camera/radar fusion and no camera-only tracks\n"
     "  --warm-up SEC          seconds processed but not scored, default 1\n"
     "  --min-visible F        a truth box must be found when at least this visible, default 0.5\n"
@@ -50,7 +55,8 @@ int fail(const std::string& m) {
 int main(int argc, char** argv) {
   auto args = cli::Args::parse(argc, argv,
                                {{"drive"}, {"model"}, {"config"}, {"score-threshold"}, {"tracker"}, {"out"},
-                                {"warm-up"}, {"min-visible"}, {"min-height"}, {"no-lane-mask", false}, {"no-fusion", false}, {"help", false}});
+                                {"warm-up"}, {"min-visible"}, {"min-height"}, {"no-lane-mask", false}, {"no-object-mask", false},
+                                {"compare-lane-mask", false}, {"no-fusion", false}, {"help", false}});
   if (!args.ok()) return fail(args.status().message());
   if (args->has("help")) {
     std::cout << kUsage;
@@ -96,6 +102,9 @@ int main(int argc, char** argv) {
   }
   options.pipeline.enable_image_tracking = true;
   if (args->has("no-lane-mask")) options.pipeline.lane_vehicle_mask = false;
+  if (args->has("no-object-mask")) options.pipeline.lane_mask_object_tracks = false;
+  const bool compare = args->has("compare-lane-mask");
+  if (compare && args->has("no-lane-mask")) return fail("--compare-lane-mask and --no-lane-mask exclude each other");
   if (args->has("no-fusion")) {
     options.pipeline.fusion.enable_fusion = false;
     options.pipeline.fusion.publish_camera_tracks = false;
@@ -105,7 +114,16 @@ int main(int argc, char** argv) {
   if (!drive.ok()) return fail(drive.status().message());
   auto report = fusion_eval::evaluate_drive(*drive, options);
   if (!report.ok()) return fail(report.status().message());
-  const std::string json = fusion_eval::to_json(*report);
+  std::string json;
+  if (compare) {
+    fusion_eval::EvalOptions off = options;
+    off.pipeline.lane_vehicle_mask = false;
+    auto unmasked = fusion_eval::evaluate_drive(*drive, off);
+    if (!unmasked.ok()) return fail(unmasked.status().message());
+    json = fusion_eval::comparison_to_json(*report, "with_mask", *unmasked, "without_mask");
+  } else {
+    json = fusion_eval::to_json(*report);
+  }
   if (auto out = args->get("out")) {
     std::ofstream file(*out, std::ios::trunc);
     file << json;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 
 #include "surround/datasets/pipeline_frames.hpp"
 
@@ -62,7 +64,8 @@ Status validate(const EvalOptions& o) {
   return Status::ok_status();
 }
 
-void FrameScorer::add(int frame_1based, const PerceptionResult& result, const drive::GroundTruthFrame& truth) {
+void FrameScorer::add(int frame_1based, const PerceptionResult& result, const drive::GroundTruthFrame& truth,
+                      const pipeline::LaneMaskReport* mask) {
   ++partial_.frames_scored;
   partial_.vehicles_reported += static_cast<int>(result.vehicles.size());
   partial_.detections_reported += static_cast<int>(result.detections.size());
@@ -118,6 +121,8 @@ void FrameScorer::add(int frame_1based, const PerceptionResult& result, const dr
   box_frames_.push_back(std::move(frame));
 
   // Lane positions, per boundary the truth holds.
+  FrameLaneErrors frame_errors;
+  frame_errors.frame = frame_1based;
   for (const LaneBoundary& gt : truth.boundaries) {
     BoundaryErrors& b = partial_.boundaries[gt.position];
     ++b.frames_with_truth;
@@ -127,12 +132,62 @@ void FrameScorer::add(int frame_1based, const PerceptionResult& result, const dr
     }
     if (!est) continue;
     ++b.frames_reported;
+    auto& errors = frame_errors.error[gt.position];
     for (std::size_t i = 0; i < kLaneErrorDistances.size(); ++i) {
       const double z = kLaneErrorDistances[i];
+      errors[i] = std::abs(lane_boundary_x(est->boundary, z) - lane_boundary_x(gt, z));
       ++b.at[i].samples;
-      b.at[i].sum_abs += std::abs(lane_boundary_x(est->boundary, z) - lane_boundary_x(gt, z));
+      b.at[i].sum_abs += errors[i];
     }
   }
+  partial_.lane_frames.push_back(std::move(frame_errors));
+
+  if (mask) add_mask(*mask, truth);
+}
+
+void FrameScorer::add_mask(const pipeline::LaneMaskReport& mask, const drive::GroundTruthFrame& truth) {
+  LaneMaskStats& m = partial_.lane_mask;
+  ++m.frames;
+  m.camera_boxes += static_cast<long>(mask.camera_boxes.size());
+  m.object_boxes += static_cast<long>(mask.object_boxes.size());
+  m.candidates += mask.candidates;
+  m.candidates_on_vehicles += mask.candidates_on_vehicles;
+  // Rasterise both unions on the region below mask_region_top_px_ of an image that holds every box.
+  std::vector<cv::Rect2d> truth_boxes;
+  for (const drive::VehicleTruth& v : truth.vehicles) {
+    if (v.image_box && v.image_box->visible_fraction > 0.0) {
+      truth_boxes.emplace_back(v.image_box->left_px, v.image_box->top_px, v.image_box->width_px, v.image_box->height_px);
+    }
+  }
+  double right = 0.0, bottom = 0.0;  // [px]
+  for (const std::vector<cv::Rect2d>* list : {&std::as_const(truth_boxes), &mask.camera_boxes, &mask.object_boxes}) {
+    for (const cv::Rect2d& b : *list) {
+      right = std::max(right, b.x + b.width);
+      bottom = std::max(bottom, b.y + b.height);
+    }
+  }
+  const int top = std::max(0, static_cast<int>(std::ceil(mask_region_top_px_)));
+  const int rows = static_cast<int>(std::ceil(bottom)) - top, cols = static_cast<int>(std::ceil(right));
+  if (rows <= 0 || cols <= 0) return;
+  cv::Mat truth_mask = cv::Mat::zeros(rows, cols, CV_8UC1), lane_mask = cv::Mat::zeros(rows, cols, CV_8UC1);
+  auto fill = [&](cv::Mat& image, const cv::Rect2d& b) {
+    // A pixel is in a box when its centre is.
+    const cv::Rect r(cv::Point(static_cast<int>(std::lround(b.x)), static_cast<int>(std::lround(b.y)) - top),
+                     cv::Point(static_cast<int>(std::lround(b.x + b.width)), static_cast<int>(std::lround(b.y + b.height)) - top));
+    const cv::Rect clipped = r & cv::Rect(0, 0, cols, rows);
+    if (clipped.area() > 0) image(clipped).setTo(255);
+  };
+  for (const cv::Rect2d& b : truth_boxes) fill(truth_mask, b);
+  for (const auto* list : {&mask.camera_boxes, &mask.object_boxes}) {
+    for (const cv::Rect2d& b : *list) fill(lane_mask, b);
+  }
+  cv::Mat both, off;
+  cv::bitwise_and(truth_mask, lane_mask, both);
+  cv::bitwise_and(lane_mask, ~truth_mask, off);
+  m.truth_pixels += cv::countNonZero(truth_mask);
+  m.truth_pixels_masked += cv::countNonZero(both);
+  m.mask_pixels += cv::countNonZero(lane_mask);
+  m.mask_pixels_off_truth += cv::countNonZero(off);
 }
 
 Report FrameScorer::finish() const {
@@ -166,6 +221,7 @@ Result<Report> evaluate_drive(const drive::Drive& drive, const EvalOptions& opti
   std::vector<pipeline::FrameInput> inputs = datasets::pipeline_frames(drive, times);
 
   FrameScorer scorer(options);
+  if (drive.camera) scorer.set_mask_region_top(std::max(0.0, drive.camera->horizon_row_px()));
   std::map<std::string, double> stage_sum;  // [s]
   int frames = 0;
   const TimestampNs t0 = times.front();
@@ -183,7 +239,8 @@ Result<Report> evaluate_drive(const drive::Drive& drive, const EvalOptions& opti
     if (abs_seconds(cf.timestamp_ns, t0) < options.warm_up) continue;
     const drive::GroundTruthFrame* truth = nearest_truth(drive.ground_truth, cf.timestamp_ns, options.max_truth_skew);
     if (!truth) continue;
-    scorer.add(static_cast<int>(i) + 1, *result, *truth);
+    const pipeline::LaneMaskReport mask = (*pipe)->last_lane_mask();
+    scorer.add(static_cast<int>(i) + 1, *result, *truth, params.enable_lanes ? &mask : nullptr);
   }
   Report report = scorer.finish();
   report.frames = frames;
@@ -194,7 +251,9 @@ Result<Report> evaluate_drive(const drive::Drive& drive, const EvalOptions& opti
   return report;
 }
 
-std::string to_json(const Report& r) {
+namespace {
+
+nlohmann::json report_json(const Report& r) {
   using nlohmann::json;
   auto number = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
   const eval::MotSummary& c = r.tracking.clear;
@@ -242,6 +301,18 @@ std::string to_json(const Report& r) {
   }
   json timing = json::object();
   for (const auto& [stage, ms] : r.mean_stage_ms) timing[stage] = ms;
+  const LaneMaskStats& m = r.lane_mask;
+  auto per_frame = [&](long v) { return m.frames ? json(static_cast<double>(v) / m.frames) : json(nullptr); };
+  auto share = [&](long part, long whole) { return whole ? json(static_cast<double>(part) / whole) : json(nullptr); };
+  json lane_mask = {{"frames", m.frames},
+                    {"camera_boxes_per_frame", per_frame(m.camera_boxes)},
+                    {"object_boxes_per_frame", per_frame(m.object_boxes)},
+                    {"candidates_per_frame", per_frame(m.candidates)},
+                    {"candidates_removed_share", share(m.candidates_on_vehicles, m.candidates)},
+                    {"truth_area_masked_share", share(m.truth_pixels_masked, m.truth_pixels)},
+                    {"mask_area_off_truth_share", share(m.mask_pixels_off_truth, m.mask_pixels)},
+                    {"truth_pixels_per_frame", per_frame(m.truth_pixels)},
+                    {"mask_pixels_per_frame", per_frame(m.mask_pixels)}};
   json out = {{"frames", r.frames},
               {"frames_scored", r.frames_scored},
               {"vehicles_reported", r.vehicles_reported},
@@ -250,7 +321,56 @@ std::string to_json(const Report& r) {
               {"lane_assignment", lanes},
               {"lane_error", boundaries},
               {"mean_stage_ms", timing},
-              {"mean_total_ms", r.mean_total_ms}};
+              {"mean_total_ms", r.mean_total_ms},
+              {"lane_mask", lane_mask}};
+  return out;
+}
+
+}  // namespace
+
+std::string to_json(const Report& r) { return report_json(r).dump(2) + "\n"; }
+
+std::map<BoundaryPosition, std::array<CommonFrameErrors, kLaneErrorDistances.size()>> common_frame_errors(
+    const Report& a, const Report& b) {
+  std::map<BoundaryPosition, std::array<CommonFrameErrors, kLaneErrorDistances.size()>> out;
+  std::map<int, const FrameLaneErrors*> b_frames;
+  for (const FrameLaneErrors& f : b.lane_frames) b_frames[f.frame] = &f;
+  for (const FrameLaneErrors& fa : a.lane_frames) {
+    auto it = b_frames.find(fa.frame);
+    if (it == b_frames.end()) continue;
+    for (const auto& [position, ea] : fa.error) {
+      auto eb = it->second->error.find(position);
+      if (eb == it->second->error.end()) continue;
+      auto& stats = out[position];
+      for (std::size_t i = 0; i < kLaneErrorDistances.size(); ++i) {
+        ++stats[i].frames;
+        ++stats[i].a.samples;
+        stats[i].a.sum_abs += ea[i];
+        ++stats[i].b.samples;
+        stats[i].b.sum_abs += eb->second[i];
+      }
+    }
+  }
+  return out;
+}
+
+std::string comparison_to_json(const Report& a, const std::string& name_a, const Report& b, const std::string& name_b) {
+  using nlohmann::json;
+  json common = json::object();
+  for (const auto& [position, at] : common_frame_errors(a, b)) {
+    json row = json::object();
+    for (std::size_t i = 0; i < kLaneErrorDistances.size(); ++i) {
+      const CommonFrameErrors& c = at[i];
+      const double mb = c.b.mean_abs();
+      row[std::to_string(static_cast<int>(kLaneErrorDistances[i])) + "m"] = {
+          {"frames", c.frames},
+          {"mae_" + name_a, c.a.mean_abs()},
+          {"mae_" + name_b, mb},
+          {"ratio", mb > 0.0 ? json(c.a.mean_abs() / mb) : json(nullptr)}};
+    }
+    common[position_name(position)] = row;
+  }
+  json out = {{name_a, report_json(a)}, {name_b, report_json(b)}, {"common_frames", common}};
   return out.dump(2) + "\n";
 }
 

@@ -71,6 +71,29 @@ struct LaneAssignment {
   double accuracy_when_known() const { return matched - unknown > 0 ? double(correct) / (matched - unknown) : 0.0; }
 };
 
+// The lane stage's vehicle mask (seed 5.4.1) summed over the scored frames, and how well it covers
+// the truth's vehicles: every truth box with any visible part (the boxes surround-eval-lanes
+// --mask-vehicles truth gives the lane tracker), counted in pixels below `region_top_px` (the
+// calibrated camera's horizon: lane markings lie below it).
+struct LaneMaskStats {
+  int frames = 0;                      // scored frames the lane stage ran on
+  long camera_boxes = 0;               // boxes from the camera vehicles (summed over frames)
+  long object_boxes = 0;               // boxes from the radar/lidar object tracks
+  long candidates = 0;                 // marking candidates before the mask
+  long candidates_on_vehicles = 0;     // ... removed by it
+  long truth_pixels = 0;               // [px] in the union of the truth boxes
+  long truth_pixels_masked = 0;        // [px] ... also in the union of the mask boxes
+  long mask_pixels = 0;                // [px] in the union of the mask boxes
+  long mask_pixels_off_truth = 0;      // [px] ... outside every truth box (road or paint removed needlessly)
+};
+
+// One scored frame's lateral error at kLaneErrorDistances per boundary, nullopt when the boundary
+// was not reported (or the truth has none).
+struct FrameLaneErrors {
+  int frame = 0;  // 1-based camera frame index
+  std::map<BoundaryPosition, std::array<double, kLaneErrorDistances.size()>> error;  // [m] |x_est - x_true|
+};
+
 struct Report {
   int frames = 0;         // camera frames processed
   int frames_scored = 0;  // ... with truth within max_truth_skew after the warm-up
@@ -81,18 +104,26 @@ struct Report {
   double mean_total_ms = 0.0;                   // [ms] sum of the stages, mean per frame
   int vehicles_reported = 0;                    // ImageVehicles over the scored frames
   int detections_reported = 0;                  // ImageDetections over the scored frames
+  LaneMaskStats lane_mask;
+  std::vector<FrameLaneErrors> lane_frames;     // every scored frame, in order
 };
 
 // Accumulates one frame's result against its truth (the pure scoring step of evaluate_drive).
 class FrameScorer {
  public:
   explicit FrameScorer(const EvalOptions& options) : options_(options) {}
-  void add(int frame_1based, const PerceptionResult& result, const drive::GroundTruthFrame& truth);
+  // `mask`: the pipeline's lane mask of this frame (Pipeline::last_lane_mask), when the lane stage ran.
+  void add(int frame_1based, const PerceptionResult& result, const drive::GroundTruthFrame& truth,
+           const pipeline::LaneMaskReport* mask = nullptr);
+  // Mask coverage counts only image rows at or below this one [px] (default 0: the whole image).
+  void set_mask_region_top(double row_px) { mask_region_top_px_ = row_px; }
   // Tracking metrics over every frame added, and the report's counts.
   Report finish() const;
 
  private:
+  void add_mask(const pipeline::LaneMaskReport& mask, const drive::GroundTruthFrame& truth);
   EvalOptions options_;
+  double mask_region_top_px_ = 0.0;  // [px]
   std::vector<eval::BoxFrame> box_frames_;
   Report partial_;
 };
@@ -105,5 +136,18 @@ Result<Report> evaluate_drive(const drive::Drive& drive, const EvalOptions& opti
 
 // The report as JSON (a single object; keys documented in docs/results.md).
 std::string to_json(const Report& report);
+
+// Lane error of two runs of the same drive (e.g. with and without the lane mask) on only the
+// frames in which both report the boundary: per boundary and distance.
+struct CommonFrameErrors {
+  int frames = 0;      // frames both runs report the boundary in
+  ErrorStats a, b;     // [m] errors of the first and second run on those frames
+};
+std::map<BoundaryPosition, std::array<CommonFrameErrors, kLaneErrorDistances.size()>> common_frame_errors(
+    const Report& a, const Report& b);
+
+// Two reports of one drive and their common-frame lane errors as one JSON object:
+// {"<name_a>": report, "<name_b>": report, "common_frames": {boundary: {"10m": {frames, mae_<a>, mae_<b>, ratio}}}}.
+std::string comparison_to_json(const Report& a, const std::string& name_a, const Report& b, const std::string& name_b);
 
 }  // namespace surround::fusion_eval
