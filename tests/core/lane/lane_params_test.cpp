@@ -17,6 +17,7 @@ TEST(LaneParams, DeployConfigLoadsWithTheDefaults) {
   EXPECT_DOUBLE_EQ(p->filter.min_ridge_response, d.filter.min_ridge_response);
   EXPECT_DOUBLE_EQ(p->output.polyline_z_max, d.output.polyline_z_max);
   EXPECT_DOUBLE_EQ(p->track.max_coast, d.track.max_coast);
+  EXPECT_DOUBLE_EQ(p->output.inferred_confidence, d.output.inferred_confidence);
 }
 
 TEST(LaneParams, ARangeErrorNamesTheKey) {
@@ -50,6 +51,19 @@ TEST(LaneParams, VehicleMaskKeysAreReadAndRangeChecked) {
   auto q = load_lane_params(bad->section("lane"));
   ASSERT_FALSE(q.ok());
   EXPECT_NE(q.status().message().find("lane.vehicle_mask.marking_size_px"), std::string::npos) << q.status().message();
+}
+
+TEST(LaneParams, InferredConfidenceIsReadAndRangeChecked) {
+  auto cfg = ConfigReader::from_string("lane:\n  output:\n    inferred_confidence: 0.4\n");
+  ASSERT_TRUE(cfg.ok());
+  auto p = load_lane_params(cfg->section("lane"));
+  ASSERT_TRUE(p.ok()) << p.status().to_string();
+  EXPECT_DOUBLE_EQ(p->output.inferred_confidence, 0.4);
+  auto bad = ConfigReader::from_string("lane:\n  output:\n    inferred_confidence: 1.5\n");
+  ASSERT_TRUE(bad.ok());
+  auto q = load_lane_params(bad->section("lane"));
+  ASSERT_FALSE(q.ok());
+  EXPECT_NE(q.status().message().find("lane.output.inferred_confidence"), std::string::npos) << q.status().message();
 }
 
 TEST(LaneParams, AnUnknownKeyIsAnError) {
