@@ -105,6 +105,25 @@ TrackedObject predict_object(const TrackedObject& o, double dt, double accel_sig
   return p;
 }
 
+// The only use LaneGeometry::build makes of the ego speed and yaw rate (its lanes without boundaries).
+double path_curvature_of(double ego_speed, double ego_yaw_rate, const DpdmParams& params) {
+  return ego_speed >= params.min_speed_for_path_curvature ? -ego_yaw_rate / ego_speed : 0.0;
+}
+
+bool same_boundary(const LaneBoundary& a, const LaneBoundary& b) {
+  return a.position == b.position && a.lateral_offset == b.lateral_offset && a.heading == b.heading &&
+         a.curvature == b.curvature && a.curvature_rate == b.curvature_rate && a.marking == b.marking &&
+         a.confidence == b.confidence;
+}
+
+bool same_boundaries(const std::vector<LaneBoundary>& a, const std::vector<LaneBoundary>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!same_boundary(a[i], b[i])) return false;
+  }
+  return true;
+}
+
 Occupant to_occupant(const TrackedObject& o) {
   return Occupant{o.track_id, o.position, o.velocity, o.width, o.length, o.heading, o.yaw_rate};
 }
@@ -196,7 +215,10 @@ std::optional<int> DrivabilityMap::locate(const Eigen::Vector2d& p) const {
   if (!(across >= -1.0 && across <= params_.lanes + 1.0)) return std::nullopt;  // clearly outside every lane
   const int m = lanes_per_side();
   int lane = std::clamp(floor_to_int(across), 0, params_.lanes - 1) - m;
-  // Algorithm 1 on the guess; when it fails, step across the violated edge (lanes differ in width).
+  // Algorithm 1 on the guess, all four edges at once (no early exit to mispredict): mostly right.
+  const int guess = cell_index(row, lane);
+  if (cells_[guess].quad.contains_all_edges(p)) return guess;
+  // When it fails, step across the first violated edge (lanes differ in width).
   for (int step = 0; step <= params_.lanes + 2; ++step) {
     const int edge = cells_[cell_index(row, lane)].quad.first_violated_edge(p);
     switch (edge) {
@@ -243,6 +265,10 @@ void DrivabilityMap::mark_object(int object_index) {
   // its corners.
   const Eigen::Vector2d forward(-std::sin(now.heading), std::cos(now.heading));
   const int footprints = params_.prediction_horizon > 0.0 ? 2 : 1;
+  // Points per side (the prediction keeps the size).
+  const double spacing = params_.occupancy_sample_spacing;
+  const int along = std::max(1, static_cast<int>(std::ceil(now.length / spacing)));
+  const int across = std::max(1, static_cast<int>(std::ceil(now.width / spacing)));
   for (int fp = 0; fp < footprints; ++fp) {
     const TrackedObject& o = fp == 0 ? now : mo.predicted;
     Eigen::Vector2d f = forward;
@@ -262,9 +288,6 @@ void DrivabilityMap::mark_object(int object_index) {
     // Counter-clockwise seen from above: rear-left, rear-right, front-right, front-left.
     const Eigen::Vector2d corners[4] = {o.position - half_length - half_width, o.position - half_length + half_width,
                                         o.position + half_length + half_width, o.position + half_length - half_width};
-    const double spacing = params_.occupancy_sample_spacing;
-    const int along = std::max(1, static_cast<int>(std::ceil(o.length / spacing)));
-    const int across = std::max(1, static_cast<int>(std::ceil(o.width / spacing)));
     for (int k = 0; k < 4; ++k) {
       const int pieces = k % 2 == 0 ? across : along;  // rear, right, front, left sides
       const Eigen::Vector2d& a = corners[k];
@@ -286,9 +309,16 @@ Status DrivabilityMap::update(TimestampNs t, const std::vector<LaneBoundary>& bo
   ego_speed_ = ego_speed;
   ego_yaw_rate_ = ego_yaw_rate;
 
-  // Geometry (Sec. 7.3.1).
-  geometry_ = LaneGeometry::build(boundaries, params_, ego_speed, ego_yaw_rate);
-  rebuild_geometry();
+  // Geometry (Sec. 7.3.1), rebuilt only when what it is built from changed.
+  const double path_curvature = path_curvature_of(ego_speed, ego_yaw_rate, params_);  // [1/m]
+  if (!geometry_built_ || path_curvature != geometry_path_curvature_ ||
+      !same_boundaries(boundaries, geometry_boundaries_)) {
+    geometry_ = LaneGeometry::build(boundaries, params_, ego_speed, ego_yaw_rate);
+    rebuild_geometry();
+    geometry_boundaries_.assign(boundaries.begin(), boundaries.end());
+    geometry_path_curvature_ = path_curvature;
+    geometry_built_ = true;
+  }
 
   // Occupancy (Eq. 7.7, Algorithm 1): every corner, plus points along the sides no more than
   // occupancy_sample_spacing apart, of the footprint now and delta-t ahead (Eq. 7.3, 7.4).

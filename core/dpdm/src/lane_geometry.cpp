@@ -20,15 +20,13 @@ namespace {
 
 constexpr double kClothoidRange = 25.0;  // [m] Eq. 7.2: Z0 = +-25 m (as lane_boundary_x)
 
-// Eq. 7.1 / 7.2 with tan(psi) precomputed; equals lane_boundary_x(b, z).
-double boundary_x(const LaneBoundary& b, double tan_psi, double z) {
-  auto clothoid = [&](double s) {
-    return b.curvature_rate * s * s * s / 6.0 + b.curvature * s * s / 2.0 + tan_psi * s + b.lateral_offset;
-  };
-  if (std::abs(z) <= kClothoidRange) return clothoid(z);
-  const double z0 = z > 0 ? kClothoidRange : -kClothoidRange;
-  const double slope = tan_psi + b.curvature * z0 + 0.5 * b.curvature_rate * z0 * z0;  // Eq. 7.2: m_i
-  return slope * (z - z0) + clothoid(z0);
+// Eq. 7.1 with tan(psi) precomputed.
+double clothoid_x(const LaneBoundary& b, double tan_psi, double s) {
+  return b.curvature_rate * s * s * s / 6.0 + b.curvature * s * s / 2.0 + tan_psi * s + b.lateral_offset;
+}
+// Eq. 7.2: m_i at z0 = +-kClothoidRange.
+double extension_slope(const LaneBoundary& b, double tan_psi, double z0) {
+  return tan_psi + b.curvature * z0 + 0.5 * b.curvature_rate * z0 * z0;
 }
 
 bool plausible(double width, const DpdmParams& p) { return width >= p.min_lane_width && width <= p.max_lane_width; }
@@ -135,7 +133,13 @@ LaneGeometry LaneGeometry::build(const std::vector<LaneBoundary>& measured, cons
       out.position = kByIndex[k + 1];
     }
   }
-  for (int i = 0; i < n; ++i) g.tan_heading_[i] = std::tan(g.boundaries_[i].heading);
+  for (int i = 0; i < n; ++i) {
+    const LaneBoundary& b = g.boundaries_[i];
+    const double t = std::tan(b.heading);
+    g.tan_heading_[i] = t;
+    g.extension_[i] = {clothoid_x(b, t, kClothoidRange), extension_slope(b, t, kClothoidRange),
+                       clothoid_x(b, t, -kClothoidRange), extension_slope(b, t, -kClothoidRange)};
+  }
   return g;
 }
 
@@ -152,7 +156,17 @@ bool LaneGeometry::passable(int k) const {
 void LaneGeometry::boundaries_x(double z, double* xs) const {
   const int m = lanes_per_side_;
   const int n = boundary_count();
-  for (int i = 0; i < n; ++i) xs[i] = boundary_x(boundaries_[i], tan_heading_[i], z);
+  // Eq. 7.1 within 25 m; beyond, Eq. 7.2 from the precomputed x and slope at z0 = +-25 m (equal to
+  // lane_boundary_x(b, z)).
+  if (std::abs(z) <= kClothoidRange) {
+    for (int i = 0; i < n; ++i) xs[i] = clothoid_x(boundaries_[i], tan_heading_[i], z);
+  } else if (z > 0.0) {
+    const double dz = z - kClothoidRange;
+    for (int i = 0; i < n; ++i) xs[i] = extension_[i].slope_ahead * dz + extension_[i].x_ahead;
+  } else {
+    const double dz = z + kClothoidRange;
+    for (int i = 0; i < n; ++i) xs[i] = extension_[i].slope_behind * dz + extension_[i].x_behind;
+  }
   // Ego lane first (index m is boundary 0, m + 1 boundary 1), then outwards.
   if (xs[m + 1] - xs[m] < min_lane_width_) {
     const double mid = 0.5 * (xs[m] + xs[m + 1]);

@@ -25,7 +25,7 @@ struct DirectionInput {
   const ManeuverContext* context = nullptr;
   const std::vector<LaneVehicle>* ego_lane = nullptr;
   const std::vector<LaneVehicle>* target_lane = nullptr;
-  const std::vector<LaneVehicle>* unseen = nullptr;  // assumed vehicles at the sensors' reach (RSS only)
+  const std::array<LaneVehicle, 2>* unseen = nullptr;  // assumed vehicles at the sensors' reach (RSS only)
   int target_lane_index = 0;  // -1 left, +1 right
   int direction = 1;          // +1 forward, -1 rearward
   double ego_speed = 0.0;     // [m/s]
@@ -156,7 +156,8 @@ CellCost evaluate_target_beside(const DirectionInput& in) {
   return now;
 }
 
-ManeuverPlan plan_direction(const DirectionInput& in, bool side_usable) {
+// `beside`: evaluate_target_beside(in), which is the same in both directions (computed once per side).
+ManeuverPlan plan_direction(const DirectionInput& in, bool side_usable, const CellCost& beside) {
   const LcmParams& p = *in.params;
   const int n = p.search_cells;
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -175,7 +176,7 @@ ManeuverPlan plan_direction(const DirectionInput& in, bool side_usable) {
   // Algorithm 2. cost(0, 0): the ego's cell; cost(1, 0): change lanes right beside it.
   plan.cells[0][0] = evaluate_cell(in, false, 0);
   plan.cumulative[0][0] = 0.0;
-  plan.cells[1][0] = evaluate_target_beside(in);
+  plan.cells[1][0] = beside;
   if (plan.cells[1][0].available) {
     plan.cumulative[1][0] = plan.cells[1][0].local;
     switched_here[0] = true;
@@ -247,7 +248,10 @@ std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double e
 
   // Vehicles by lane, relative to the ego's centre.
   const int m = map.lanes_per_side();
-  std::vector<std::vector<LaneVehicle>> by_lane(2 * m + 1);
+  // Per-thread scratch, so that an update allocates nothing once warm.
+  thread_local std::vector<std::vector<LaneVehicle>> by_lane;
+  by_lane.resize(2 * m + 1);
+  for (std::vector<LaneVehicle>& lane : by_lane) lane.clear();
   const dpdm::LaneGeometry& geometry = map.geometry();
   std::array<double, dpdm::kMaxBoundaries> xs{}, xs_ahead{};  // [m] boundary x at z and z + 1 m
   for (const dpdm::MapObject& o : map.objects()) {
@@ -274,13 +278,13 @@ std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double e
   // Nothing is known beyond the sensors' reach: assume a vehicle right there, closing on the ego.
   constexpr double kUnseenLength = 4.5;  // [m] a car
   const double safe_speed = std::isfinite(ego_speed) ? std::max(ego_speed, 0.0) : 0.0;
-  const std::vector<LaneVehicle> unseen{
+  const std::array<LaneVehicle, 2> unseen{{
       {params.observed_range_ahead + 0.5 * kUnseenLength, std::max(safe_speed - params.unseen_closing_speed, 0.0),
        kUnseenLength},
-      {-params.observed_range_behind - 0.5 * kUnseenLength, safe_speed + params.unseen_closing_speed, kUnseenLength}};
+      {-params.observed_range_behind - 0.5 * kUnseenLength, safe_speed + params.unseen_closing_speed, kUnseenLength}}};
 
   // The ego lane's cells cost the same for either side: evaluate them once per direction.
-  std::array<std::vector<CellCost>, 2> ego_lane_costs;  // [0] forward, [1] rearward
+  thread_local std::array<std::vector<CellCost>, 2> ego_lane_costs;  // [0] forward, [1] rearward
   {
     DirectionInput in;
     in.map = &map;
@@ -317,10 +321,12 @@ std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double e
     in.ego_speed = ego_speed;
     in.direction = 1;
     in.ego_lane_costs = &ego_lane_costs[0];
-    sp.forward = plan_direction(in, usable);
+    // The cell beside the ego (j = 0, with its waits) does not depend on the direction.
+    const CellCost beside = usable ? evaluate_target_beside(in) : CellCost{};
+    sp.forward = plan_direction(in, usable, beside);
     in.direction = -1;
     in.ego_lane_costs = &ego_lane_costs[1];
-    sp.rearward = plan_direction(in, usable);
+    sp.rearward = plan_direction(in, usable, beside);
     // Eq. 7.6: no recommendation across a solid or undetected boundary, whatever the cost says.
     if (!sp.crossing_allowed) {
       sp.forward.valid = false;

@@ -42,6 +42,15 @@ struct ConvexQuad {
     }
     return true;
   }
+  // The same as contains(), evaluating every edge (branch-free; faster where the answer is mostly
+  // "inside").
+  bool contains_all_edges(const Eigen::Vector2d& p) const {
+    const bool in0 = lines[0].signed_distance(p) >= -kEdgeTolerance;
+    const bool in1 = lines[1].signed_distance(p) >= -kEdgeTolerance;
+    const bool in2 = lines[2].signed_distance(p) >= -kEdgeTolerance;
+    const bool in3 = lines[3].signed_distance(p) >= -kEdgeTolerance;
+    return in0 & in1 & in2 & in3;
+  }
   // The index of the first edge the point lies outside of, or -1 when inside (Algorithm 1's break).
   int first_violated_edge(const Eigen::Vector2d& p) const {
     for (int i = 0; i < 4; ++i) {

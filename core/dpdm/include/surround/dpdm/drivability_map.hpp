@@ -136,6 +136,12 @@ class DrivabilityMap {
   std::vector<int> last_marked_by_;  // per cell: the object that last added itself as occupant
   std::vector<MapObject> objects_;
   std::vector<DrivabilityCell> exported_;
+  // What the geometry was last built from: the boundaries as given and the path curvature
+  // LaneGeometry::build uses without them. The same inputs give the same cells, so an update whose
+  // lanes did not change keeps them.
+  bool geometry_built_ = false;
+  std::vector<LaneBoundary> geometry_boundaries_;
+  double geometry_path_curvature_ = 0.0;  // [1/m]
   std::optional<TimestampNs> last_update_;
   double ego_speed_ = 0.0;     // [m/s]
   double ego_yaw_rate_ = 0.0;  // [rad/s]

@@ -59,6 +59,14 @@ class LaneGeometry {
   bool undetected_blocks_ = true;
   std::array<LaneBoundary, kMaxBoundaries> boundaries_{};  // index k + lanes_per_side_
   std::array<double, kMaxBoundaries> tan_heading_{};       // tan(psi) of each, cached for Eq. 7.1
+  // Eq. 7.2 of each, cached: x [m] and slope dx/dz [m/m] at z0 = +25 m and at z0 = -25 m.
+  struct Extension {
+    double x_ahead = 0.0;       // [m]
+    double slope_ahead = 0.0;   // [m/m]
+    double x_behind = 0.0;      // [m]
+    double slope_behind = 0.0;  // [m/m]
+  };
+  std::array<Extension, kMaxBoundaries> extension_{};
   std::array<bool, kMaxBoundaries> measured_{};
 };
 
