@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "surround/detect/vehicle_detector.hpp"
 #include "surround/lane/lane_metrics.hpp"
 #include "surround/lane/lane_tracker.hpp"
 
@@ -28,15 +29,40 @@ std::vector<fs::path> culane_images(const fs::path& dir) {
   return images;
 }
 
+// This image's vehicle boxes from `detector` below the tracker's horizon, as surround-lanes
+// --mask-vehicles detector finds them (score >= 0.5, windows >= 48 px wide).
+std::vector<VehicleBox> detect_boxes(detect::VehicleDetector* detector, const LaneTracker& tracker, const cv::Mat& img) {
+  std::vector<VehicleBox> boxes;
+  if (!detector) return boxes;
+  detect::DetectOptions options;
+  options.min_width_px = 48;
+  options.score_threshold = 0.5;
+  if (const auto c = tracker.camera()) {
+    const double horizon = c->horizon_row_px();
+    if (horizon > 0.0 && horizon < img.rows - 1) {
+      options.search_region = detect::below_horizon(std::max(0, static_cast<int>(horizon) - img.rows / 10), img.size());
+    }
+  }
+  auto dets = detector->detect(img, options);
+  EXPECT_TRUE(dets.ok()) << dets.status().to_string();
+  if (dets.ok()) {
+    for (const auto& d : *dets) boxes.push_back({d.left_px, d.top_px, d.width_px, d.height_px});
+  }
+  return boxes;
+}
+
 // Each image on its own (tracks reset); the ego boundaries' CULane counts against the ground truth.
-DetectionCounts score_ego(LaneTracker& tracker, const std::vector<fs::path>& images) {
+// With a detector, its boxes are passed to the tracker (Section 5.4.1).
+DetectionCounts score_ego(LaneTracker& tracker, const std::vector<fs::path>& images,
+                          detect::VehicleDetector* detector = nullptr) {
   DetectionCounts ego;
   int k = 0;
   for (const auto& img_path : images) {
     const cv::Mat img = cv::imread(img_path.string());
     EXPECT_FALSE(img.empty()) << img_path;
     tracker.reset_tracks();
-    auto out = tracker.process(img, seconds_to_ns(10.0 * k++), std::nullopt, std::nullopt);
+    const std::vector<VehicleBox> boxes = detect_boxes(detector, tracker, img);
+    auto out = tracker.process(img, seconds_to_ns(10.0 * k++), std::nullopt, std::nullopt, boxes);
     EXPECT_TRUE(out.ok()) << out.status().to_string();
     if (!out.ok()) continue;
     std::vector<ImageLane> pred;
@@ -65,8 +91,8 @@ TEST(LaneRealData, CulaneSampleDetectsLanes) {
   auto tracker = LaneTracker::create(LaneParams{}, std::nullopt);
   ASSERT_TRUE(tracker.ok());
   const DetectionCounts ego = score_ego(**tracker, images);
-  // A regression floor below the measured 0.356 (docs/lanes.md); the target is 0.70.
-  EXPECT_GT(ego.f1(), 0.30) << "TP " << ego.true_positives << " FP " << ego.false_positives << " FN "
+  // A regression floor below the measured 0.378 (docs/lanes.md); the target is 0.70.
+  EXPECT_GT(ego.f1(), 0.34) << "TP " << ego.true_positives << " FP " << ego.false_positives << " FN "
                             << ego.false_negatives;
 }
 
@@ -85,10 +111,32 @@ TEST(LaneRealData, CulaneSampleSelfCalibratedDetectsMoreLanes) {
   auto tracker = LaneTracker::create(LaneParams{}, camera);
   ASSERT_TRUE(tracker.ok());
   const DetectionCounts ego = score_ego(**tracker, images);
-  // Measured 0.436 (docs/lanes.md); a floor with margin, and above the per-image estimate.
-  EXPECT_GT(ego.f1(), 0.38) << "TP " << ego.true_positives << " FP " << ego.false_positives << " FN "
+  // Measured 0.458 (docs/lanes.md); a floor with margin, and above the per-image estimate.
+  EXPECT_GT(ego.f1(), 0.42) << "TP " << ego.true_positives << " FP " << ego.false_positives << " FN "
                             << ego.false_negatives;
   EXPECT_GT(ego.f1(), per_image.f1());
+}
+
+// As surround-lanes --mask-vehicles detector: the shipped HOG-SVM model's boxes remove the candidates
+// on vehicles (the model was trained on another camera; its boxes here are partial but help).
+TEST(LaneRealData, CulaneSampleWithVehicleDetectorMasksFindsMoreEgoLanes) {
+  const fs::path dir = data_dir() / "culane-sample";
+  if (!fs::is_directory(dir)) GTEST_SKIP() << "no CULane sample at " << dir << " (set SURROUND_DATA)";
+  const std::string model = std::string(SURROUND_SOURCE_DIR) + "/models/hog_svm_vehicle.yml";
+  if (!fs::is_regular_file(model)) GTEST_SKIP() << "no detector model at " << model;
+  auto detector = detect::load_detector(model);
+  ASSERT_TRUE(detector.ok()) << detector.status().to_string();
+  const auto images = culane_images(dir);
+  ASSERT_FALSE(images.empty());
+  auto plain = LaneTracker::create(LaneParams{}, std::nullopt);
+  auto masked = LaneTracker::create(LaneParams{}, std::nullopt);
+  ASSERT_TRUE(plain.ok() && masked.ok());
+  const DetectionCounts without = score_ego(**plain, images);
+  const DetectionCounts with = score_ego(**masked, images, detector->get());
+  // Measured 0.434 with the boxes, 0.378 without (docs/lanes.md).
+  EXPECT_GT(with.f1(), 0.39) << "TP " << with.true_positives << " FP " << with.false_positives << " FN "
+                             << with.false_negatives;
+  EXPECT_GT(with.f1(), without.f1());
 }
 
 TEST(LaneRealData, SolidWhiteRightIsDashedLeftSolidRight) {
