@@ -94,7 +94,9 @@ int main(int argc, char** argv) {
   std::string video = (data_dir() / "udacity-clips" / "project_video_shadow.mp4").string();
   std::string model = (models_dir() / "hog_svm_vehicle.yml").string();
   std::string peer = (data_dir() / "peer-haar" / "cars.xml").string();
-  int width = 704, height = 480, n_frames = 100, repeat = 2, horizon = 250, max_width = 400;
+  int width = 704, height = 480, n_frames = 100, repeat = 2, horizon = 250, max_width = 400, min_width = 24;
+  int up_top = 0, up_bottom = 0;  // [px] rows of DetectOptions::upsample_region; empty = off
+  double max_inside = 1.0;
   double min_detections = 0.5, max_detections = 10, scale_factor = 1.2, score_threshold = 0.0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -102,7 +104,7 @@ int main(int argc, char** argv) {
     if (a == "--help" || a == "-h") {
       std::cout << "usage: surround-bench-detect [--video FILE] [--model FILE] [--peer FILE|none] [--frames N]\n"
                    "         [--size WxH] [--repeat N] [--horizon ROW] [--max-width PX] [--scale-factor F] [--score-threshold S]\n"
-                   "         [--min-detections F] [--max-detections F]\n"
+                   "         [--min-width PX] [--upsample-rows A:B] [--max-inside F] [--min-detections F] [--max-detections F]\n"
                    "  --video FILE        default $SURROUND_DATA/udacity-clips/project_video_shadow.mp4\n"
                    "  --model FILE        default models/hog_svm_vehicle.yml ($SURROUND_MODELS overrides)\n"
                    "  --peer FILE|none    the comparison cascade, default $SURROUND_DATA/peer-haar/cars.xml\n"
@@ -113,6 +115,11 @@ int main(int argc, char** argv) {
                    "  --max-width PX      [px] widest window, default 400\n"
                    "  --scale-factor F    pyramid step, default 1.2\n"
                    "  --score-threshold S detections with score >= S only, default 0\n"
+                   "  --min-width PX      [px] narrowest window, default 24 (HOG-SVM: the model's 96 px\n"
+                   "                      outside --upsample-rows)\n"
+                   "  --upsample-rows A:B [px] rows of the resized frame searched with upsampled levels\n"
+                   "                      (DetectOptions::upsample_region), default off\n"
+                   "  --max-inside F      DetectOptions::max_inside_fraction, default 1 = off\n"
                    "  --min-detections F  least mean HOG-SVM detections (p >= 0.5) per frame, default 0.5\n"
                    "  --max-detections F  most, default 10\n";
       return 0;
@@ -128,6 +135,13 @@ int main(int argc, char** argv) {
     else if (a == "--max-width") max_width = std::atoi(v.c_str());
     else if (a == "--scale-factor") scale_factor = std::atof(v.c_str());
     else if (a == "--score-threshold") score_threshold = std::atof(v.c_str());
+    else if (a == "--min-width") min_width = std::atoi(v.c_str());
+    else if (a == "--max-inside") max_inside = std::atof(v.c_str());
+    else if (a == "--upsample-rows") {
+      if (std::sscanf(v.c_str(), "%d:%d", &up_top, &up_bottom) != 2 || up_top < 0 || up_bottom <= up_top) {
+        return fail("--upsample-rows needs A:B with 0 <= A < B (e.g. 210:290)");
+      }
+    }
     else if (a == "--min-detections") min_detections = std::atof(v.c_str());
     else if (a == "--max-detections") max_detections = std::atof(v.c_str());
     else if (a == "--size") {
@@ -157,11 +171,18 @@ int main(int argc, char** argv) {
   o.max_width_px = max_width;
   o.scale_factor = scale_factor;
   o.score_threshold = score_threshold;
+  o.min_width_px = min_width;
+  o.max_inside_fraction = max_inside;
+  if (up_bottom > up_top) o.upsample_region = cv::Rect(0, up_top, width, up_bottom - up_top);
   if (const Status st = detect::validate(o); !st.ok()) return fail(st.message());
 
   std::printf("frames %zu of %s at %dx%d, search rows >= %d, max width %d px, step %.2f, OpenCV threads %d, cores %d\n",
               frames.size(), fs::path(video).filename().c_str(), width, height, horizon, max_width, scale_factor,
               cv::getNumThreads(), cv::getNumberOfCPUs());
+  if (up_bottom > up_top) {
+    std::printf("upsampled levels in rows %d-%d down to %d px windows, max inside fraction %.2f\n", up_top, up_bottom,
+                min_width, max_inside);
+  }
   std::printf("load average before: %s\n", load_average().c_str());
   auto ours = detect::load_detector(model);
   if (!ours.ok()) return fail(ours.status().message());

@@ -53,6 +53,8 @@ constexpr const char* kUsage =
     "  --no-flip              do not add mirrored positives\n"
     "  --truncate-share F     share of training positives also added cut by an image edge (10-35 % of\n"
     "                         the width replaced by the edge column, as the scan pads), default 0.25\n"
+    "  --occlude-share F      share of training positives also added with the bottom 15-35 % of the\n"
+    "                         rows hidden by a flat band (vehicles behind a barrier), default 0\n"
     "  --mining-rounds N      hard-negative rounds, default 3\n"
     "  --mining-step N        every N-th clip frame is a mining frame, default 1\n"
     "  --mining-gap G         mining frames are >= G frames from any annotated frame, default 3\n"
@@ -62,6 +64,14 @@ constexpr const char* kUsage =
     "  --parts-per-frame N    false positives on parts of vehicles (0 < IoU < 0.3) kept per frame and\n"
     "                         round, default 60\n"
     "  --random-per-frame N   random vehicle-free windows per mining frame, default 30\n"
+    "  --mining-upsample-rows A:B  also scan rows [A, B) of the mining frames with windows narrower\n"
+    "                         than the model's (DetectOptions::upsample_region, down to\n"
+    "                         --mining-min-width) and mine those that fall on parts of vehicles\n"
+    "                         (0 < IoU < --mining-max-iou; never background: small vehicles the\n"
+    "                         interpolated boxes miss must not become negatives); default: off\n"
+    "  --mining-min-width PX  [px] narrowest upsampled window, default 40\n"
+    "  --small-parts-per-frame N  upsampled part-of-vehicle false positives kept per frame and round,\n"
+    "                         default 60\n"
     "  --mining-max-iou F     a scanned window is a false positive when its box overlaps every vehicle\n"
     "                         box by IoU < F, (0, 0.5], default 0.3 (0.5 = every window the IoU > 0.5\n"
     "                         evaluation would count as a false positive)\n"
@@ -98,6 +108,10 @@ struct Options {
   unsigned seed = 1;
   bool mining_horizon_given = false;
   double mining_max_iou = 0.3;
+  double occlude_share = 0.0;  // share of positives also added with the bottom hidden
+  int mining_up_top = 0, mining_up_bottom = 0;  // [px] rows of the upsampled mining band; empty = off
+  int mining_min_width = 40;                    // [px]
+  int small_parts_per_frame = 60;
   std::vector<std::string> synthetic_drives;  // empty = the real data sets
   int synthetic_frame_step = 5, synthetic_mining_step = 25;
   double min_visible = 0.7, min_height_px = 24.0, context = 0.0;
@@ -168,6 +182,22 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     else if (a == "--c") { if (!is_num || num <= 0) return fail("--c must be > 0"); o.c = num; }
     else if (a == "--positive-weight") { if (!is_num || num <= 0) return fail("--positive-weight must be > 0"); o.positive_weight = num; }
     else if (a == "--truncate-share") { if (!is_num || num < 0 || num > 1) return fail("--truncate-share must be in [0, 1]"); o.truncate_share = num; }
+    else if (a == "--mining-upsample-rows") {
+      const auto colon = v.find(':');
+      char* e1 = nullptr;
+      char* e2 = nullptr;
+      const long top = colon == std::string::npos ? -1 : std::strtol(v.c_str(), &e1, 10);
+      const long bottom = colon == std::string::npos ? -1 : std::strtol(v.c_str() + colon + 1, &e2, 10);
+      if (colon == std::string::npos || e1 != v.c_str() + colon || e2 != v.c_str() + v.size() || top < 0 ||
+          bottom <= top || bottom > 100000) {
+        return fail("--mining-upsample-rows: '" + v + "' must be A:B with 0 <= A < B (rows [px])");
+      }
+      o.mining_up_top = static_cast<int>(top);
+      o.mining_up_bottom = static_cast<int>(bottom);
+    }
+    else if (a == "--mining-min-width") r = integer(o.mining_min_width, 24, 10000);
+    else if (a == "--small-parts-per-frame") r = integer(o.small_parts_per_frame, 0, 10000);
+    else if (a == "--occlude-share") { if (!is_num || num < 0 || num > 1) return fail("--occlude-share must be in [0, 1]"); o.occlude_share = num; }
     else if (a == "--mining-margin") { if (!is_num || num < 0) return fail("--mining-margin must be >= 0"); o.mining_margin = num; }
     else return fail("unknown flag '" + a + "' (see --help)");
     if (r >= 0) return r;
@@ -254,16 +284,25 @@ std::vector<ScoredWindow> false_positives(const HogSvmModel& m, const MiningFram
   DetectOptions opt;
   opt.search_region = below_horizon(o.mining_horizon, f.image.size());
   opt.scale_factor = 1.15;
+  if (o.mining_up_bottom > o.mining_up_top) {
+    opt.upsample_region = cv::Rect(0, o.mining_up_top, f.image.cols, o.mining_up_bottom - o.mining_up_top);
+    opt.min_width_px = o.mining_min_width;
+  }
   const double p_floor = m.platt.probability(-1.0);  // decision value >= -1: inside the margin
   auto windows = scan_windows(m, f.image, opt, std::min(p_floor, 0.5));
-  std::vector<ScoredWindow> background, parts;
+  std::vector<ScoredWindow> background, parts, small_parts;
   if (!windows.ok()) return {};
   for (const auto& w : *windows) {
     const cv::Rect2d box = calibrated_box(w.window_px, m.box, f.image.size());
     double best = 0;
     for (const auto& b : f.boxes) best = std::max(best, iou(box, b.box_px));
     if (best >= o.mining_max_iou) continue;
-    (best > 0 ? parts : background).push_back(w);
+    const bool upsampled = w.window_px.width < m.hog.window_px.width - 1e-6;
+    if (upsampled) {
+      if (best > 0) small_parts.push_back(w);  // never background at these sizes (see --help)
+    } else {
+      (best > 0 ? parts : background).push_back(w);
+    }
   }
   // Best first, spread (no two kept windows overlap by IoU > 0.5), a quota for each kind.
   auto pick = [](std::vector<ScoredWindow> v, int keep) {
@@ -279,6 +318,8 @@ std::vector<ScoredWindow> false_positives(const HogSvmModel& m, const MiningFram
   std::vector<ScoredWindow> out = pick(std::move(background), o.mining_per_frame);
   const auto p = pick(std::move(parts), o.parts_per_frame);
   out.insert(out.end(), p.begin(), p.end());
+  const auto sp = pick(std::move(small_parts), o.small_parts_per_frame);
+  out.insert(out.end(), sp.begin(), sp.end());
   return out;
 }
 
@@ -348,6 +389,27 @@ void add_truncated_positives(Dataset& train, const Options& o) {
     ++added;
   }
   std::cerr << "positives cut by an image edge: " << added << "\n";
+}
+
+// Vehicles whose lower part is hidden (oncoming cars behind the median barrier, a car behind the
+// bonnet of another): adds a share of the training positives with the bottom 15-35 % of the rows
+// replaced by one flat band of the hidden part's mean colour. Off (no random draw) at share 0.
+void add_bottom_occluded_positives(Dataset& train, const Options& o) {
+  if (o.occlude_share <= 0) return;
+  std::mt19937 rng(o.seed + 202);
+  std::uniform_real_distribution<double> u(0.0, 1.0), cut(0.15, 0.35);
+  const std::size_t n = train.crops.size();
+  long added = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (train.labels[i] != 1 || u(rng) >= o.occlude_share) continue;
+    cv::Mat t = train.crops[i].clone();
+    const int k = std::max(1, static_cast<int>(cut(rng) * t.rows));
+    cv::Mat band = t.rowRange(t.rows - k, t.rows);
+    band.setTo(cv::mean(band));
+    add(train, t, 1, "occluded");
+    ++added;
+  }
+  std::cerr << "positives with the bottom hidden: " << added << "\n";
 }
 
 // The drives named by --synthetic-drives: each entry is a drive directory (holds drive.json) or a
@@ -462,6 +524,7 @@ Status load_synthetic(const Options& o, const HogParams& hog, Dataset& train, Da
             << n_random << "; mining frames " << frames.size() << "\n";
   if (n_pos_train == 0) return failed_precondition("no positive crop in the training drives (check --min-visible/--min-height)");
   add_truncated_positives(train, o);
+  add_bottom_occluded_positives(train, o);
   return {};
 }
 
@@ -661,6 +724,11 @@ int main(int argc, char** argv) {
        << o.mining_rounds << " mining rounds on "
        << (!o.synthetic_drives.empty() ? "synthetic drive frames" : o.mining_clips ? "udacity clip frames not annotated" : "no clip")
        << "; " << train.labels.size() << " training samples, " << validation.labels.size() << " held out";
+  if (o.occlude_share > 0) prov << "; bottom-hidden positives share " << o.occlude_share;
+  if (o.mining_up_bottom > o.mining_up_top) {
+    prov << "; upsampled part-of-vehicle mining in rows " << o.mining_up_top << "-" << o.mining_up_bottom << " down to "
+         << o.mining_min_width << " px windows, " << o.small_parts_per_frame << " per frame";
+  }
   model.provenance = prov.str();
   if (const Status st = save_hog_svm_model(model, o.out); !st.ok()) return fail(st.message());
   std::cerr << "wrote " << o.out << " in " << seconds_since(t_start) << " s\n";
