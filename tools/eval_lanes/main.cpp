@@ -56,8 +56,9 @@ constexpr const char* kUsage =
     "  --lane-config FILE      YAML whose `lane` section overrides the lane parameters (as\n"
     "                          deploy/config/lane.yaml), e.g. lane.vehicle_mask.mask_ridge\n"
     "  --out FILE.json         also write the figures as JSON\n"
-    "  --frames-csv FILE       also write each scored frame: time, candidates, removed, boxes and the\n"
-    "                          estimated and true x at 20 m of the four boundaries [m]\n"
+    "  --frames-csv FILE       also write each scored frame: time, candidates, removed, boxes, the\n"
+    "                          estimated and true x at 20 m of the four boundaries [m] and their\n"
+    "                          estimated and true marking types\n"
     "  Prints MAE and std of |x_est - x_true| at 10, 20, 40 m [cm], detected and typed-right shares.\n"
     "  --help\n";
 
@@ -287,13 +288,16 @@ int eval_synthetic(const std::string& dir, const std::string& camera_path, doubl
   if (!frames_csv.empty()) {
     std::ofstream f(frames_csv);
     if (!f) return fail("cannot write --frames-csv '" + frames_csv + "'");
-    f << "t_s,candidates,candidates_on_vehicles,vehicle_boxes,est_ll,est_l,est_r,est_rr,true_ll,true_l,true_r,true_rr\n";
+    f << "t_s,candidates,candidates_on_vehicles,vehicle_boxes,est_ll,est_l,est_r,est_rr,true_ll,true_l,true_r,true_rr,"
+         "type_ll,type_l,type_r,type_rr,true_type_ll,true_type_l,true_type_r,true_type_rr\n";
     const TimestampNs t0 = drive->camera_frames.front().timestamp_ns;
     for (const auto& fe : eval->scored_frames) {
       f << ns_to_seconds(fe.timestamp_ns - t0) << ',' << fe.candidates << ',' << fe.candidates_on_vehicles << ','
         << fe.vehicle_boxes;
       for (double x : fe.estimated_20m) f << ',' << x;
       for (double x : fe.true_20m) f << ',' << x;
+      for (MarkingType m : fe.estimated_type) f << ',' << marking_type_name(m);
+      for (MarkingType m : fe.true_type) f << ',' << marking_type_name(m);
       f << '\n';
     }
     if (!f) return fail("writing --frames-csv '" + frames_csv + "' failed");

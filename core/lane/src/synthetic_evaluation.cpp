@@ -137,8 +137,16 @@ Result<SyntheticEvaluation> evaluate_synthetic_drive(const drive::Drive& drive, 
       const int v = static_cast<int>(p);
       return v < 0 ? v + 2 : v + 1;
     };
-    for (const LaneEstimate& e : out->lanes) fe.estimated_20m[slot(e.boundary.position)] = lane_boundary_x(e.boundary, 20.0);
-    for (const LaneBoundary& gt : truth->boundaries) fe.true_20m[slot(gt.position)] = lane_boundary_x(gt, 20.0);
+    fe.estimated_type.fill(MarkingType::kNotDetected);
+    fe.true_type.fill(MarkingType::kNotDetected);
+    for (const LaneEstimate& e : out->lanes) {
+      fe.estimated_20m[slot(e.boundary.position)] = lane_boundary_x(e.boundary, 20.0);
+      fe.estimated_type[slot(e.boundary.position)] = e.boundary.marking;
+    }
+    for (const LaneBoundary& gt : truth->boundaries) {
+      fe.true_20m[slot(gt.position)] = lane_boundary_x(gt, 20.0);
+      fe.true_type[slot(gt.position)] = gt.marking;
+    }
     if (options.keep_frames) eval.scored_frames.push_back(fe);
 
     for (const LaneBoundary& gt : truth->boundaries) {

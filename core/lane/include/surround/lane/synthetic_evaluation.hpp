@@ -58,6 +58,10 @@ struct FrameEvaluation {
   // lane) as estimated and as true [m]; NaN when not reported / not in the truth.
   std::array<double, 4> estimated_20m{};
   std::array<double, 4> true_20m{};
+  // The marking type of each boundary as reported (kNotDetected when not reported) and as true
+  // (kNotDetected when not in the truth).
+  std::array<MarkingType, 4> estimated_type{};
+  std::array<MarkingType, 4> true_type{};
 };
 
 struct SyntheticEvaluation {
