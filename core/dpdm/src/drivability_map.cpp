@@ -147,6 +147,9 @@ DrivabilityMap::DrivabilityMap(const DpdmParams& params)
   row_edge_x_.resize(static_cast<std::size_t>(params_.rows + 1) * (params_.lanes + 1));
   row_hash_.resize(params_.rows);
   inverse_cell_length_ = 1.0 / params_.cell_length;
+  z_min_ = row_start_z(0);
+  z_max_ = row_start_z(params_.rows);
+  lanes_per_side_ = lanes_per_side();
   for (int r = 0; r < params_.rows; ++r) {
     for (int l = -lanes_per_side(); l <= lanes_per_side(); ++l) {
       MapCell& c = cells_[cell_index(r, l)];
@@ -185,6 +188,7 @@ void DrivabilityMap::rebuild_geometry() {
     const double* front = rear + slots;
     for (int s = 0; s < slots; ++s) lateral[s] = edge_line_through({rear[s], z0}, {front[s], z1});
     RowHash& hash = row_hash_[r];
+    hash.rear_z = z0;
     hash.left_x = rear[0];
     hash.left_slope = (front[0] - rear[0]) * inverse_cell_length_;
     hash.inverse_width = 2.0 * params_.lanes / ((rear[slots - 1] - rear[0]) + (front[slots - 1] - front[0]));
@@ -206,14 +210,14 @@ void DrivabilityMap::rebuild_geometry() {
 }
 
 std::optional<int> DrivabilityMap::locate(const Eigen::Vector2d& p) const {
-  const double z_min = row_start_z(0), z_max = row_start_z(params_.rows);
+  const double z_min = z_min_, z_max = z_max_;
   if (!(p.y() >= z_min - kEdgeTolerance && p.y() <= z_max + kEdgeTolerance)) return std::nullopt;
   // Hash: the row from z (rows are slabs of constant z), the lane from x across the row's width.
   int row = std::clamp(floor_to_int((p.y() - z_min) * inverse_cell_length_), 0, params_.rows - 1);
   const RowHash& hash = row_hash_[row];
-  const double across = (p.x() - (hash.left_x + hash.left_slope * (p.y() - row_start_z(row)))) * hash.inverse_width;
+  const double across = (p.x() - (hash.left_x + hash.left_slope * (p.y() - hash.rear_z))) * hash.inverse_width;
   if (!(across >= -1.0 && across <= params_.lanes + 1.0)) return std::nullopt;  // clearly outside every lane
-  const int m = lanes_per_side();
+  const int m = lanes_per_side_;
   int lane = std::clamp(floor_to_int(across), 0, params_.lanes - 1) - m;
   // Algorithm 1 on the guess, all four edges at once (no early exit to mispredict): mostly right.
   const int guess = cell_index(row, lane);

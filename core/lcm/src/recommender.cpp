@@ -67,8 +67,9 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
   double up_time = 0.0, down_time = 0.0;            // [s]
   const std::vector<LaneVehicle>& vehicles = in_target_lane ? *in.target_lane : *in.ego_lane;
   for (const LaneVehicle& v : vehicles) {
-    if (!in_target_lane && !keeps_gap_while_preparing(v.offset, v.speed, v.length, in.ego_speed,
-                                                      c.preparation_acceleration, c.preparation_time, p)) {
+    if (!in_target_lane && feasible &&
+        !keeps_gap_while_preparing(v.offset, v.speed, v.length, in.ego_speed, c.preparation_acceleration,
+                                   c.preparation_time, p)) {
       feasible = false;
     }
     const double offset_there = v.offset + (v.speed - in.ego_speed) * c.preparation_time - distance;
@@ -90,7 +91,7 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
   c.safe_acceleration = strongest_up > 0.0 ? strongest_up : strongest_down;
   c.safe_time = strongest_up > 0.0 ? up_time : down_time;
   // RSS, for the manoeuvre this cell would recommend: a_j + a_safe for max(t_j, t_safe), then the change.
-  if (in_target_lane && p.rss_enabled) {
+  if (in_target_lane && p.rss_enabled && feasible) {  // (an infeasible cell stays so)
     const double acceleration = c.preparation_acceleration + c.safe_acceleration;  // [m/s^2]
     const double time = std::max(c.preparation_time, c.safe_time);                 // [s]
     // Within a lane vehicles keep their order, so the nearest ones ahead and behind stand between

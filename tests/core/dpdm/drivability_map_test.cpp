@@ -349,3 +349,59 @@ TEST(DrivabilityMap, ExportedCellsMirrorTheMapCells) {
 
 }  // namespace
 }  // namespace surround::dpdm
+
+namespace surround::dpdm {
+namespace {
+
+// The cell geometry and Eq. 7.6 flags a map holds, to compare two maps.
+void expect_same_geometry(const DrivabilityMap& a, const DrivabilityMap& b, const std::string& when) {
+  ASSERT_EQ(a.map_cells().size(), b.map_cells().size());
+  for (std::size_t i = 0; i < a.map_cells().size(); ++i) {
+    const MapCell& ca = a.map_cells()[i];
+    const MapCell& cb = b.map_cells()[i];
+    EXPECT_EQ(ca.lane_passable, cb.lane_passable) << when << ", cell " << i;
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_EQ(ca.quad.corners[k], cb.quad.corners[k]) << when << ", cell " << i << " corner " << k;
+      EXPECT_EQ(ca.quad.lines[k].c, cb.quad.lines[k].c) << when << ", cell " << i << " line " << k;
+    }
+  }
+  EXPECT_EQ(a.crossing_allowed(Side::kLeft), b.crossing_allowed(Side::kLeft)) << when;
+  EXPECT_EQ(a.crossing_allowed(Side::kRight), b.crossing_allowed(Side::kRight)) << when;
+}
+
+// The map keeps its cells while the boundaries (and, without boundaries, the path curvature) are
+// the same, and rebuilds them as soon as anything they are built from changes: after every update
+// its cells equal those of a new map given only that update.
+TEST(DrivabilityMap, RebuildsItsCellsWhenTheLanesChangeAndOnlyThen) {
+  const std::vector<LaneBoundary> straight = three_lanes(MarkingType::kDashed, MarkingType::kDashed);
+  const std::vector<LaneBoundary> curved = three_lanes(MarkingType::kDashed, MarkingType::kDashed, 3.7, 0.02, 1e-3);
+  std::vector<LaneBoundary> solid_left = straight;
+  solid_left[1].marking = MarkingType::kSolid;
+  std::vector<LaneBoundary> less_sure = straight;
+  less_sure[2].confidence = 0.3;
+  std::vector<LaneBoundary> reordered = {straight[2], straight[0], straight[3], straight[1]};
+  struct Step {
+    std::vector<LaneBoundary> lanes;
+    double speed;     // [m/s]
+    double yaw_rate;  // [rad/s]
+  };
+  const std::vector<Step> steps = {{straight, 25, 0.0},    {straight, 25, 0.0},  {curved, 25, 0.0},
+                                   {curved, 25, 0.1},      {straight, 25, 0.0},  {solid_left, 25, 0.0},
+                                   {straight, 25, 0.0},    {less_sure, 25, 0.0}, {reordered, 25, 0.0},
+                                   {{}, 25, 0.0},          {{}, 25, 0.2},        {{}, 20, 0.2},
+                                   {{}, 1.0, 0.2},         {{}, 1.5, 0.3},       {{straight[1]}, 25, 0.0},
+                                   {{straight[2]}, 25, 0.0}};
+  auto map = DrivabilityMap::create(DpdmParams{});
+  ASSERT_TRUE(map.ok());
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const Step& s = steps[k];
+    ASSERT_TRUE(map->update(static_cast<TimestampNs>(k) * kStep, s.lanes, {}, s.speed, s.yaw_rate).ok());
+    auto fresh = DrivabilityMap::create(DpdmParams{});
+    ASSERT_TRUE(fresh.ok());
+    ASSERT_TRUE(fresh->update(0, s.lanes, {}, s.speed, s.yaw_rate).ok());
+    expect_same_geometry(*map, *fresh, "step " + std::to_string(k));
+  }
+}
+
+}  // namespace
+}  // namespace surround::dpdm

@@ -116,6 +116,7 @@ class DrivabilityMap {
   // Per row, for the O(1) lane guess of locate(): x of the leftmost boundary at the row's rear
   // edge, its slope dx/dz in the row, and 1 / the row's mean lane width.
   struct RowHash {
+    double rear_z = 0.0;          // [m] row_start_z of the row
     double left_x = 0.0;          // [m]
     double left_slope = 0.0;      // [m/m]
     double inverse_width = 0.0;   // [1/m]
@@ -129,6 +130,9 @@ class DrivabilityMap {
   std::vector<double> row_edge_x_;  // [m] (rows + 1) x (lanes + 1): boundary slot x at each row edge z
   std::vector<RowHash> row_hash_;
   double inverse_cell_length_ = 0.2;  // [1/m]
+  double z_min_ = 0.0;                // [m] row_start_z(0), the rear edge of the map
+  double z_max_ = 0.0;                // [m] row_start_z(rows), its front edge
+  int lanes_per_side_ = 0;            // lanes_per_side(), cached for locate()
   double ego_heading_change_ = 0.0;      // [rad] of the ego over prediction_horizon, this update
   double ego_heading_change_cos_ = 1.0;  // cos of it
   double ego_heading_change_sin_ = 0.0;  // sin of it
