@@ -38,6 +38,9 @@ Status validate_image_tracker_params(const ImageTrackerParams& p) {
   SURROUND_RETURN_IF_ERROR(check_range("gate_min_iou", p.gate_min_iou, 0, true, 1, true));
   SURROUND_RETURN_IF_ERROR(
       check_range("gate_max_center_distance_px", p.gate_max_center_distance_px, 0, true, 10000, true));
+  SURROUND_RETURN_IF_ERROR(check_range("track_score_gain", p.track_score_gain, 0, false, 1, true));
+  SURROUND_RETURN_IF_ERROR(
+      check_range("track_score_miss_evidence", p.track_score_miss_evidence, 0, true, 1, true));
   SURROUND_RETURN_IF_ERROR(
       check_range("kalman_process_noise_px_per_s2", p.kalman_process_noise_px_per_s2, 0, false, 1e6, true));
   SURROUND_RETURN_IF_ERROR(
@@ -55,6 +58,37 @@ Status validate_image_tracker_params(const ImageTrackerParams& p) {
   SURROUND_RETURN_IF_ERROR(
       check_range("particle_likelihood_sigma_px", p.particle_likelihood_sigma_px, 0, false, 1000, true));
   return Status::ok_status();
+}
+
+Result<ImageTrackerParams> load_image_tracker_params(ConfigReader section) {
+  ImageTrackerParams p;
+  // Wide read ranges (types and finiteness); validate_image_tracker_params has the exact ranges.
+  constexpr double kAny = 1e12;
+  section.read("method", p.method, {"kalman", "particle"});
+  section.read("confirm_frames", p.confirm_frames, 1, 100);
+  section.read("max_missed_frames", p.max_missed_frames, 1, 1000);
+  section.read("gate_min_iou", p.gate_min_iou, 0.0, 1.0);
+  section.read("gate_max_center_distance_px", p.gate_max_center_distance_px, 0.0, 10000.0);
+  section.read("track_score_gain", p.track_score_gain, -kAny, kAny);
+  section.read("track_score_miss_evidence", p.track_score_miss_evidence, 0.0, 1.0);
+  section.read("kalman_process_noise_px_per_s2", p.kalman_process_noise_px_per_s2, -kAny, kAny);
+  section.read("kalman_measurement_noise_px", p.kalman_measurement_noise_px, -kAny, kAny);
+  section.read("kalman_initial_velocity_sigma_px_per_s", p.kalman_initial_velocity_sigma_px_per_s, -kAny, kAny);
+  section.read("particle_count", p.particle_count, 10, 1000000);
+  section.read("particle_gamma", p.particle_gamma, -kAny, kAny);
+  section.read("particle_position_noise_px", p.particle_position_noise_px, 0.0, 1000.0);
+  section.read("particle_size_noise_px", p.particle_size_noise_px, 0.0, 1000.0);
+  section.read("particle_velocity_noise_px_per_s", p.particle_velocity_noise_px_per_s, 0.0, 1e6);
+  section.read("particle_init_spread_px", p.particle_init_spread_px, -kAny, kAny);
+  section.read("particle_likelihood_sigma_px", p.particle_likelihood_sigma_px, -kAny, kAny);
+  int seed = static_cast<int>(p.seed);
+  section.read("seed", seed, 0, 2147483647);
+  p.seed = static_cast<std::uint64_t>(seed);
+  SURROUND_RETURN_IF_ERROR(section.status());
+  if (const Status s = validate_image_tracker_params(p); !s.ok()) {
+    return invalid_argument(section.full_key("") + s.message());
+  }
+  return p;
 }
 
 Result<std::unique_ptr<ImageTracker>> create_image_tracker(const ImageTrackerParams& params) {

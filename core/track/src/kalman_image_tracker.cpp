@@ -70,7 +70,7 @@ class KalmanImageTracker final : public ImageTracker {
       KalmanTrack& track = tracks_[m.track_index];
       const ImageDetection& d = detections[m.detection_index];
       correct(track, measurement_of(d));
-      internal::record_hit(track.lifecycle, d.score, params_.confirm_frames);
+      internal::record_hit(track.lifecycle, d.score, params_);
       track_matched[m.track_index] = true;
       detection_matched[m.detection_index] = true;
     }
@@ -84,7 +84,7 @@ class KalmanImageTracker final : public ImageTracker {
       }
       // A coasting box that collapsed (its width or height rate drove the size to ~0) is no vehicle.
       const bool collapsed = tracks_[t].V(2) < internal::kMinimumBoxSizePx || tracks_[t].V(3) < internal::kMinimumBoxSizePx;
-      if (internal::record_miss(tracks_[t].lifecycle, params_.max_missed_frames) && !collapsed) {
+      if (internal::record_miss(tracks_[t].lifecycle, params_) && !collapsed) {
         kept.push_back(tracks_[t]);
       }
     }
@@ -131,7 +131,7 @@ class KalmanImageTracker final : public ImageTracker {
 
   KalmanTrack start_track(const ImageDetection& d) {
     KalmanTrack track;
-    track.lifecycle = internal::start_lifecycle(next_id_++, d.score, params_.confirm_frames);
+    track.lifecycle = internal::start_lifecycle(next_id_++, d.score, params_);
     track.V.setZero();
     track.V.head<4>() = measurement_of(d);
     track.P.setZero();
@@ -154,7 +154,8 @@ class KalmanImageTracker final : public ImageTracker {
     out.confirmed = track.lifecycle.confirmed;
     out.age_frames = track.lifecycle.age_frames;
     out.missed_frames = track.lifecycle.missed_frames;
-    out.score = track.lifecycle.score;
+    out.score = track.lifecycle.track_score;
+    out.detection_score = track.lifecycle.detection_score;
     return out;
   }
 

@@ -76,7 +76,7 @@ class CondensationImageTracker final : public ParticleImageTracker {
     std::vector<LabelledDetection> labelled;
     for (const internal::Match& m : matches) {
       VehicleEstimate& vehicle = vehicles_[m.track_index];
-      internal::record_hit(vehicle.lifecycle, detections[m.detection_index].score, params_.confirm_frames);
+      internal::record_hit(vehicle.lifecycle, detections[m.detection_index].score, params_);
       vehicle_matched[m.track_index] = true;
       detection_matched[m.detection_index] = true;
       detection_of_vehicle[vehicle.lifecycle.id] = detection_boxes[m.detection_index];
@@ -92,14 +92,14 @@ class CondensationImageTracker final : public ParticleImageTracker {
       VehicleEstimate& vehicle = vehicles_[i];
       const auto it = posterior_means.find(vehicle.lifecycle.id);
       if (it != posterior_means.end()) vehicle.mean = it->second;
-      if (vehicle_matched[i] || internal::record_miss(vehicle.lifecycle, params_.max_missed_frames)) {
+      if (vehicle_matched[i] || internal::record_miss(vehicle.lifecycle, params_)) {
         kept.push_back(vehicle);
       }
     }
     for (std::size_t d = 0; d < detections.size(); ++d) {
       if (detection_matched[d]) continue;
       VehicleEstimate vehicle;
-      vehicle.lifecycle = internal::start_lifecycle(next_id_++, detections[d].score, params_.confirm_frames);
+      vehicle.lifecycle = internal::start_lifecycle(next_id_++, detections[d].score, params_);
       vehicle.mean.center_u_px = detection_boxes[d].center_u();
       vehicle.mean.center_v_px = detection_boxes[d].center_v();
       vehicle.mean.width_px = detection_boxes[d].width_px;
@@ -285,7 +285,8 @@ class CondensationImageTracker final : public ParticleImageTracker {
     out.confirmed = vehicle.lifecycle.confirmed;
     out.age_frames = vehicle.lifecycle.age_frames;
     out.missed_frames = vehicle.lifecycle.missed_frames;
-    out.score = vehicle.lifecycle.score;
+    out.score = vehicle.lifecycle.track_score;
+    out.detection_score = vehicle.lifecycle.detection_score;
     return out;
   }
 

@@ -18,30 +18,42 @@ double box_iou(double left_a, double top_a, double width_a, double height_a, dou
 
 namespace internal {
 
-TrackLifecycle start_lifecycle(std::int32_t id, double score, int confirm_frames) {
+namespace {
+
+// One frame of evidence e into the track score (ImageTrackerParams::track_score_gain).
+void accumulate(TrackLifecycle& track, double evidence, const ImageTrackerParams& params) {
+  track.track_score += params.track_score_gain * (std::clamp(evidence, 0.0, 1.0) - track.track_score);
+}
+
+}  // namespace
+
+TrackLifecycle start_lifecycle(std::int32_t id, double score, const ImageTrackerParams& params) {
   TrackLifecycle track;
   track.id = id;
   track.age_frames = 1;
   track.consecutive_hits = 1;
-  track.score = score;
-  track.confirmed = confirm_frames <= 1;
+  track.detection_score = score;
+  accumulate(track, score, params);  // from no evidence (0)
+  track.confirmed = params.confirm_frames <= 1;
   return track;
 }
 
-void record_hit(TrackLifecycle& track, double score, int confirm_frames) {
+void record_hit(TrackLifecycle& track, double score, const ImageTrackerParams& params) {
   ++track.age_frames;
   ++track.consecutive_hits;
   track.missed_frames = 0;
-  track.score = score;
-  if (track.consecutive_hits >= confirm_frames) track.confirmed = true;
+  track.detection_score = score;
+  accumulate(track, score, params);
+  if (track.consecutive_hits >= params.confirm_frames) track.confirmed = true;
 }
 
-bool record_miss(TrackLifecycle& track, int max_missed_frames) {
+bool record_miss(TrackLifecycle& track, const ImageTrackerParams& params) {
   ++track.age_frames;
   track.consecutive_hits = 0;
   ++track.missed_frames;
+  accumulate(track, params.track_score_miss_evidence, params);
   if (!track.confirmed) return false;
-  return track.missed_frames < max_missed_frames;
+  return track.missed_frames < params.max_missed_frames;
 }
 
 std::vector<Match> associate(const std::vector<Box>& predicted_tracks, const std::vector<Box>& detections,

@@ -28,16 +28,17 @@ struct TrackLifecycle {
   int consecutive_hits = 0;
   int missed_frames = 0;
   bool confirmed = false;
-  double score = 0;
+  double track_score = 0;      // [-] ImageTrack::score
+  double detection_score = 0;  // [-] of the last matched detection
 };
 
-// Starts a track on the frame of its first detection.
-TrackLifecycle start_lifecycle(std::int32_t id, double score, int confirm_frames);
+// Starts a track on the frame of its first detection (of detector score `score`).
+TrackLifecycle start_lifecycle(std::int32_t id, double score, const ImageTrackerParams& params);
 // A frame in which the track was matched. Confirms on the confirm_frames-th consecutive hit.
-void record_hit(TrackLifecycle& track, double score, int confirm_frames);
+void record_hit(TrackLifecycle& track, double score, const ImageTrackerParams& params);
 // A frame without a match. Returns false when the track must be dropped: a tentative track on
 // its first miss (its hits are no longer consecutive), a confirmed one after max_missed_frames.
-bool record_miss(TrackLifecycle& track, int max_missed_frames);
+bool record_miss(TrackLifecycle& track, const ImageTrackerParams& params);
 
 // Pairs (track index, detection index): greedy-best on IoU (highest first), then on centre
 // distance (closest first) for pairs that pass only the distance gate. Each index used once.

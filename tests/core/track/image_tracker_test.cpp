@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <random>
 #include <string>
@@ -141,6 +143,85 @@ TEST_P(BothTrackers, AOneFrameFalsePositiveNeverBecomesConfirmed) {
   }
 }
 
+TEST_P(BothTrackers, TrackScoreRisesForAPersistentVehicleAndFallsWhileItCoasts) {
+  ImageTrackerParams p = params();
+  p.track_score_gain = 0.3;
+  p.max_missed_frames = 10;
+  auto tracker = make(p);
+  ASSERT_NE(tracker, nullptr);
+  SyntheticCar car(21);
+  double previous = 0;
+  int frame = 0;
+  for (; frame < 20; ++frame) {
+    ImageDetection d = car.at(frame);
+    d.score = 0.6;  // a middling detector score, every frame
+    auto tracks = tracker->update({d}, frame * kFrameStepS);
+    ASSERT_TRUE(tracks.ok()) << tracks.status().to_string();
+    ASSERT_EQ(tracks->size(), 1u);
+    const ImageTrack& t = (*tracks)[0];
+    // s_n = p (1 - (1 - g)^n): strictly rising towards the detector score, never above it.
+    EXPECT_NEAR(t.score, 0.6 * (1.0 - std::pow(0.7, frame + 1)), 1e-9) << "frame " << frame;
+    EXPECT_GT(t.score, previous) << "frame " << frame;
+    EXPECT_LE(t.score, 0.6);
+    EXPECT_DOUBLE_EQ(t.detection_score, 0.6);
+    previous = t.score;
+  }
+  EXPECT_GT(previous, 0.59);
+  for (int miss = 1; miss <= 3; ++miss, ++frame) {  // no detection: no evidence
+    auto tracks = tracker->update({}, frame * kFrameStepS);
+    ASSERT_TRUE(tracks.ok());
+    ASSERT_EQ(tracks->size(), 1u);
+    EXPECT_NEAR((*tracks)[0].score, previous * 0.7, 1e-9) << "miss " << miss;
+    EXPECT_DOUBLE_EQ((*tracks)[0].detection_score, 0.6) << "the last detection's score is kept";
+    previous = (*tracks)[0].score;
+  }
+}
+
+TEST_P(BothTrackers, AOneFrameFalsePositiveNeverReachesAConfirmedTrackWhateverItsScore) {
+  ImageTrackerParams p = params();
+  p.track_score_gain = 0.3;
+  auto tracker = make(p);
+  ASSERT_NE(tracker, nullptr);
+  SyntheticCar car(22);
+  double best_car_score = 0;
+  for (int frame = 0; frame < 30; ++frame) {
+    ImageDetection d = car.at(frame);
+    d.score = 0.5;
+    std::vector<ImageDetection> detections{d};
+    // A confident one-frame false positive every 4th frame, each somewhere else.
+    if (frame % 4 == 1) detections.push_back(box(400 + 20 * frame, 40, 40, 30, 0.99));
+    auto tracks = tracker->update(detections, frame * kFrameStepS);
+    ASSERT_TRUE(tracks.ok()) << tracks.status().to_string();
+    for (const ImageTrack& t : *tracks) {
+      if (t.left_px > 300) {
+        EXPECT_FALSE(t.confirmed) << "frame " << frame;
+        EXPECT_LT(t.score, 0.31) << "one frame of evidence is g p at most, frame " << frame;
+      } else if (t.confirmed) {
+        best_car_score = std::max(best_car_score, t.score);
+      }
+    }
+  }
+  // The persistent vehicle of lower detector score ends above every false positive.
+  EXPECT_GT(best_car_score, 0.45);
+}
+
+TEST_P(BothTrackers, TrackScoreGainOneIsTheLastDetectionsScore) {
+  ImageTrackerParams p = params();
+  p.track_score_gain = 1.0;
+  auto tracker = make(p);
+  ASSERT_NE(tracker, nullptr);
+  SyntheticCar car(23);
+  const double scores[] = {0.9, 0.4, 0.7, 0.55};
+  for (int frame = 0; frame < 4; ++frame) {
+    ImageDetection d = car.at(frame);
+    d.score = scores[frame];
+    auto tracks = tracker->update({d}, frame * kFrameStepS);
+    ASSERT_TRUE(tracks.ok());
+    ASSERT_EQ(tracks->size(), 1u);
+    EXPECT_DOUBLE_EQ((*tracks)[0].score, scores[frame]);
+  }
+}
+
 TEST_P(BothTrackers, DropsAConfirmedTrackAfterMaxMissedFrames) {
   ImageTrackerParams p = params();
   p.max_missed_frames = 5;
@@ -257,6 +338,8 @@ TEST(ImageTrackerParams, BadValuesNameTheField) {
       {"max_missed_frames", [](ImageTrackerParams& p) { p.max_missed_frames = 0; }},
       {"gate_min_iou", [](ImageTrackerParams& p) { p.gate_min_iou = 1.5; }},
       {"gate_max_center_distance_px", [](ImageTrackerParams& p) { p.gate_max_center_distance_px = -1; }},
+      {"track_score_gain", [](ImageTrackerParams& p) { p.track_score_gain = 0; }},
+      {"track_score_miss_evidence", [](ImageTrackerParams& p) { p.track_score_miss_evidence = 1.5; }},
       {"kalman_process_noise_px_per_s2", [](ImageTrackerParams& p) { p.kalman_process_noise_px_per_s2 = 0; }},
       {"kalman_measurement_noise_px", [](ImageTrackerParams& p) { p.kalman_measurement_noise_px = -2; }},
       {"kalman_initial_velocity_sigma_px_per_s",
@@ -288,6 +371,35 @@ TEST(ImageTrackerParams, RangeIsInTheMessage) {
   p.particle_gamma = 0;
   const Status status = validate_image_tracker_params(p);
   EXPECT_EQ(status.message(), "particle_gamma must be in (0, 1), got 0");
+}
+
+TEST(ImageTrackerParams, LoadsFromConfigAndErrorsNameTheDottedKey) {
+  auto cfg = ConfigReader::from_string(
+      "image_tracker:\n  method: particle\n  track_score_gain: 0.4\n  kalman_measurement_noise_px: 2.5\n"
+      "  confirm_frames: 4\n");
+  ASSERT_TRUE(cfg.ok());
+  auto p = load_image_tracker_params(cfg->section("image_tracker"));
+  ASSERT_TRUE(p.ok()) << p.status().to_string();
+  EXPECT_EQ(p->method, "particle");
+  EXPECT_DOUBLE_EQ(p->track_score_gain, 0.4);
+  EXPECT_DOUBLE_EQ(p->kalman_measurement_noise_px, 2.5);
+  EXPECT_EQ(p->confirm_frames, 4);
+  EXPECT_EQ(p->max_missed_frames, ImageTrackerParams{}.max_missed_frames) << "absent keys keep the default";
+  EXPECT_TRUE(cfg->finish().ok());
+
+  auto bad = ConfigReader::from_string("image_tracker:\n  track_score_gain: 1.5\n");
+  ASSERT_TRUE(bad.ok());
+  auto q = load_image_tracker_params(bad->section("image_tracker"));
+  ASSERT_FALSE(q.ok());
+  EXPECT_EQ(q.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(q.status().message().find("image_tracker.track_score_gain"), std::string::npos) << q.status().message();
+
+  auto typo = ConfigReader::from_string("image_tracker:\n  track_score_gian: 0.5\n");
+  ASSERT_TRUE(typo.ok());
+  ASSERT_TRUE(load_image_tracker_params(typo->section("image_tracker")).ok());
+  const Status unknown = typo->finish();
+  EXPECT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.message().find("track_score_gian"), std::string::npos) << unknown.message();
 }
 
 TEST(BoxIou, KnownOverlaps) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "surround/common/config.hpp"
 #include "surround/common/perception_result.hpp"
 #include "surround/common/status.hpp"
 
@@ -27,6 +28,15 @@ struct ImageTrackerParams {
   // centres are within gate_max_center_distance_px (catches fast motion with small overlap).
   double gate_min_iou = 0.1;                   // [-] in [0, 1]
   double gate_max_center_distance_px = 40.0;   // [px] in [0, 10000]
+
+  // Track score (both methods): the evidence of a vehicle accumulated over the track's life,
+  // an exponentially weighted mean of per-frame evidence e_k starting from no evidence (0):
+  //   s_1 = g e_1,  s_k = s_{k-1} + g (e_k - s_{k-1}),
+  // e_k = the matched detection's score, or track_score_miss_evidence on a frame without a match.
+  // A track seen n frames in a row at detector score p has s = p (1 - (1 - g)^n): young tracks and
+  // coasting tracks score low, a persistent vehicle approaches its mean detector score.
+  double track_score_gain = 0.3;           // [-] g, weight of the newest frame; (0, 1] (1 = last detection's score)
+  double track_score_miss_evidence = 0.0;  // [-] e_k of a frame without a matched detection; [0, 1]
 
   // Kalman (Eq. 6.7): eta_k ~ N(0, Q), xi_k ~ N(0, R).
   double kalman_process_noise_px_per_s2 = 300.0;          // [px/s^2] white-acceleration std; (0, 1e6]
@@ -47,6 +57,11 @@ struct ImageTrackerParams {
 // Ok, or INVALID_ARGUMENT naming the first bad field and its allowed range.
 Status validate_image_tracker_params(const ImageTrackerParams& params);
 
+// Reads the fields above (same names as keys) from `section` (e.g. cfg.section("image_tracker"))
+// over the defaults, then validates; errors name the dotted key ("image_tracker.<key>"). Call
+// finish() on the root reader afterwards to catch unknown keys.
+Result<ImageTrackerParams> load_image_tracker_params(ConfigReader section);
+
 struct ImageTrack {
   std::int32_t id = -1;          // stable for the life of the track, never reused by one tracker
   double left_px = 0, top_px = 0, width_px = 0, height_px = 0;  // [px] estimated box
@@ -55,7 +70,8 @@ struct ImageTrack {
   bool confirmed = false;        // seen in confirm_frames consecutive frames
   int age_frames = 0;            // [frames] updates since the track was born (1 on its first frame)
   int missed_frames = 0;         // [frames] consecutive frames without a detection (0 = seen now)
-  double score = 0;              // detector score of the last matched detection
+  double score = 0;              // [-] track score in [0, 1] (ImageTrackerParams::track_score_gain)
+  double detection_score = 0;    // [-] detector score of the last matched detection
 };
 
 class ImageTracker {
