@@ -35,9 +35,11 @@ constexpr const char* kUsage =
     "ground truth on its annotated frames (frames.txt beside the gt file): a box is a true positive\n"
     "when IoU > 0.5 with a flag-1 box, ignored on a flag-0 box (Eq. 2.2, core/detect's counting), and\n"
     "the image-box CLEAR MOT / IDF1 of the tracks (core/eval, IoU >= 0.5) on the same frames.\n"
-    "  --runs FILE     CSV lines 'series,threshold,gt,results': the boxes of `results` with score >=\n"
-    "                  threshold are one point of `series`; the runs of one (series, threshold) on\n"
-    "                  several clips are summed. Series named 'detection' are the baseline.\n"
+    "  --runs FILE     CSV lines 'series,threshold,gt,results[,min_score]': the boxes of `results` with\n"
+    "                  score >= min_score (default: threshold) are one point of `series` labelled\n"
+    "                  threshold; the runs of one (series, threshold) on several clips are summed.\n"
+    "                  Series named 'detection' are the baseline. min_score 0 scores a tracker run\n"
+    "                  made at detection threshold `threshold` as it is (its output score is the track score).\n"
     "  --curve-out CSV every point: series,threshold,frames,vehicles,tp,fp,recall,fp_per_frame,mota,motp,idf1,switches\n"
     "  --baseline-out CSV  the dense detection curve (every distinct score as threshold) the matched\n"
     "                  operating points are read from: the least FP/frame reaching each recall\n"
@@ -53,7 +55,8 @@ int fail(const std::string& m, int code = 2) {
 
 struct Run {
   std::string series, gt, results;
-  double threshold = 0;
+  double threshold = 0;  // the point's label (and, without min_score, the score filter)
+  double min_score = 0;  // boxes scoring less are dropped
 };
 
 struct Point {
@@ -77,12 +80,19 @@ Result<std::vector<Run>> read_runs(const std::string& path) {
     std::string item;
     while (std::getline(ss, item, ',')) f.push_back(item);
     char* end = nullptr;
-    const double t = f.size() == 4 ? std::strtod(f[1].c_str(), &end) : NAN;
-    if (f.size() != 4 || end == f[1].c_str() || *end || !(t >= 0 && t <= 1)) {
-      return invalid_argument(path + " line " + std::to_string(n) +
-                              ": expected 'series,threshold,gt,results' with threshold in [0, 1]");
+    const bool shape = f.size() == 4 || f.size() == 5;
+    const double t = shape ? std::strtod(f[1].c_str(), &end) : NAN;
+    bool good = shape && end != f[1].c_str() && !*end && t >= 0 && t <= 1;
+    double min_score = t;
+    if (good && f.size() == 5) {
+      min_score = std::strtod(f[4].c_str(), &end);
+      good = end != f[4].c_str() && !*end && min_score >= 0 && min_score <= 1;
     }
-    runs.push_back({f[0], f[2], f[3], t});
+    if (!good) {
+      return invalid_argument(path + " line " + std::to_string(n) +
+                              ": expected 'series,threshold,gt,results[,min_score]' with threshold and min_score in [0, 1]");
+    }
+    runs.push_back({f[0], f[2], f[3], t, min_score});
   }
   if (runs.empty()) return invalid_argument(path + " lists no runs");
   return runs;
@@ -134,7 +144,7 @@ int main(int argc, char** argv) {
     if (!res.ok()) return fail(res.status().message(), 1);
     std::vector<eval::MotRecord> kept;
     for (const auto& r : *res) {
-      if (r.confidence >= run.threshold) kept.push_back(r);
+      if (r.confidence >= run.min_score) kept.push_back(r);
     }
     // Ids offset per run so that clips summed into one point never share an id.
     const std::int64_t offset = 1000000LL * ++clip;

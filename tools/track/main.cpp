@@ -20,14 +20,15 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: surround-track --video FILE --mot-out OUT [--frames LIST] [--no-lanes] [--model FILE]\n"
-    "                      [--config FILE] [--score-threshold P] [--tracker kalman|particle]\n"
+    "                      [--config FILE] [--image-tracker-config FILE] [--score-threshold P]\n"
+    "                      [--tracker kalman|particle] [--integration pipeline|tool]\n"
     "\n"
     "Runs the server's camera path (core/pipeline) on every frame of the video: vehicle detection,\n"
     "image tracking and, unless --no-lanes, the lane tracker whose vanishing point sets the horizon\n"
     "(the detector searches below it, and tracked boxes whose bottom edge is above it are dropped).\n"
     "Writes the confirmed tracked vehicles as MOTChallenge lines\n"
     "'frame,id,left,top,width,height,score,-1,-1,-1' (frame 1-based, box [px] in the video's pixels,\n"
-    "score = detector score of the track's last detection).\n"
+    "score = the track score: the evidence of the track's detections, see core/track track_score_gain).\n"
     "  --video FILE          the input video; frame 1 is its first frame\n"
     "  --mot-out OUT         the tracks, MOTChallenge text\n"
     "  --frames LIST         write only these 1-based frames (every frame up to the last one listed is\n"
@@ -36,6 +37,9 @@ constexpr const char* kUsage =
     "  --model FILE          detector model (default: hog_svm_vehicle.yml from $SURROUND_MODELS or models/)\n"
     "  --config FILE         a server-style YAML (section `pipeline`, lane parameters from\n"
     "                        pipeline.lane_config or section `lane`); the flags override it\n"
+    "  --image-tracker-config FILE  the image tracker's parameters: section `image_tracker` of this\n"
+    "                        YAML (keys = the core/track ImageTrackerParams fields, absent keys keep their\n"
+    "                        defaults); replaces the config's image tracker, --tracker then sets the method\n"
     "  --score-threshold P   detections scoring less are dropped, in [0, 1] (default 0.5, or the config's)\n"
     "  --tracker METHOD      kalman (Eq. 6.6-6.7, default) or particle (Condensation, Eq. 3.2-3.4)\n"
     "  --integration WHERE   pipeline (default: the pipeline's image_tracking + integration stages, as\n"
@@ -64,7 +68,7 @@ Result<pipeline::PipelineParams> load_config(const std::string& path) {
 int main(int argc, char** argv) {
   auto args = cli::Args::parse(argc, argv,
                                {{"video"}, {"mot-out"}, {"frames"}, {"no-lanes", false}, {"model"}, {"config"},
-                                {"score-threshold"}, {"tracker"}, {"integration"}, {"help", false}});
+                                {"image-tracker-config"}, {"score-threshold"}, {"tracker"}, {"integration"}, {"help", false}});
   if (!args.ok()) return fail(args.status().message());
   if (args->has("help")) {
     std::cout << kUsage;
@@ -80,6 +84,14 @@ int main(int argc, char** argv) {
     auto loaded = load_config(*config);
     if (!loaded.ok()) return fail(loaded.status().message());
     params = *loaded;
+  }
+  if (auto file = args->get("image-tracker-config")) {
+    auto cfg = ConfigReader::from_file(*file);
+    if (!cfg.ok()) return fail(cfg.status().message());
+    auto tracker = track::load_image_tracker_params(cfg->section("image_tracker"));
+    if (!tracker.ok()) return fail(*file + ": " + tracker.status().message());
+    if (const Status st = cfg->finish(); !st.ok()) return fail(st.message());
+    params.image_tracker = *tracker;
   }
   params.enable_detection = true;
   params.enable_image_tracking = true;
