@@ -39,6 +39,7 @@ fusion:
   enable_size_gate: true        # our extension: the box's bottom edge on the ground must be a vehicle's width
   min_vehicle_width: 1.0        # [m] narrower boxes are dropped (poles, signs); [0.1, 10]
   max_vehicle_width: 5.0        # [m] wider boxes are dropped (two cars in one box); [0.1, 10], >= min
+  max_coasting_frames: 1000     # [frames] a confirmed track without a detection is reported this many frames in a row at most (0 = detected ones only); [0, 1000]
   nominal_lane_width: 3.7       # [m] lane width when only one boundary is tracked; [2, 6]
   max_extrapolated_lanes: 1     # [lanes] indexed beyond the outermost tracked boundary; [0, 2]
   max_lane_range: 80.0          # [m] farther vehicles get no lane index; [1, 300]

@@ -19,6 +19,7 @@ void visit(FusionParams& p, ParamCheck& c) {
   c.flag("enable_size_gate", p.enable_size_gate);
   c.real("min_vehicle_width", p.min_vehicle_width, 0.1, 10.0);
   c.real("max_vehicle_width", p.max_vehicle_width, 0.1, 10.0);
+  c.whole("max_coasting_frames", p.max_coasting_frames, 0, 1000);
   c.real("nominal_lane_width", p.nominal_lane_width, 2.0, 6.0);
   c.whole("max_extrapolated_lanes", p.max_extrapolated_lanes, 0, 2);
   c.real("max_lane_range", p.max_lane_range, 1.0, 300.0);

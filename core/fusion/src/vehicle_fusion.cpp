@@ -76,6 +76,11 @@ class VehicleFusionImpl final : public VehicleFusion {
     std::unordered_set<std::int32_t> alive;
     for (const track::ImageTrack& t : in.image_tracks) {
       if (!t.confirmed) continue;
+      if (t.missed_frames > params_.max_coasting_frames) {
+        ++out.rejected_coasting;
+        alive.insert(t.id);  // still tracked: its lane state waits for the next detection
+        continue;
+      }
       const BoxPx box{t.left_px, t.top_px, t.width_px, t.height_px};
       if (t.width_px <= 0 || t.height_px <= 0) {  // a coasting prediction that collapsed: no vehicle to place
         ++out.rejected_degenerate;

@@ -26,6 +26,10 @@ TEST(FusionParams, BadValuesAreInvalidArgumentNamingTheKey) {
   EXPECT_NE(s.message().find("fusion.max_vehicle_width"), std::string::npos) << s.message();
 
   p = {};
+  p.max_coasting_frames = -1;
+  EXPECT_NE(validate(p).message().find("fusion.max_coasting_frames"), std::string::npos);
+
+  p = {};
   p.velocity_smoothing = std::nan("");
   EXPECT_NE(validate(p).message().find("fusion.velocity_smoothing"), std::string::npos);
 }

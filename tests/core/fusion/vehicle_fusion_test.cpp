@@ -244,6 +244,41 @@ TEST(VehicleFusion, AnUnfusedVehicleBecomesACameraOnlyTrack) {
   EXPECT_TRUE(none.empty());
 }
 
+TEST(VehicleFusion, ACoastingTrackIsReportedForAtMostMaxCoastingFrames) {
+  const camera::PinholeCamera cam;
+  FusionParams p;
+  p.max_coasting_frames = 2;
+  auto fusion = make(p);
+  for (int missed = 0; missed <= 4; ++missed) {
+    track::ImageTrack t = image_track(1, box_of_vehicle(cam, 0, 20));
+    t.missed_frames = missed;
+    std::vector<TrackedObject> tracks;
+    auto out = fusion->process(frame(missed, {t}), tracks);
+    ASSERT_TRUE(out.ok()) << out.status().to_string();
+    EXPECT_EQ(find(*out, 1) != nullptr, missed <= 2) << "missed " << missed;
+    EXPECT_EQ(out->rejected_coasting, missed <= 2 ? 0 : 1) << "missed " << missed;
+  }
+  p.max_coasting_frames = 0;  // only tracks detected this frame
+  track::ImageTrack t = image_track(1, box_of_vehicle(cam, 0, 20));
+  t.missed_frames = 1;
+  std::vector<TrackedObject> tracks;
+  auto out = make(p)->process(frame(0, {t}), tracks);
+  ASSERT_TRUE(out.ok());
+  EXPECT_TRUE(out->vehicles.empty());
+}
+
+TEST(VehicleFusion, TheVehicleScoreIsTheTrackScore) {
+  const camera::PinholeCamera cam;
+  track::ImageTrack t = image_track(1, box_of_vehicle(cam, 0, 20));
+  t.score = 0.42;
+  t.detection_score = 0.9;
+  std::vector<TrackedObject> tracks;
+  auto out = make()->process(frame(0, {t}), tracks);
+  ASSERT_TRUE(out.ok());
+  ASSERT_NE(find(*out, 1), nullptr);
+  EXPECT_DOUBLE_EQ(find(*out, 1)->score, 0.42);
+}
+
 TEST(VehicleFusion, TentativeTracksAreNotVehicles) {
   const camera::PinholeCamera cam;
   std::vector<TrackedObject> tracks;

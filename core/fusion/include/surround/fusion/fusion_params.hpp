@@ -19,6 +19,11 @@ struct FusionParams {
   double min_vehicle_width = 1.0;  // [m] in [0.1, 10]
   double max_vehicle_width = 5.0;  // [m] in [0.1, 10], >= min_vehicle_width (a side-and-rear view of a truck beside the ego)
 
+  // Coasting (a confirmed image track without a detection this frame, on its prediction): it is
+  // reported as a vehicle for at most this many consecutive missed frames (0 = only tracks
+  // detected this frame); the image tracker keeps it alive longer to re-associate it.
+  int max_coasting_frames = 1000;  // [frames] in [0, 1000]
+
   // Lane-level localization (seed 5.4.3, xi of Eq. 5.9 extended to -2..2).
   double nominal_lane_width = 3.7;  // [m] in [2, 6]; lane width when only one boundary is tracked
   int max_extrapolated_lanes = 1;   // [lanes] in [0, 2]; lanes beyond the outermost tracked boundary

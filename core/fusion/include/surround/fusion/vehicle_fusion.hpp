@@ -42,6 +42,7 @@ struct FusionInput {
 struct FusionOutput {
   std::vector<ImageVehicle> vehicles;  // confirmed image tracks that pass the gates, in input order
   double horizon_row_px = -1;          // [px] the horizon used: lanes' vanishing point, else the camera's; -1 none
+  int rejected_coasting = 0;           // confirmed tracks missed more than max_coasting_frames frames in a row
   int rejected_above_horizon = 0;      // confirmed tracks dropped by the horizon gate this frame
   int rejected_by_size = 0;            // ... by the size gate
   int rejected_degenerate = 0;         // ... for a non-positive box size (a coasting prediction that collapsed)
