@@ -31,21 +31,28 @@ constexpr double kScoreThreshold = 0.86;
 constexpr double kMinTpr = 0.70;
 constexpr double kMaxFpPerFrame = 0.50;
 
-TEST(ShippedHogSvmModel, UdacityGtNoWorseThanMeasured) {
+// The shipped model on the 25 annotated frames of both clips (rows >= kHorizonRow, p >= kScoreThreshold).
+// Empty when the data is absent (*skip says why).
+std::vector<EvalFrame> shipped_model_frames(const DetectOptions& extra, std::string* skip) {
   const fs::path u = data_dir() / "udacity-clips";
-  if (!fs::is_directory(u / "gt")) GTEST_SKIP() << "no " << u / "gt" << " (set SURROUND_DATA)";
-  ASSERT_TRUE(fs::is_regular_file(shipped_model())) << shipped_model();
-  auto detector = load_detector(shipped_model().string());
-  ASSERT_TRUE(detector.ok()) << detector.status().message();
   std::vector<EvalFrame> frames;
+  if (!fs::is_directory(u / "gt")) {
+    *skip = "no " + (u / "gt").string() + " (set SURROUND_DATA)";
+    return frames;
+  }
+  EXPECT_TRUE(fs::is_regular_file(shipped_model())) << shipped_model();
+  auto detector = load_detector(shipped_model().string());
+  EXPECT_TRUE(detector.ok()) << detector.status().message();
+  if (!detector.ok()) return frames;
   for (const auto& [clip, video] : std::vector<std::pair<std::string, std::string>>{
            {"shadow", "project_video_shadow.mp4"}, {"small1", "test_small1.mp4"}}) {
     auto gt = load_mot_annotations((u / "gt" / clip / "gt.txt").string());
-    ASSERT_TRUE(gt.ok()) << gt.status().message();
+    EXPECT_TRUE(gt.ok()) << gt.status().message();
+    if (!gt.ok()) return {};
     std::vector<int> listed;
     for (const auto& [f, boxes] : gt->frames) listed.push_back(f);
     const Status st = for_each_video_frame((u / video).string(), listed, [&](int f, const cv::Mat& image) -> Status {
-      DetectOptions o;
+      DetectOptions o = extra;
       o.search_region = below_horizon(kHorizonRow, image.size());
       o.score_threshold = kScoreThreshold;
       auto dets = (*detector)->detect(image, o);
@@ -58,14 +65,39 @@ TEST(ShippedHogSvmModel, UdacityGtNoWorseThanMeasured) {
       frames.push_back(std::move(e));
       return {};
     });
-    ASSERT_TRUE(st.ok()) << st.message();
+    EXPECT_TRUE(st.ok()) << st.message();
   }
+  return frames;
+}
+
+TEST(ShippedHogSvmModel, UdacityGtNoWorseThanMeasured) {
+  std::string skip;
+  const std::vector<EvalFrame> frames = shipped_model_frames(DetectOptions{}, &skip);
+  if (!skip.empty()) GTEST_SKIP() << skip;
   const DetectionCounts c = count_frames(frames, kScoreThreshold);
   ASSERT_EQ(c.frames, 25);
   ASSERT_EQ(c.vehicles, 48);
   EXPECT_GE(c.tpr(), kMinTpr) << "TP " << c.true_positives << " of " << c.vehicles;
   EXPECT_LE(c.fp_per_frame(), kMaxFpPerFrame) << "FP " << c.false_positives;
   std::cout << "shipped model on udacity gt: TPR " << c.tpr() << ", FP/frame " << c.fp_per_frame() << "\n";
+}
+
+// DetectOptions::max_inside_fraction 0.7 on the same frames: measured 36 TP / 4 FP against 36 / 6
+// without it (docs/detection.md; the dropped ones are parts of the white car beside the whole car):
+// no vehicle lost, at least one false positive fewer.
+TEST(ShippedHogSvmModel, ContainmentRuleDropsPartsButNoVehicle) {
+  std::string skip;
+  const std::vector<EvalFrame> plain = shipped_model_frames(DetectOptions{}, &skip);
+  if (!skip.empty()) GTEST_SKIP() << skip;
+  DetectOptions contained;
+  contained.max_inside_fraction = 0.7;
+  const std::vector<EvalFrame> with_rule = shipped_model_frames(contained, &skip);
+  const DetectionCounts a = count_frames(plain, kScoreThreshold), b = count_frames(with_rule, kScoreThreshold);
+  ASSERT_EQ(b.vehicles, 48);
+  EXPECT_GE(b.true_positives, a.true_positives);
+  EXPECT_LE(b.false_positives, a.false_positives - 1);
+  std::cout << "with max_inside_fraction 0.7: TP " << b.true_positives << " FP " << b.false_positives << " (without: "
+            << a.true_positives << " / " << a.false_positives << ")\n";
 }
 
 TEST(UdacityGt, HardNegativeWindowsTouchNoBox) {
