@@ -6,6 +6,10 @@
 
 namespace surround::lcm {
 
+namespace {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+}  // namespace
+
 SafeDynamics safe_dynamics(double x_o, double v_o, double other_length, double v_ego, const LcmParams& params) {
   SafeDynamics s;
   s.ttc = std::numeric_limits<double>::infinity();
@@ -86,8 +90,28 @@ void advance_to(double& v, double& travel, double a, double dt, double v_limit) 
 
 }  // namespace
 
+double ego_idm_acceleration(double v, double v0, double gap, double leader_speed, const LcmParams& p) {
+  const double speed = std::max(v, 0.0);
+  const double ratio = speed / std::max(v0, 0.1);
+  const double ratio2 = ratio * ratio;
+  double a = 1.0 - ratio2 * ratio2;  // delta = 4
+  if (std::isfinite(gap)) {
+    const double approach = speed * (speed - leader_speed) / (2.0 * std::sqrt(p.ego_idm_max_accel * p.ego_idm_comfortable_decel));
+    const double desired_gap = p.ego_idm_min_gap + std::max(0.0, speed * p.ego_idm_time_headway + approach);  // [m]
+    const double q = desired_gap / std::max(gap, 0.1);
+    a -= q * q;
+  }
+  return std::max(p.ego_idm_max_accel * a, -p.ego_idm_max_decel);
+}
+
 bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_ego, double acceleration, double time,
                         const LcmParams& params) {
+  return keeps_rss_distance(x_o, v_o, other_length, v_ego, acceleration, time, params, nullptr);
+}
+
+bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_ego, double acceleration, double time,
+                        const LcmParams& params, const EgoDriver* driver) {
+  const bool idm = params.rss_ego_idm && driver != nullptr;
   const double half_lengths = 0.5 * (params.ego_length + other_length);  // [m]
   // Preparation: the ego holds `acceleration` for `time`. Passing the other vehicle meanwhile (in
   // its own lane) is fine; what counts is which of the two leads when the change starts, judged
@@ -116,7 +140,21 @@ bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_eg
                                : rss_min_safe_distance(other_speed, ego_speed, params);
     if (gap < d_min) return false;
     if (k == steps) return true;
-    if (ahead) {
+    if (idm) {
+      // The ego's IDM behind the vehicle checked (when ahead) and the given leaders, off by the
+      // model error toward the vehicle checked.
+      double a = ego_idm_acceleration(ego_speed, driver->cruise_speed, ahead ? gap : kInfinity, other_speed, params);
+      const double elapsed = time + k * dt;  // [s] since now
+      for (int i = 0; i < driver->leader_count; ++i) {
+        const FollowedVehicle& l = driver->leaders[i];
+        const double leader_offset = l.offset + std::max(l.speed, 0.0) * elapsed - ego_travel;  // [m]
+        if (leader_offset <= 0.0) continue;  // passed: no longer ahead
+        const double leader_gap = leader_offset - 0.5 * (params.ego_length + l.length);
+        a = std::min(a, ego_idm_acceleration(ego_speed, driver->cruise_speed, leader_gap, l.speed, params));
+      }
+      a += ahead ? params.rss_ego_model_error : -params.rss_ego_model_error;
+      advance(ego_speed, ego_travel, a, dt);
+    } else if (ahead) {
       advance_to(ego_speed, ego_travel, params.rss_ego_change_accel, dt, cruise_cap);
     } else if (ego_speed > v_ego && params.rss_ego_return_decel > 0.0) {
       advance_to(ego_speed, ego_travel, -params.rss_ego_return_decel, dt, v_ego);

@@ -43,6 +43,13 @@ void visit(LcmParams& p, ParamCheck& c) {
   c.real("rss_ego_return_decel", p.rss_ego_return_decel, 0.0, 10.0);
   c.flag("rss_follower_may_pass", p.rss_follower_may_pass);
   c.real("rss_ego_speed_margin", p.rss_ego_speed_margin, 0.0, 50.0);
+  c.flag("rss_ego_idm", p.rss_ego_idm);
+  c.real("rss_ego_model_error", p.rss_ego_model_error, 0.0, 5.0);
+  c.real("ego_idm_max_accel", p.ego_idm_max_accel, 0.1, 10.0);
+  c.real("ego_idm_comfortable_decel", p.ego_idm_comfortable_decel, 0.1, 10.0);
+  c.real("ego_idm_time_headway", p.ego_idm_time_headway, 0.0, 5.0);
+  c.real("ego_idm_min_gap", p.ego_idm_min_gap, 0.0, 50.0);
+  c.real("ego_idm_max_decel", p.ego_idm_max_decel, 0.1, 15.0);
   c.real("observed_range_ahead", p.observed_range_ahead, 0.0, 1000.0);
   c.real("observed_range_behind", p.observed_range_behind, 0.0, 1000.0);
   c.real("lane_order_margin", p.lane_order_margin, 0.0, 1000.0);

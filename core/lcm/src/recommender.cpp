@@ -107,8 +107,42 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
         nearest_behind = std::max(nearest_behind, v.offset);
       }
     }
+    // rss_ego_idm: the ego's driver during the change follows the nearest vehicle ahead when the
+    // change starts, in the target lane and (checking a follower) in the ego lane too.
+    EgoDriver leader_check, follower_check;
+    // [m] the ego's travel over the preparation (as keeps_rss_distance: speed floored at 0)
+    const double v_end = in.ego_speed + acceleration * time;
+    const double prep_travel = v_end >= 0.0 || acceleration >= 0.0
+                                   ? in.ego_speed * time + 0.5 * acceleration * time * time
+                                   : in.ego_speed * in.ego_speed / (-2.0 * acceleration);
+    if (p.rss_ego_idm) {
+      const double cruise = std::isfinite(in.context->ego_cruise_speed) ? in.context->ego_cruise_speed : in.ego_speed;
+      leader_check.cruise_speed = cruise;
+      follower_check.cruise_speed = cruise;
+      auto nearest_ahead_at_start = [&](const std::vector<LaneVehicle>& lane) -> const LaneVehicle* {
+        const LaneVehicle* best = nullptr;
+        double best_offset = std::numeric_limits<double>::infinity();
+        for (const LaneVehicle& v : lane) {
+          const double at_start = v.offset + std::max(v.speed, 0.0) * time - prep_travel;
+          if (at_start > 0.0 && at_start < best_offset) {
+            best_offset = at_start;
+            best = &v;
+          }
+        }
+        return best;
+      };
+      for (const std::vector<LaneVehicle>* lane : {in.target_lane, in.ego_lane}) {
+        if (!lane) continue;
+        if (const LaneVehicle* l = nearest_ahead_at_start(*lane)) {
+          follower_check.leaders[follower_check.leader_count++] = {l->offset, l->speed, l->length};
+        }
+      }
+    }
     auto check = [&](const LaneVehicle& v) {
-      if (feasible && !keeps_rss_distance(v.offset, v.speed, v.length, in.ego_speed, acceleration, time, p)) {
+      // Ahead or behind as the change starts (as keeps_rss_distance decides it).
+      const bool ahead_at_start = v.offset + std::max(v.speed, 0.0) * time - prep_travel >= 0.0;
+      const EgoDriver* driver = p.rss_ego_idm ? (ahead_at_start ? &leader_check : &follower_check) : nullptr;
+      if (feasible && !keeps_rss_distance(v.offset, v.speed, v.length, in.ego_speed, acceleration, time, p, driver)) {
         feasible = false;
       }
     };

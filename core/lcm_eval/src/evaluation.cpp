@@ -231,6 +231,8 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
     }
     lcm::ManeuverContext context;
     const sim::Vehicle& ego_vehicle = w.ego();
+    // The speed the ego's driver returns to (an ACC's set speed; LcmParams::rss_ego_idm).
+    context.ego_cruise_speed = ego_vehicle.idm.desired_speed;
     if (const auto end = w.road->lane_end(ego_vehicle.lane)) {
       context.merge_side = Side::kLeft;  // the on-ramp joins the main road on its left
       context.ego_lane_end = *end - ego_vehicle.station + w.ego_rear_axle_to_center;

@@ -165,3 +165,70 @@ TEST(KeepsRssDistance, AssumesTheOtherAndTheEgoDriftTowardEachOther) {
 
 }  // namespace
 }  // namespace surround::lcm
+
+namespace surround::lcm {
+namespace {
+
+TEST(EgoIdm, HoldsItsCruiseSpeedOnAFreeRoadAndBrakesBehindACloseSlowLeader) {
+  const LcmParams p;
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_NEAR(ego_idm_acceleration(25.0, 25.0, inf, 0.0, p), 0.0, 1e-12);
+  EXPECT_NEAR(ego_idm_acceleration(0.0, 25.0, inf, 0.0, p), p.ego_idm_max_accel, 1e-12);
+  EXPECT_LT(ego_idm_acceleration(30.0, 25.0, inf, 0.0, p), -1.0);  // above its cruise speed
+  // 25 m/s, 20 m behind a 20 m/s car: the desired gap (2 + 35 + ~37 m) is far larger: brakes hard.
+  EXPECT_LT(ego_idm_acceleration(25.0, 25.0, 20.0, 20.0, p), -p.ego_idm_comfortable_decel);
+  EXPECT_GE(ego_idm_acceleration(25.0, 25.0, 0.01, 0.0, p), -p.ego_idm_max_decel);
+  // Farther away it matters less.
+  EXPECT_LT(ego_idm_acceleration(25.0, 30.0, 40.0, 25.0, p), ego_idm_acceleration(25.0, 30.0, 80.0, 25.0, p));
+}
+
+// The fixed drift assumes the ego slows down 1 m/s^2 toward a follower for the whole change; a
+// car-following ego at its cruise speed keeps it (up to the model error), so the same follower
+// 135 m behind is fine; an ego whose cruise speed is lower does slow down, and is not.
+TEST(KeepsRssDistance, TheEgoAsItsOwnIdmDriverKeepsItsCruiseSpeed) {
+  LcmParams drift;  // defaults
+  LcmParams idm = drift;
+  idm.rss_ego_idm = true;
+  EgoDriver at_cruise;
+  at_cruise.cruise_speed = 25.0;
+  EXPECT_FALSE(keeps_rss_distance(-135.0, 25.0, 4.5, 25.0, 0.0, 0.0, drift, &at_cruise));  // rss_ego_idm off
+  EXPECT_TRUE(keeps_rss_distance(-135.0, 25.0, 4.5, 25.0, 0.0, 0.0, idm, &at_cruise));
+  EXPECT_FALSE(keeps_rss_distance(-135.0, 25.0, 4.5, 25.0, 0.0, 0.0, idm, nullptr));  // no driver: the drift
+  EgoDriver slower = at_cruise;
+  slower.cruise_speed = 15.0;
+  EXPECT_FALSE(keeps_rss_distance(-135.0, 25.0, 4.5, 25.0, 0.0, 0.0, idm, &slower));
+  // Braking 2 m/s^2 for 3 s to fall in 130 m in front of a 22 m/s follower: the IDM ego returns
+  // toward 25 m/s, which the drift model (slowing on to 13 m/s) does not allow.
+  EXPECT_TRUE(keeps_rss_distance(-130.0, 22.0, 4.5, 25.0, -2.0, 3.0, idm, &at_cruise));
+  EXPECT_FALSE(keeps_rss_distance(-130.0, 22.0, 4.5, 25.0, -2.0, 3.0, drift, &at_cruise));
+}
+
+TEST(KeepsRssDistance, TheIdmEgoIsHeldBackByTheVehicleItFollows) {
+  LcmParams idm;
+  idm.rss_ego_idm = true;
+  EgoDriver free_road;
+  free_road.cruise_speed = 25.0;
+  EgoDriver behind_slow = free_road;
+  behind_slow.leaders[0] = {40.0, 15.0, 4.5};  // a 15 m/s car 40 m ahead
+  behind_slow.leader_count = 1;
+  EXPECT_TRUE(keeps_rss_distance(-135.0, 25.0, 4.5, 25.0, 0.0, 0.0, idm, &free_road));
+  EXPECT_FALSE(keeps_rss_distance(-135.0, 25.0, 4.5, 25.0, 0.0, 0.0, idm, &behind_slow));
+  // A leader checked itself pulls a faster ego toward it only as its IDM does: 150 m ahead at
+  // equal speeds is safe (the drift model's 31 m/s ego is not).
+  EXPECT_TRUE(keeps_rss_distance(150.0, 25.0, 4.5, 25.0, 0.0, 0.0, idm, &free_road));
+  // But an ego whose cruise speed is well above closes in on it.
+  EgoDriver eager = free_road;
+  eager.cruise_speed = 35.0;
+  EXPECT_FALSE(keeps_rss_distance(120.0, 25.0, 4.5, 25.0, 0.0, 0.0, idm, &eager));
+  // More model error never makes an unsafe change safe.
+  LcmParams wider = idm;
+  wider.rss_ego_model_error = 1.0;
+  for (double x = -300.0; x <= 300.0; x += 10.0) {
+    if (!keeps_rss_distance(x, 24.0, 4.5, 25.0, 0.0, 2.0, idm, &free_road)) {
+      EXPECT_FALSE(keeps_rss_distance(x, 24.0, 4.5, 25.0, 0.0, 2.0, wider, &free_road)) << x;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace surround::lcm

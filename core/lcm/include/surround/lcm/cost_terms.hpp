@@ -1,6 +1,8 @@
 // The three cost terms of the seed's Sec. 7.4.1 as pure functions.
 #pragma once
 
+#include <array>
+
 #include "surround/lcm/lcm_params.hpp"
 
 namespace surround::lcm {
@@ -67,6 +69,33 @@ inline double rss_min_safe_distance(double rear_speed, double front_speed, const
 // unsafe. The ego is the rear car for a vehicle ahead, the vehicle for one behind.
 bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_ego, double acceleration, double time,
                         const LcmParams& params);
+
+// A vehicle the ego follows during the change (rss_ego_idm), at constant speed.
+struct FollowedVehicle {
+  double offset = 0.0;  // [m] its centre relative to the ego's centre now, ahead positive
+  double speed = 0.0;   // [m/s] over ground
+  double length = 0.0;  // [m]
+};
+
+// The ego's own driver during the change, for rss_ego_idm.
+struct EgoDriver {
+  double cruise_speed = 0.0;  // [m/s] v0 of its IDM
+  // Vehicles it follows besides the one checked (when that one is ahead): they limit its speed.
+  std::array<FollowedVehicle, 2> leaders{};
+  int leader_count = 0;
+};
+
+// IDM (Treiber et al. 2000) with the ego_idm_* params: acceleration [m/s^2] at speed v [m/s] toward
+// cruise speed v0 [m/s] behind a leader `gap` [m] ahead (bumper to bumper; +inf: free road) at
+// leader_speed [m/s], floored at -ego_idm_max_decel.
+double ego_idm_acceleration(double v, double v0, double gap, double leader_speed, const LcmParams& params);
+
+// keeps_rss_distance with, when params.rss_ego_idm and `driver` is given, the ego during the change
+// predicted by ego_idm_acceleration (behind the vehicle checked when it is ahead, and behind
+// driver->leaders) plus rss_ego_model_error toward the vehicle checked, instead of the fixed drift.
+// The other vehicle still brakes (ahead) or speeds up (behind) at rss_other_accel.
+bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_ego, double acceleration, double time,
+                        const LcmParams& params, const EgoDriver* driver);
 
 bool keeps_gap_while_preparing(double x_o, double v_o, double other_length, double v_ego, double acceleration,
                                double time, const LcmParams& params);

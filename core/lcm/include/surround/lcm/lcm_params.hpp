@@ -49,6 +49,19 @@ struct LcmParams {
   // preparation (the higher) plus this. The default, 50, leaves it uncapped: 2 m/s made every
   // held-out free-flow recommendation of surround-eval-lcm unsafe (docs/lcm_eval.md).
   double rss_ego_speed_margin = 50.0;
+  // The ego during the change as its own car-following driver instead of the fixed drift above
+  // (rss_ego_change_accel, rss_ego_return_decel, rss_ego_speed_margin then unused): IDM (Treiber
+  // 2000) toward its cruise speed (ManeuverContext::ego_cruise_speed, else its speed before the
+  // manoeuvre) behind the nearest vehicle ahead in the target lane and, checking a follower, in the
+  // ego lane; its acceleration is assumed off the IDM's by rss_ego_model_error toward the vehicle
+  // checked (the driver's parameters are not known exactly).
+  bool rss_ego_idm = false;
+  double rss_ego_model_error = 0.3;       // [m/s^2]
+  double ego_idm_max_accel = 1.4;         // a [m/s^2]
+  double ego_idm_comfortable_decel = 2.0; // b [m/s^2]
+  double ego_idm_time_headway = 1.4;      // T [s]
+  double ego_idm_min_gap = 2.0;           // s0 [m]
+  double ego_idm_max_decel = 8.0;         // [m/s^2] the IDM's braking is floored here
   double observed_range_ahead = 100.0;    // [m] from the ego's centre: the target lane is seen this far ahead
   double observed_range_behind = 80.0;    // [m] ... and this far behind (the default sensor suite's reach)
   double lane_order_margin = 20.0;        // [m] target-lane vehicles this much beyond the nearest are checked too

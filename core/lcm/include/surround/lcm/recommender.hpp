@@ -25,6 +25,9 @@ struct ManeuverContext {
   // at the ego's speed, plus observed_range_ahead) gets no recommendation.
   double left_lane_end = std::numeric_limits<double>::infinity();
   double right_lane_end = std::numeric_limits<double>::infinity();
+  // [m/s] the speed the ego's driver (or ACC) returns to, for LcmParams::rss_ego_idm; NaN: unknown,
+  // the ego's speed is used.
+  double ego_cruise_speed = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The cost of one DP cell (i = ego or target lane, j = cells ahead or behind), Algorithm 2's body.
