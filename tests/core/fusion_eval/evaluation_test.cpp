@@ -107,6 +107,60 @@ TEST(FusionEval, LaneErrorIsTheLateralOffsetAtEachDistance) {
   EXPECT_EQ(right.at[0].samples, 0);
 }
 
+TEST(FusionEval, CommonFrameErrorsUseOnlyTheFramesBothRunsReport) {
+  drive::GroundTruthFrame truth;
+  truth.boundaries = {boundary(BoundaryPosition::kEgoRight, 1.85)};
+  PerceptionResult near, far, none;
+  near.lanes = {LaneEstimate{boundary(BoundaryPosition::kEgoRight, 1.95), {}}};  // 0.1 m off
+  far.lanes = {LaneEstimate{boundary(BoundaryPosition::kEgoRight, 2.25), {}}};   // 0.4 m off
+  FrameScorer a{EvalOptions{}}, b{EvalOptions{}};
+  // Frame 1: both report; frame 2: only b (a large error there must not count); frame 3: only a.
+  a.add(1, near, truth);
+  b.add(1, far, truth);
+  a.add(2, none, truth);
+  b.add(2, far, truth);
+  a.add(3, far, truth);
+  b.add(3, none, truth);
+  const Report ra = a.finish(), rb = b.finish();
+  ASSERT_EQ(ra.lane_frames.size(), 3u);
+  EXPECT_EQ(ra.lane_frames[1].error.count(BoundaryPosition::kEgoRight), 0u);
+  const auto common = common_frame_errors(ra, rb);
+  ASSERT_EQ(common.count(BoundaryPosition::kEgoRight), 1u);
+  for (const CommonFrameErrors& c : common.at(BoundaryPosition::kEgoRight)) {
+    EXPECT_EQ(c.frames, 1);
+    EXPECT_NEAR(c.a.mean_abs(), 0.1, 1e-9);
+    EXPECT_NEAR(c.b.mean_abs(), 0.4, 1e-9);
+  }
+  const std::string json = comparison_to_json(ra, "with_mask", rb, "without_mask");
+  EXPECT_NE(json.find("\"common_frames\""), std::string::npos);
+  EXPECT_NE(json.find("\"mae_with_mask\""), std::string::npos);
+}
+
+TEST(FusionEval, LaneMaskCoverageCountsTruthPixelsUnderTheMaskBelowTheRegionTop) {
+  FrameScorer scorer{EvalOptions{}};
+  scorer.set_mask_region_top(100.0);
+  drive::GroundTruthFrame truth;
+  truth.vehicles = {truth_vehicle(1, 0, 100, 100, 40, 20),             // 800 px below row 100
+                    truth_vehicle(2, 1, 300, 100, 40, 20, 0.0)};        // wholly hidden: not counted
+  PerceptionResult result;
+  pipeline::LaneMaskReport mask;
+  mask.object_boxes = {cv::Rect2d(120, 90, 40, 30)};  // below row 100: 20 x 20 px on the truth box, 20 x 20 px off it
+  mask.camera_boxes = {cv::Rect2d(100, 100, 10, 20)};  // 10 x 20 px on it
+  mask.candidates = 50;
+  mask.candidates_on_vehicles = 5;
+  scorer.add(1, result, truth, &mask);
+  const LaneMaskStats m = scorer.finish().lane_mask;
+  EXPECT_EQ(m.frames, 1);
+  EXPECT_EQ(m.object_boxes, 1);
+  EXPECT_EQ(m.camera_boxes, 1);
+  EXPECT_EQ(m.candidates, 50);
+  EXPECT_EQ(m.candidates_on_vehicles, 5);
+  EXPECT_EQ(m.truth_pixels, 800);
+  EXPECT_EQ(m.truth_pixels_masked, 400 + 200);
+  EXPECT_EQ(m.mask_pixels, 800 + 200);
+  EXPECT_EQ(m.mask_pixels_off_truth, 400);
+}
+
 TEST(FusionEval, DrivesWithoutCameraTruthOrImageBoxesAreRefusedWithTheReason) {
   drive::Drive d;
   d.directory = "/tmp/nowhere";
