@@ -64,9 +64,10 @@ lane:
     min_confidence: 0.3        # boundaries below this confidence are not reported, range [0, 1]
     polyline_z_max: 80.0       # [m] the image polyline runs up to this distance, range [5, 500]
     polyline_step: 1.0         # [m] largest spacing of polyline points on the ground, range [0.05, 20]
-    inferred_confidence: 0.5   # an ego boundary unseen this frame while the other is seen (hidden by vehicles)
-                               # is reported at the tracked lane width with this share of the seen side's
-                               # confidence if that reaches min_confidence; 0 = never, range [0, 1]
+    inferred_confidence: 0.0   # > 0: an ego boundary unseen this frame while the other is seen (hidden by
+                               # vehicles) is reported at the tracked lane width with this share of the seen
+                               # side's confidence if that reaches min_confidence (e.g. 0.5); 0 = never
+                               # (on the CULane sample it added as many wrong as right boundaries), range [0, 1]
   # Seed 5.4.1: marking candidates on tracked vehicles (the pipeline passes the last frame's camera
   # vehicles when pipeline.lane_vehicle_mask is on) are removed before the road model fit
   vehicle_mask:

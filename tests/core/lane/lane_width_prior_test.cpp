@@ -1,6 +1,7 @@
 // The lane-width prior of Eq. 5.5's road model: an ego boundary hidden (here under a vehicle box) while
 // the other is seen is reported at the measured lane width with a lower confidence; nothing is invented
-// where no boundary is seen, or when the seen one runs under the vehicle.
+// where no boundary is seen, or when the seen one runs under the vehicle. Off by default
+// (lane.output.inferred_confidence 0); these tests turn it on.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -53,6 +54,13 @@ VehicleBox box_over_ground(const camera::PinholeCamera& cam, double x0, double x
   return {u0, v0, u1 - u0, v1 - v0};
 }
 
+// The lane-width prior on (the default, 0, never reports an unseen side).
+LaneParams inferring() {
+  LaneParams p;
+  p.output.inferred_confidence = 0.5;
+  return p;
+}
+
 // A lane 3.2 m wide (narrower than track.prior_lane_width, 3.6 m), the camera 0.2 m right of its centre.
 constexpr double kLeftX = -1.8, kRightX = 1.4, kWidth = kRightX - kLeftX;  // [m]
 const std::vector<PaintedBoundary> kRoad = {{kLeftX, MarkingType::kSolid}, {kRightX, MarkingType::kSolid}};
@@ -72,7 +80,7 @@ LaneFrameOutput independent_images(LaneTracker& tracker, int images, std::uint32
 }
 
 TEST(LaneWidthPrior, WidthMeasuredWithBothSidesIsKeptOverResets) {
-  auto tracker = LaneTracker::create(LaneParams{}, road_camera());
+  auto tracker = LaneTracker::create(inferring(), road_camera());
   ASSERT_TRUE(tracker.ok());
   EXPECT_FALSE((*tracker)->measured_lane_width().has_value());
   independent_images(**tracker, 3, 10);
@@ -85,7 +93,7 @@ TEST(LaneWidthPrior, WidthMeasuredWithBothSidesIsKeptOverResets) {
 
 TEST(LaneWidthPrior, BoundaryHiddenByABoxIsReportedAtTheMeasuredWidthWithLowerConfidence) {
   const camera::PinholeCamera cam = road_camera();
-  auto tracker = LaneTracker::create(LaneParams{}, cam);
+  auto tracker = LaneTracker::create(inferring(), cam);
   ASSERT_TRUE(tracker.ok());
   independent_images(**tracker, 6, 30);
   ASSERT_TRUE((*tracker)->measured_lane_width().has_value());
@@ -101,7 +109,7 @@ TEST(LaneWidthPrior, BoundaryHiddenByABoxIsReportedAtTheMeasuredWidthWithLowerCo
   ASSERT_NE(r, nullptr) << "the hidden right boundary is reported from the lane-width prior";
   EXPECT_NEAR(lane_boundary_x(l->boundary, 15.0), kLeftX, 0.1);
   EXPECT_NEAR(lane_boundary_x(r->boundary, 15.0), kRightX, 0.15);  // at the measured 3.2 m, not the 3.6 m prior
-  const LaneParams d;
+  const LaneParams d = inferring();
   EXPECT_NEAR(r->boundary.confidence, d.output.inferred_confidence * l->boundary.confidence, 1e-9);
   EXPECT_LT(r->boundary.confidence, l->boundary.confidence);
   EXPECT_GE(r->boundary.confidence, d.output.min_confidence);
@@ -109,7 +117,7 @@ TEST(LaneWidthPrior, BoundaryHiddenByABoxIsReportedAtTheMeasuredWidthWithLowerCo
 
 TEST(LaneWidthPrior, FreshTrackerInfersAtTheConfiguredPriorWidth) {
   const camera::PinholeCamera cam = road_camera();
-  auto tracker = LaneTracker::create(LaneParams{}, cam);
+  auto tracker = LaneTracker::create(inferring(), cam);
   ASSERT_TRUE(tracker.ok());
   const std::vector<PaintedBoundary> left_only = {{kLeftX, MarkingType::kSolid}};
   auto out = (*tracker)->process(render_road(cam, left_only, 0.0, 5), 0, 20.0, 0.0);
@@ -119,11 +127,10 @@ TEST(LaneWidthPrior, FreshTrackerInfersAtTheConfiguredPriorWidth) {
   EXPECT_NEAR(lane_boundary_x(r->boundary, 15.0), kLeftX + LaneParams{}.track.prior_lane_width, 0.15);
 }
 
-TEST(LaneWidthPrior, ZeroInferredConfidenceReportsOnlyTheSeenSide) {
+TEST(LaneWidthPrior, ByDefaultOnlyTheSeenSideIsReported) {
   const camera::PinholeCamera cam = road_camera();
-  LaneParams p;
-  p.output.inferred_confidence = 0.0;
-  auto tracker = LaneTracker::create(p, cam);
+  EXPECT_EQ(LaneParams{}.output.inferred_confidence, 0.0);
+  auto tracker = LaneTracker::create(LaneParams{}, cam);
   ASSERT_TRUE(tracker.ok());
   const std::vector<PaintedBoundary> left_only = {{kLeftX, MarkingType::kSolid}};
   auto out = (*tracker)->process(render_road(cam, left_only, 0.0, 5), 0, 20.0, 0.0);
@@ -134,7 +141,7 @@ TEST(LaneWidthPrior, ZeroInferredConfidenceReportsOnlyTheSeenSide) {
 
 TEST(LaneWidthPrior, NoLaneIsInventedOnAnEmptyRoad) {
   const camera::PinholeCamera cam = road_camera();
-  auto tracker = LaneTracker::create(LaneParams{}, cam);
+  auto tracker = LaneTracker::create(inferring(), cam);
   ASSERT_TRUE(tracker.ok());
   independent_images(**tracker, 6, 40);  // a width is known, so inference would be possible
   for (int k = 0; k < 3; ++k) {
@@ -150,7 +157,7 @@ TEST(LaneWidthPrior, NothingIsInferredFromABoundaryUnderTheVehicle) {
   // One line 0.4 m right of the camera (the vehicle straddles it, e.g. mid lane change): which lane
   // the vehicle is in is open, so the other side is not invented.
   const camera::PinholeCamera cam = road_camera();
-  auto tracker = LaneTracker::create(LaneParams{}, cam);
+  auto tracker = LaneTracker::create(inferring(), cam);
   ASSERT_TRUE(tracker.ok());
   auto out = (*tracker)->process(render_road(cam, {{0.4, MarkingType::kSolid}}, 0.0, 6), 0, 20.0, 0.0);
   ASSERT_TRUE(out.ok());

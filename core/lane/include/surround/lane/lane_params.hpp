@@ -83,9 +83,10 @@ struct OutputParams {
   double polyline_z_max = 80.0; // [m] the image polyline runs from the image bottom up to this distance
   double polyline_step = 1.0;   // [m] spacing of polyline points on the ground
   // An ego boundary not seen this frame while the other one is (e.g. hidden under vehicles) is still
-  // reported at the tracked lane width (track.prior_lane_width for a fresh track), with this share of the
-  // seen side's confidence (0: never); it is reported only if that reaches min_confidence.
-  double inferred_confidence = 0.5;  // [-] in [0, 1]
+  // reported at the tracked lane width (the measured width, or track.prior_lane_width, for a fresh track),
+  // with this share of the seen side's confidence, if that reaches min_confidence. 0 (the default): never;
+  // on the CULane sample it added about as many wrong boundaries as right ones (docs/lanes.md).
+  double inferred_confidence = 0.0;  // [-] in [0, 1]; e.g. 0.5
 };
 
 // Section 5.4.1: marking candidates that fall on tracked vehicles are removed before the fit.
