@@ -61,7 +61,7 @@ def main(argv):
 
     def show(t, label):
         tp, fp, per = pooled(t)
-        print(f"{label} p >= {t:.4f}: TP {tp}/{vehicles} FP {fp} TPR {tp / vehicles:.3f} FP/frame {fp / frames:.3f}")
+        print(f"{label} p >= {t:.6g}: TP {tp}/{vehicles} FP {fp} TPR {tp / vehicles:.3f} FP/frame {fp / frames:.3f}")
         for c, (ctp, cfp) in zip(clips, per):
             print(f"    {c[0]}: TP {ctp}/{c[3]} FP {cfp} TPR {ctp / c[3]:.3f} FP/frame {cfp / c[2]:.3f}")
 

@@ -576,6 +576,7 @@ int main(int argc, char** argv) {
     }
   }
   add_truncated_positives(train, o);
+  add_bottom_occluded_positives(train, o);
   for (int i : split->validation) add(validation, crops[static_cast<std::size_t>(i)].image, crops[static_cast<std::size_t>(i)].label, "crop");
 
   // 2. Mining frames from the udacity clips: never an annotated frame, >= mining_gap away from one.
