@@ -154,12 +154,21 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
     }
     // A manoeuvre that slows the ego invites its follower to pull out and pass, into the very
     // lane the ego is heading for: the nearest ego-lane vehicle behind is checked as if there.
-    if (p.rss_follower_may_pass && acceleration < 0.0 && in.ego_lane) {
+    if (p.rss_follower_may_pass && acceleration < p.rss_follower_pass_below && in.ego_lane) {
       const LaneVehicle* follower = nullptr;
       for (const LaneVehicle& v : *in.ego_lane) {
         if (v.offset < 0.0 && (!follower || v.offset > follower->offset)) follower = &v;
       }
       if (follower) check(*follower);
+    }
+    // Likewise a manoeuvre that speeds the ego up toward its ego-lane leader, which may itself
+    // change into the target lane meanwhile: the nearest ego-lane vehicle ahead is checked as if there.
+    if (p.rss_leader_may_change && acceleration > p.rss_leader_change_above && in.ego_lane) {
+      const LaneVehicle* leader = nullptr;
+      for (const LaneVehicle& v : *in.ego_lane) {
+        if (v.offset >= 0.0 && (!leader || v.offset < leader->offset)) leader = &v;
+      }
+      if (leader) check(*leader);
     }
     if (in.unseen) {
       for (const LaneVehicle& v : *in.unseen) {

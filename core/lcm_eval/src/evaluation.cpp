@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <mutex>
 #include <sstream>
@@ -171,6 +173,36 @@ bool oracle_finds_safe(const sim::Simulator& sim, Side side, const EvalParams& p
   return false;
 }
 
+// Diagnostics (SURROUND_LCM_EVAL_LOG_UNSAFE set): one unsafe recommendation with the ground truth
+// of the vehicle that violated RSS and of the target lane, and what the tracker gave the map.
+void log_unsafe_case(const std::string& preset, std::uint64_t seed, const sim::Simulator& sim, const Manoeuvre& m,
+                     const ManoeuvreOutcome& o, const std::vector<TrackedObject>& tracks,
+                     const dpdm::DrivabilityMap& map) {
+  const sim::World& w = sim.world();
+  const sim::Vehicle& ego = w.ego();
+  const int target = ego.lane + (m.side == Side::kLeft ? -1 : 1);
+  std::ostringstream os;
+  os << "UNSAFE " << preset << " seed " << seed << " t " << ns_to_seconds(sim.now()) << " side "
+     << (m.side == Side::kLeft ? "L" : "R") << " a " << m.acceleration << " timing " << m.timing << " collision "
+     << o.collision << " margin " << o.min_rss_margin << " worst " << o.worst_vehicle << " at " << o.worst_time
+     << " ego v " << ego.speed << " v0 " << ego.idm.desired_speed << "\n";
+  for (std::size_t i = 1; i < w.vehicles.size(); ++i) {
+    const sim::Vehicle& v = w.vehicles[i];
+    const double ds = v.station - ego.station;
+    if (std::abs(ds) > 260.0 || (!v.occupies(target) && !v.occupies(ego.lane) && v.id != o.worst_vehicle)) continue;
+    os << "  truth id " << v.id << (v.id == o.worst_vehicle ? "*" : "") << " lane " << v.lane
+       << (v.lane_change ? " changing" : "") << (v.occupies(target) ? " in-target" : "") << " ds " << ds << " v "
+       << v.speed << " a " << v.acceleration << "\n";
+  }
+  for (const dpdm::MapObject& mo : map.objects()) {
+    if (mo.lane != target - ego.lane && mo.lane != 0) continue;
+    os << "  track " << mo.object.track_id << " lane " << mo.lane << " z " << mo.object.position.y() << " x "
+       << mo.object.position.x() << " vz " << mo.object.velocity.y() << " vx " << mo.object.velocity.x() << "\n";
+  }
+  (void)tracks;
+  std::fprintf(stderr, "%s", os.str().c_str());
+}
+
 }  // namespace
 
 Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t seed, const EvalParams& params) {
@@ -208,6 +240,7 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
   const auto warmup_steps = static_cast<std::int64_t>(std::lround(params.warmup / step));
   const double start_station = sim.world().ego().station;
 
+  const bool log_unsafe = std::getenv("SURROUND_LCM_EVAL_LOG_UNSAFE") != nullptr;
   std::vector<CanSample> can;
   std::vector<ObjectScan> scans;
   for (std::int64_t k = 1; k <= total_steps; ++k) {
@@ -271,7 +304,9 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
       ++result.time_gap.decisions;
       if (lcm_valid) {
         const Manoeuvre m{side, rec.acceleration, rec.timing};
-        count(result.lcm, m, cache.get(m));
+        const ManoeuvreOutcome& o = cache.get(m);
+        count(result.lcm, m, o);
+        if (o.unsafe() && log_unsafe) log_unsafe_case(preset_name, seed, sim, m, o, tracks, *map);
       }
       const Manoeuvre now_change{side, 0.0, 0.0};
       if (mobil_valid) count(result.mobil, now_change, cache.get(now_change));

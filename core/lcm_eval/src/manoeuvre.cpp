@@ -29,7 +29,7 @@ bool ego_collides(const sim::World& world) {
 namespace {
 
 // gap - d_min to the nearest-in-RSS-terms vehicle in `lane`; +inf with none.
-double rss_margin(const sim::World& world, int lane, const RssParams& rss) {
+double rss_margin(const sim::World& world, int lane, const RssParams& rss, int* worst = nullptr) {
   const sim::Vehicle& ego = world.ego();
   double margin = 1e9;
   for (std::size_t i = 1; i < world.vehicles.size(); ++i) {
@@ -37,7 +37,11 @@ double rss_margin(const sim::World& world, int lane, const RssParams& rss) {
     if (!v.occupies(lane)) continue;
     const bool ahead = v.station >= ego.station;
     const double d_min = ahead ? rss_min_safe_distance(ego.speed, v.speed, rss) : rss_min_safe_distance(v.speed, ego.speed, rss);
-    margin = std::min(margin, longitudinal_gap(ego, v) - d_min);
+    const double m = longitudinal_gap(ego, v) - d_min;
+    if (m < margin) {
+      margin = m;
+      if (worst) *worst = v.id;
+    }
   }
   return margin;
 }
@@ -61,8 +65,13 @@ ManoeuvreOutcome execute_lane_change(sim::Simulator& sim, Side side, const Safet
   for (int k = 0; k <= max_steps; ++k) {
     const sim::World& w = sim.world();
     if (ego_collides(w)) out.collision = true;
-    const double margin = rss_margin(w, target, params.rss);
-    out.min_rss_margin = std::min(out.min_rss_margin, margin);
+    int worst = -1;
+    const double margin = rss_margin(w, target, params.rss, &worst);
+    if (margin < out.min_rss_margin) {
+      out.min_rss_margin = margin;
+      out.worst_vehicle = worst;
+      out.worst_time = (k + 1) * sim.config().step;
+    }
     if (margin < 0.0) out.rss_violation = true;
     if (out.unsafe() || !w.ego().lane_change) break;  // verdict reached, or the change is complete
     sim.step();

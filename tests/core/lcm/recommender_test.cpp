@@ -202,6 +202,27 @@ TEST(Recommender, OvertakesASlowerCarBesideTheEgo) {
   EXPECT_EQ(plans[1].best.acceleration, 0.0);
 }
 
+TEST(Recommender, SpeedingUpToChangeIsCheckedAgainstTheEgoLaneLeaderChangingToo) {
+  // The overtaking scene above plus an ego-lane leader 110 m ahead at 24 m/s: accelerating past the
+  // slower car closes in on that leader, which may change into the same lane meanwhile; with
+  // rss_leader_may_change no accelerating manoeuvre to the left is valid. Constant-speed changes to
+  // the right are not affected.
+  Scene scene;
+  scene.objects = {make_car(1, -3.7, 1.4 - 25.0, 22.0), make_car(2, 0.0, 1.4 + 110.0, 24.0)};
+  const dpdm::DrivabilityMap map = settled_map(scene);
+  const auto without = plan_maneuvers(map, 25.0, nominal());
+  SCOPED_TRACE(describe(without[0].forward));
+  ASSERT_TRUE(without[0].best.valid);
+  ASSERT_GT(without[0].best.acceleration, 0.0);
+  LcmParams watch_leader = nominal();
+  watch_leader.rss_leader_may_change = true;
+  const auto with = plan_maneuvers(map, 25.0, watch_leader);
+  SCOPED_TRACE(describe(with[0].forward));
+  EXPECT_FALSE(with[0].best.valid && with[0].best.acceleration > 0.0);
+  EXPECT_EQ(with[1].best.valid, without[1].best.valid);
+  EXPECT_EQ(with[1].best.acceleration, without[1].best.acceleration);
+}
+
 TEST(Recommender, FallsInBehindAFasterCarBesideTheEgo) {
   Scene scene;
   // 3 m/s faster, 25 m ahead (the mirror of the slower car above, for RSS).

@@ -45,6 +45,11 @@ struct LcmParams {
   // A manoeuvre that slows the ego down is checked against the ego lane's follower too, as if it
   // were in the target lane (it may pull out to pass the slowing ego, as the simulator's MOBIL does).
   bool rss_follower_may_pass = true;
+  double rss_follower_pass_below = 0.0;  // [m/s^2] ... for manoeuvres with an acceleration below this
+  // A manoeuvre that speeds the ego up (acceleration above rss_leader_change_above) is checked
+  // against the ego lane's leader too, as if in the target lane (it may change lanes meanwhile).
+  bool rss_leader_may_change = false;
+  double rss_leader_change_above = 0.0;  // [m/s^2]
   // [m/s] speeding up during the change, the ego stays below its speed before or after the
   // preparation (the higher) plus this. The default, 50, leaves it uncapped: 2 m/s made every
   // held-out free-flow recommendation of surround-eval-lcm unsafe (docs/lcm_eval.md).

@@ -42,6 +42,8 @@ struct ManoeuvreOutcome {
   bool collision = false;      // the ego's box overlapped another vehicle's at some step
   bool rss_violation = false;  // a target-lane gap fell below rss_min_safe_distance during the change
   double min_rss_margin = 1e9; // [m] min over the change of gap - d_min (negative = violation)
+  int worst_vehicle = -1;      // sim id of the vehicle that gave min_rss_margin (-1: none)
+  double worst_time = 0.0;     // [s] after the change was commanded
   bool unsafe() const { return collision || rss_violation; }
   bool safe() const { return executed && !unsafe(); }
 };
