@@ -80,6 +80,22 @@ TEST(LaneKalman, OneSidedMeasurementUsesThePriorWidth) {
   EXPECT_NEAR(kf.left_x(0.0), -1.5, 0.1) << "the left side, seen before, stays put";
 }
 
+TEST(LaneKalman, OneSidedMeasurementUsesAGivenPriorWidthOverTheConfiguredOne) {
+  TrackParams p;
+  LaneKalmanFilter kf{p};
+  LaneMeasurement y = measurement(0.0, 3.6, 0.0, 0.0);
+  y(kOffsetRight) = 1.4;
+  kf.initialise(y, false, true, 3.1);
+  EXPECT_NEAR(kf.state()(kWidth), 3.1, 1e-9);
+  EXPECT_NEAR(kf.right_x(0.0), 1.4, 1e-9);
+  EXPECT_NEAR(kf.left_x(0.0), 1.4 - 3.1, 1e-9);
+  // Both sides seen: the given prior plays no part.
+  LaneKalmanFilter both{p};
+  y(kOffsetLeft) = -2.0;
+  both.initialise(y, true, true, 3.1);
+  EXPECT_NEAR(both.state()(kWidth), 3.4, 1e-9);
+}
+
 TEST(LaneKalman, YawRateRotatesBothSlopes) {
   LaneKalmanFilter kf{TrackParams{}};
   kf.initialise(measurement(0.0, 3.6, 0.0, 0.0), true, true);
