@@ -283,7 +283,7 @@ int main(int argc, char** argv) {
     if (!f) return fail("cannot write '" + *out + "'", 1);
   }
   if (auto png = args->get("plot")) {
-    const std::vector<cv::Scalar> colours = {{200, 80, 0}, {0, 140, 255}, {40, 160, 40}, {180, 0, 180}};
+    const std::vector<cv::Scalar> colours = {{200, 80, 0}, {0, 140, 255}, {40, 160, 40}, {180, 0, 180}, {0, 0, 200}, {110, 110, 110}};
     std::map<std::string, al::Series> series;
     for (const Point& p : points) {
       auto& s = series[p.series];
