@@ -31,6 +31,19 @@ lcm:
   rss_ego_speed_margin: 50.0   # [m/s] speeding up, the ego stays below its earlier speed plus this; 50 = uncapped, [0, 50]
   rss_ego_return_decel: 4.0    # [m/s^2] an ego that sped up falls back to its earlier speed this hard, [0, 10]
   rss_follower_may_pass: true  # a braking manoeuvre is checked against the ego-lane follower as if in the target lane (it may pull out to pass)
+  rss_follower_pass_below: 0.0 # [m/s^2] ... a manoeuvre with an acceleration below this, [-10, 10]
+  rss_leader_may_change: true  # an accelerating manoeuvre is checked against the ego-lane leader as if in the target lane (it may change too)
+  rss_leader_change_above: 0.0 # [m/s^2] ... a manoeuvre with an acceleration above this, [-10, 10]
+  # The ego during the change as its own IDM driver toward its cruise speed (ACC set speed, else its
+  # speed) behind the nearest vehicle ahead; the fixed drift above (rss_ego_change_accel,
+  # rss_ego_return_decel, rss_ego_speed_margin) applies only with rss_ego_idm: false.
+  rss_ego_idm: true
+  rss_ego_model_error: 0.3     # [m/s^2] the ego's acceleration off its IDM's, toward the vehicle checked, [0, 5]
+  ego_idm_max_accel: 1.4       # [m/s^2] a of the ego's IDM, [0.1, 10]
+  ego_idm_comfortable_decel: 2.0  # [m/s^2] b, [0.1, 10]
+  ego_idm_time_headway: 1.4    # [s] T, [0, 5]
+  ego_idm_min_gap: 2.0         # [m] s0, [0, 50]
+  ego_idm_max_decel: 8.0       # [m/s^2] the IDM's braking is floored here, [0.1, 15]
   observed_range_ahead: 100.0  # [m] the sensors see the target lane this far ahead (front lidar), [0, 1000]
   observed_range_behind: 80.0  # [m] ... and this far behind (rear radars), [0, 1000]
   lane_order_margin: 20.0      # [m] target-lane vehicles this far beyond the nearest are checked too, [0, 1000]

@@ -186,7 +186,8 @@ TEST(EgoIdm, HoldsItsCruiseSpeedOnAFreeRoadAndBrakesBehindACloseSlowLeader) {
 // car-following ego at its cruise speed keeps it (up to the model error), so the same follower
 // 135 m behind is fine; an ego whose cruise speed is lower does slow down, and is not.
 TEST(KeepsRssDistance, TheEgoAsItsOwnIdmDriverKeepsItsCruiseSpeed) {
-  LcmParams drift;  // defaults
+  LcmParams drift;  // the fixed drift
+  drift.rss_ego_idm = false;
   LcmParams idm = drift;
   idm.rss_ego_idm = true;
   EgoDriver at_cruise;

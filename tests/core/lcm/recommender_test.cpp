@@ -60,6 +60,8 @@ LcmParams nominal() {
   p.rss_ego_change_accel = 0.0;
   p.rss_ego_return_decel = 0.0;
   p.rss_follower_may_pass = false;
+  p.rss_leader_may_change = false;
+  p.rss_ego_idm = false;  // the ego at constant speed (its IDM has tests of its own)
   return p;
 }
 
@@ -399,12 +401,14 @@ TEST(Recommender, AnUnobservedTargetLaneIsNotAssumedEmpty) {
 }
 
 TEST(Recommender, ASeenVehicleShieldsTheEgoFromUnseenOnesBeyondIt) {
-  // 12 m/s, default reach and margins. Left: a slower car 70 m behind and a faster one 98 m ahead,
-  // both far enough; an unseen car beyond either would have to pass through it. Right: nothing
-  // seen, so an unseen car 80 m behind closing at 2 m/s is assumed, and it could come too close.
+  // 12 m/s, default reach, the fixed drift margins. Left: a slower car 70 m behind and a faster one
+  // 98 m ahead, both far enough; an unseen car beyond either would have to pass through it. Right:
+  // nothing seen, so an unseen car 80 m behind closing at 2 m/s is assumed, and with the ego
+  // drifting 1 m/s^2 slower it could come too close.
   Scene scene;
   scene.ego_speed = 12.0;
-  const LcmParams p;
+  LcmParams p;
+  p.rss_ego_idm = false;
   scene.objects = {make_car(1, -3.7, p.ego_centre_z - 70.0, 10.0), make_car(2, -3.7, p.ego_centre_z + 98.0, 15.0)};
   const dpdm::DrivabilityMap map = settled_map(scene);
   const auto plans = plan_maneuvers(map, 12.0, p);
