@@ -32,12 +32,13 @@ lcm:
   rss_ego_return_decel: 4.0    # [m/s^2] an ego that sped up falls back to its earlier speed this hard, [0, 10]
   rss_follower_may_pass: true  # a braking manoeuvre is checked against the ego-lane follower as if in the target lane (it may pull out to pass)
   rss_follower_pass_below: 0.0 # [m/s^2] ... a manoeuvre with an acceleration below this, [-10, 10]
-  rss_leader_may_change: true  # an accelerating manoeuvre is checked against the ego-lane leader as if in the target lane (it may change too)
+  rss_leader_may_change: false # an accelerating manoeuvre is checked against the ego-lane leader as if in the target lane (it may change too)
   rss_leader_change_above: 0.0 # [m/s^2] ... a manoeuvre with an acceleration above this, [-10, 10]
   # The ego during the change as its own IDM driver toward its cruise speed (ACC set speed, else its
   # speed) behind the nearest vehicle ahead; the fixed drift above (rss_ego_change_accel,
-  # rss_ego_return_decel, rss_ego_speed_margin) applies only with rss_ego_idm: false.
-  rss_ego_idm: true
+  # rss_ego_return_decel, rss_ego_speed_margin) applies only with rss_ego_idm: false. Off: on the
+  # held-out seeds it gave more recommendations but more unsafe ones too (docs/lcm_eval.md).
+  rss_ego_idm: false
   rss_ego_model_error: 0.3     # [m/s^2] the ego's acceleration off its IDM's, toward the vehicle checked, [0, 5]
   ego_idm_max_accel: 1.4       # [m/s^2] a of the ego's IDM, [0.1, 10]
   ego_idm_comfortable_decel: 2.0  # [m/s^2] b, [0.1, 10]

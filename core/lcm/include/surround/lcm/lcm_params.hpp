@@ -48,7 +48,7 @@ struct LcmParams {
   double rss_follower_pass_below = 0.0;  // [m/s^2] ... for manoeuvres with an acceleration below this
   // A manoeuvre that speeds the ego up (acceleration above rss_leader_change_above) is checked
   // against the ego lane's leader too, as if in the target lane (it may change lanes meanwhile).
-  bool rss_leader_may_change = true;
+  bool rss_leader_may_change = false;
   double rss_leader_change_above = 0.0;  // [m/s^2]
   // [m/s] speeding up during the change, the ego stays below its speed before or after the
   // preparation (the higher) plus this. The default, 50, leaves it uncapped: 2 m/s made every
@@ -60,7 +60,7 @@ struct LcmParams {
   // manoeuvre) behind the nearest vehicle ahead in the target lane and, checking a follower, in the
   // ego lane; its acceleration is assumed off the IDM's by rss_ego_model_error toward the vehicle
   // checked (the driver's parameters are not known exactly).
-  bool rss_ego_idm = true;
+  bool rss_ego_idm = false;
   double rss_ego_model_error = 0.3;       // [m/s^2]
   double ego_idm_max_accel = 1.4;         // a [m/s^2]
   double ego_idm_comfortable_decel = 2.0; // b [m/s^2]
