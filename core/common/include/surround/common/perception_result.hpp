@@ -25,7 +25,7 @@ struct ImageDetection {
 struct ImageVehicle {
   std::int32_t track_id = -1;  // image track id, stable for the track's life, never reused in a session
   double left_px = 0, top_px = 0, width_px = 0, height_px = 0;  // [px] tracked box (i, j, w, h of Eq. 5.9)
-  double score = 0;            // detector score of the last matched detection
+  double score = 0;            // track score in [0, 1]: exponentially weighted detector scores of its matched detections (core/track)
   int missed_frames = 0;       // [frames] 0 = detected in this frame, > 0 = coasting on the prediction
   bool has_ground_position = false;       // the bottom-edge centre (Eq. 5.10) hits the ground
   Eigen::Vector2d ground_position{0, 0};  // [m] (x, z) in the ego frame of that point
