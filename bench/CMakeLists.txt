@@ -1,6 +1,9 @@
 # Benchmark programs (never timed unit tests): build/bin/surround-bench-*.
-add_executable(surround-bench-stream stream_bench.cpp)
-target_link_libraries(surround-bench-stream PRIVATE surround_server_lib surround_client_common ${OpenCV_LIBS})
+# Only the stream benchmark needs the gRPC service; the others build with SURROUND_BUILD_SERVICE=OFF.
+if(SURROUND_BUILD_SERVICE)
+  add_executable(surround-bench-stream stream_bench.cpp)
+  target_link_libraries(surround-bench-stream PRIVATE surround_server_lib surround_client_common ${OpenCV_LIBS})
+endif()
 
 # Lane tracker per-stage timing over a real or synthetic video (plain CLI, prints ms/frame).
 add_executable(surround-bench-lanes lane_bench.cpp)
