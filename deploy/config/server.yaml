@@ -29,8 +29,16 @@ pipeline:
   detection_model: ../../models/hog_svm_vehicle.yml  # relative to this file; any OpenCV Haar cascade works too
   detection_score_threshold: 0.86  # [0, 1] below this not reported; 0.86 is the HOG-SVM card's operating point
   detection_min_width_px: 48    # [px] narrowest window searched; [8, 4096]
+  detection_max_inside_fraction: 1.0  # a box inside a larger one by more than this share of its area is dropped; [0.01, 1], 1 = off
   enable_image_tracking: true   # image-plane tracks of the detections (core/track); ids on the detections
-  image_tracker_method: kalman  # kalman (Eq. 6.6-6.7) or particle (Condensation, Eq. 3.2-3.4)
+
+# Image-plane vehicle tracking (core/track, seed 3.6, 5.3.2, 6.3.3); every key of
+# track::ImageTrackerParams may be given here (errors name image_tracker.<key>).
+image_tracker:
+  method: kalman                # kalman (Eq. 6.6-6.7) or particle (Condensation, Eq. 3.2-3.4)
+  confirm_frames: 3             # [frames] consecutive hits to confirm (5.3.2); [1, 100]
+  max_missed_frames: 5          # [frames] a track missed this many frames in a row is dropped; [1, 1000]
+  track_score_gain: 0.3         # weight of the newest frame in the track score; (0, 1], 1 = the last detection's score
 
 # Lane/vehicle integration and camera/radar fusion (core/fusion, seed 5.4.2-5.4.3); the
 # `integration` stage runs after `tracking` whenever image tracking runs.

@@ -28,7 +28,13 @@ Result<PipelineParams> load_pipeline_params(const ConfigReader& root) {
   p.read("detection_model", params.detection_model);
   p.read("detection_score_threshold", params.detection_score_threshold, 0.0, 1.0);
   p.read("detection_min_width_px", params.detection_min_width_px, 8, 4096);
+  p.read("detection_max_inside_fraction", params.detection_max_inside_fraction, 0.01, 1.0);
   p.read("enable_image_tracking", params.enable_image_tracking);
+  // The image tracker's own section (core/track keys, errors name image_tracker.<key>); the older
+  // pipeline.image_tracker_method, when given, still picks the method.
+  auto image_tracker = track::load_image_tracker_params(root.section("image_tracker"));
+  if (!image_tracker.ok()) return image_tracker.status();
+  params.image_tracker = *image_tracker;
   p.read("image_tracker_method", params.image_tracker.method);
   std::string other_file;
   p.read("tracker_config", other_file);  // resolved by the caller that knows the file's folder
@@ -248,6 +254,10 @@ Result<std::unique_ptr<Pipeline>> Pipeline::create(const PipelineParams& params,
       return invalid_argument(std::string("pipeline.") + key + " = " + num(value) + " m is out of range [0.5, " +
                               num(max) + "]");
     }
+  }
+  if (!(params.detection_max_inside_fraction >= 0.01 && params.detection_max_inside_fraction <= 1.0)) {
+    return invalid_argument("pipeline.detection_max_inside_fraction = " + num(params.detection_max_inside_fraction) +
+                            " is out of range [0.01, 1] (1 = off)");
   }
   std::unique_ptr<PipelineImpl> p(new PipelineImpl(params, camera));
   if (params.decode_camera && params.enable_lanes) {

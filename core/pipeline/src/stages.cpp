@@ -121,6 +121,7 @@ class DetectionStage final : public Stage {
     detect::DetectOptions options;
     options.min_width_px = shared_->params.detection_min_width_px;
     options.score_threshold = shared_->params.detection_score_threshold;
+    options.max_inside_fraction = shared_->params.detection_max_inside_fraction;
     std::optional<double> horizon = shared_->horizon_row_px;
     if (!horizon && shared_->camera) horizon = shared_->camera->horizon_row_px();
     if (horizon && *horizon > 0.0 && *horizon < context.image.rows - 1) {

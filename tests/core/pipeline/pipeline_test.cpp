@@ -185,6 +185,60 @@ TEST(PipelineParams, LoadsTheFusionSectionAndNamesItsBadKeys) {
       << rejected.status().message();
 }
 
+TEST(PipelineParams, LoadsTheImageTrackerSectionAndNamesItsBadKeys) {
+  auto cfg = ConfigReader::from_string("image_tracker:\n  confirm_frames: 5\n  track_score_gain: 0.5\n");
+  ASSERT_TRUE(cfg.ok());
+  auto params = load_pipeline_params(*cfg);
+  ASSERT_TRUE(params.ok()) << params.status().to_string();
+  EXPECT_EQ(params->image_tracker.confirm_frames, 5);
+  EXPECT_DOUBLE_EQ(params->image_tracker.track_score_gain, 0.5);
+  EXPECT_EQ(params->image_tracker.method, "kalman");
+
+  // The older pipeline.image_tracker_method still picks the method over the section's.
+  auto both = ConfigReader::from_string("pipeline:\n  image_tracker_method: particle\nimage_tracker:\n  method: kalman\n");
+  ASSERT_TRUE(both.ok());
+  auto overridden = load_pipeline_params(*both);
+  ASSERT_TRUE(overridden.ok()) << overridden.status().to_string();
+  EXPECT_EQ(overridden->image_tracker.method, "particle");
+
+  for (const char* yaml : {"image_tracker:\n  track_score_gain: 2\n", "image_tracker:\n  confirm_frames: 0\n"}) {
+    auto bad = ConfigReader::from_string(yaml);
+    ASSERT_TRUE(bad.ok());
+    auto rejected = load_pipeline_params(*bad);
+    ASSERT_FALSE(rejected.ok()) << yaml;
+    EXPECT_NE(rejected.status().message().find("image_tracker."), std::string::npos) << rejected.status().message();
+  }
+  auto unknown = ConfigReader::from_string("image_tracker:\n  confirm_frame: 3\n");
+  ASSERT_TRUE(unknown.ok());
+  auto loaded = load_pipeline_params(*unknown);
+  const Status finished = loaded.ok() ? unknown->finish() : loaded.status();
+  EXPECT_FALSE(finished.ok());
+  EXPECT_NE(finished.message().find("confirm_frame"), std::string::npos) << finished.message();
+}
+
+TEST(PipelineParams, DetectionMaxInsideFractionIsReadAndRangeChecked) {
+  auto cfg = ConfigReader::from_string("pipeline:\n  detection_max_inside_fraction: 0.7\n");
+  ASSERT_TRUE(cfg.ok());
+  auto params = load_pipeline_params(*cfg);
+  ASSERT_TRUE(params.ok()) << params.status().to_string();
+  EXPECT_DOUBLE_EQ(params->detection_max_inside_fraction, 0.7);
+  EXPECT_DOUBLE_EQ(PipelineParams{}.detection_max_inside_fraction, 1.0);  // off by default
+
+  auto bad = ConfigReader::from_string("pipeline:\n  detection_max_inside_fraction: 0\n");
+  ASSERT_TRUE(bad.ok());
+  auto rejected = load_pipeline_params(*bad);
+  ASSERT_FALSE(rejected.ok());
+  EXPECT_NE(rejected.status().message().find("pipeline.detection_max_inside_fraction"), std::string::npos)
+      << rejected.status().message();
+
+  PipelineParams direct;
+  direct.detection_max_inside_fraction = 1.5;
+  auto p = Pipeline::create(direct, std::nullopt);
+  ASSERT_FALSE(p.ok());
+  EXPECT_NE(p.status().message().find("pipeline.detection_max_inside_fraction"), std::string::npos)
+      << p.status().to_string();
+}
+
 TEST(Pipeline, BadFusionParamsAreAClearError) {
   PipelineParams params;
   params.fusion.max_vehicle_width = 0.5;  // below min_vehicle_width

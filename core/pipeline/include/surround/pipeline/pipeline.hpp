@@ -73,6 +73,9 @@ struct PipelineParams {
   std::string detection_model;      // path; required when enable_detection is true
   double detection_score_threshold = 0.5;  // [0, 1] detections scoring less are not reported
   int detection_min_width_px = 48;  // [px] narrowest window searched
+  // A detection lying inside a larger one by more than this share of its own area is dropped (a part
+  // of a vehicle beside the whole; DetectOptions::max_inside_fraction). [0.01, 1]; 1 = off.
+  double detection_max_inside_fraction = 1.0;
   // Image-plane tracking of the detections (core/track, seed 3.6 / 6.3.3): with detection on, every
   // detection that overlaps a confirmed image track (IoU > 0.5) carries that track's id.
   bool enable_image_tracking = true;
@@ -86,7 +89,8 @@ struct PipelineParams {
 // Reads the `pipeline` (nominal_lane_width, decode_camera, enable_lanes, lane_vehicle_mask,
 // lane_mask_object_tracks, lane_mask_car_height, lane_mask_truck_height, enable_map,
 // enable_detection, detection_model, detection_score_threshold, detection_min_width_px,
-// enable_image_tracking, image_tracker_method), `tracker`,
+// detection_max_inside_fraction, enable_image_tracking, image_tracker_method), `image_tracker`
+// (core/track's keys; pipeline.image_tracker_method overrides its method), `tracker`,
 // `lane`, `dpdm`, `lcm` and `fusion` sections. detection_model is returned as written (a caller that knows
 // the config file's folder resolves a relative path).
 Result<PipelineParams> load_pipeline_params(const ConfigReader& root);
