@@ -315,5 +315,130 @@ TEST(LaneTrackerVehicleMask, MaskRidgeZeroesTheRidgeUnderTheBox) {
   EXPECT_GT(left, p.filter.min_ridge_response);
 }
 
+// --- An outer boundary hidden by a vehicle box coasts (track.max_hidden_coast) ---
+
+// Three boundaries painted for 0.6 s (ego lane and the right of the right lane at 5.4 m), then the
+// marking `gone` [m] no longer painted (under a vehicle, or worn away) for `frames` frames, with
+// `boxes` given. Per frame after it went: whether boundary `pos` was reported, its x at 20 m.
+struct HiddenRun {
+  std::vector<bool> reported;
+  std::vector<double> x20;
+  std::vector<LaneFrameOutput> outputs;
+};
+
+HiddenRun run_marking_gone(const LaneParams& params, double gone, BoundaryPosition pos,
+                           const std::vector<VehicleBox>& boxes, int frames) {
+  const camera::PinholeCamera cam = road_camera();
+  std::vector<PaintedBoundary> road = {{-1.8, MarkingType::kSolid}, {1.8, MarkingType::kSolid}, {5.4, MarkingType::kSolid}};
+  auto tracker = LaneTracker::create(params, cam);
+  EXPECT_TRUE(tracker.ok()) << tracker.status().to_string();
+  HiddenRun run;
+  if (!tracker.ok()) return run;
+  const double speed = 20.0;  // [m/s]
+  int k = 0;
+  for (; k < 15; ++k) {
+    const double t = k / 25.0;
+    EXPECT_TRUE((*tracker)->process(render_road(cam, road, speed * t, 40 + k), seconds_to_ns(t), speed, 0.0).ok());
+  }
+  std::erase_if(road, [&](const PaintedBoundary& b) { return b.x == gone; });
+  for (int j = 0; j < frames; ++j, ++k) {
+    const double t = k / 25.0;
+    auto out = (*tracker)->process(render_road(cam, road, speed * t, 40 + k), seconds_to_ns(t), speed, 0.0, boxes);
+    EXPECT_TRUE(out.ok()) << out.status().to_string();
+    if (!out.ok()) return run;
+    const LaneEstimate* e = find(*out, pos);
+    run.reported.push_back(e != nullptr);
+    run.x20.push_back(e ? lane_boundary_x(e->boundary, 20.0) : std::nan(""));
+    run.outputs.push_back(*out);
+  }
+  return run;
+}
+
+LaneParams hidden_coast_params() {
+  LaneParams p;
+  p.track.max_hidden_coast = 2.0;  // [s]
+  return p;
+}
+
+TEST(LaneTrackerHiddenBoundary, OuterBoundaryHiddenByABoxIsReportedForMaxHiddenCoast) {
+  const camera::PinholeCamera cam = road_camera();
+  const LaneParams p = hidden_coast_params();
+  // A vehicle over the right of the right lane's marking from 12 m to beyond the IPM's far edge.
+  const VehicleBox box = box_over_ground(cam, 5.0, 5.8, 12.0, p.ipm.z_max + 1.0, 1.5);
+  const int frames = 75;  // 3 s at 25 Hz
+  const HiddenRun run = run_marking_gone(p, 5.4, BoundaryPosition::kRightOfRightLane, {box}, frames);
+  ASSERT_EQ(static_cast<int>(run.reported.size()), frames);
+  // Reported at its tracked offset from the seen ego right boundary until max_hidden_coast ...
+  const int coast_frames = static_cast<int>(p.track.max_hidden_coast * 25.0);  // 50
+  for (int j = 0; j + 1 < coast_frames; ++j) {
+    ASSERT_TRUE(run.reported[j]) << "frame " << j << " after the marking was hidden";
+    EXPECT_NEAR(run.x20[j], 5.4, 0.15) << "frame " << j;
+  }
+  // ... with its confidence and type held, not decayed.
+  const LaneEstimate* first = find(run.outputs.front(), BoundaryPosition::kRightOfRightLane);
+  const LaneEstimate* last = find(run.outputs[coast_frames - 2], BoundaryPosition::kRightOfRightLane);
+  ASSERT_TRUE(first && last);
+  EXPECT_NEAR(last->boundary.confidence, first->boundary.confidence, 1e-9);
+  EXPECT_EQ(last->boundary.marking, MarkingType::kSolid);
+  // Past max_hidden_coast it is dropped like any lost boundary.
+  for (int j = coast_frames + 2; j < frames; ++j) EXPECT_FALSE(run.reported[j]) << "frame " << j;
+  // The ego boundaries, seen throughout, stay.
+  for (const auto& out : run.outputs) {
+    EXPECT_NE(find(out, BoundaryPosition::kEgoLeft), nullptr);
+    EXPECT_NE(find(out, BoundaryPosition::kEgoRight), nullptr);
+  }
+}
+
+TEST(LaneTrackerHiddenBoundary, BoundaryNotHiddenStillDropsAsBefore) {
+  const camera::PinholeCamera cam = road_camera();
+  const int frames = 50;
+  const auto rr = BoundaryPosition::kRightOfRightLane;
+  // The outer marking gone with no box, or with a box elsewhere (over the ego lane's left half): not hidden.
+  const VehicleBox elsewhere = box_over_ground(cam, -1.5, -0.5, 12.0, 20.0, 1.5);
+  ASSERT_FALSE(VehicleMask::create({elsewhere}, VehicleMaskParams{})->covers_marking(*cam.project(5.4, 16.0, 0.0)));
+  const HiddenRun plain_default = run_marking_gone(LaneParams{}, 5.4, rr, {}, frames);
+  const HiddenRun plain_off = run_marking_gone([] { LaneParams p; p.track.max_hidden_coast = 0.0; return p; }(),
+                                               5.4, rr, {}, frames);
+  const HiddenRun boxed_elsewhere = run_marking_gone(hidden_coast_params(), 5.4, rr, {elsewhere}, frames);
+  ASSERT_EQ(static_cast<int>(plain_default.reported.size()), frames);
+  ASSERT_EQ(static_cast<int>(boxed_elsewhere.reported.size()), frames);
+  // Without boxes the key changes nothing: the same frames reported, at the same positions.
+  ASSERT_EQ(plain_default.reported, plain_off.reported);
+  for (int j = 0; j < frames; ++j) {
+    if (plain_off.reported[j]) EXPECT_DOUBLE_EQ(plain_off.x20[j], plain_default.x20[j]);
+  }
+  // Not hidden: the confidence decays and the boundary stops being reported within a few frames.
+  for (const HiddenRun* r : {&plain_default, &boxed_elsewhere}) {
+    for (int j = 10; j < frames; ++j) EXPECT_FALSE(r->reported[j]) << "frame " << j;
+  }
+}
+
+TEST(LaneTrackerHiddenBoundary, HiddenEgoBoundaryIsNotHeld) {
+  // An ego side under a box decays as before (its prediction was measured worse than dropping it).
+  const camera::PinholeCamera cam = road_camera();
+  const LaneParams p = hidden_coast_params();
+  const VehicleBox box = box_over_ground(cam, 1.4, 2.2, p.ipm.z_min - 1.0, p.ipm.z_max + 1.0, 1.5);
+  const HiddenRun boxed = run_marking_gone(p, 1.8, BoundaryPosition::kEgoRight, {box}, 30);
+  const HiddenRun plain = run_marking_gone(p, 1.8, BoundaryPosition::kEgoRight, {}, 30);
+  ASSERT_EQ(boxed.reported.size(), 30u);
+  for (int j = 10; j < 30; ++j) {
+    EXPECT_FALSE(boxed.reported[j]) << "frame " << j;
+    EXPECT_FALSE(plain.reported[j]) << "frame " << j;
+  }
+}
+
+TEST(LaneTrackerHiddenBoundary, OutOfRangeHiddenCoastKeysAreRejectedNamingThem) {
+  LaneParams p;
+  p.track.hidden_share = 0.0;
+  auto a = LaneTracker::create(p, road_camera());
+  ASSERT_FALSE(a.ok());
+  EXPECT_NE(a.status().message().find("lane.track.hidden_share"), std::string::npos) << a.status().message();
+  p = LaneParams{};
+  p.track.max_hidden_coast = std::nan("");
+  auto b = LaneTracker::create(p, road_camera());
+  ASSERT_FALSE(b.ok());
+  EXPECT_NE(b.status().message().find("lane.track.max_hidden_coast"), std::string::npos) << b.status().message();
+}
+
 }  // namespace
 }  // namespace surround::lane
