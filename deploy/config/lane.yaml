@@ -37,9 +37,6 @@ lane:
     meas_sigma_curvature: 0.0003  # [1/m] measured C, range [1e-7, 0.1]
     default_speed: 0.0         # [m/s] ego speed when none is given, range [0, 100]
     max_coast: 1.5             # [s] a boundary unseen for longer is dropped, range [0, 60]
-    max_hidden_coast: 5.0      # [s] an outer boundary hidden by vehicle boxes (its ego neighbour seen) is held
-                               # this long since last seen, range [0, 60]; <= max_coast: off
-    hidden_share: 0.8          # share of its predicted track in the boxes that makes it hidden, range [0.01, 1]
     min_lane_width: 2.4        # [m] range [1, 10]
     max_lane_width: 5.0        # [m] range [1, 10]; must exceed min_lane_width
     prior_lane_width: 3.6      # [m] assumed when only one ego boundary is seen; within [min, max]

@@ -35,8 +35,6 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   track.read("meas_sigma_curvature", p.track.meas_sigma_curvature, 1e-7, 0.1);
   track.read("default_speed", p.track.default_speed, 0.0, 100.0);
   track.read("max_coast", p.track.max_coast, 0.0, 60.0);
-  track.read("max_hidden_coast", p.track.max_hidden_coast, 0.0, 60.0);
-  track.read("hidden_share", p.track.hidden_share, 0.01, 1.0);
   track.read("min_lane_width", p.track.min_lane_width, 1.0, 10.0);
   track.read("max_lane_width", p.track.max_lane_width, 1.0, 10.0);
   track.read("prior_lane_width", p.track.prior_lane_width, 1.0, 10.0);

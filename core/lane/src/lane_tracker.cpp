@@ -39,7 +39,6 @@ constexpr int kConfirmFrames = 5;       // frames a track must last before its l
 constexpr std::size_t kWidthHistory = 21;  // lane widths measured with both ego sides that the width prior draws on
 constexpr double kWidthConsensus = 0.15;   // [m] measured widths closer than this agree
 constexpr int kMinWidthVotes = 5;          // agreeing widths needed before they replace track.prior_lane_width
-constexpr double kHiddenSampleStep = 1.0;  // [m] along z between the samples of a track tested against the boxes
 constexpr double kInferMinDistance = 0.9;  // [m] half a car's width: a seen boundary nearer the camera is under the
                                            // vehicle (it straddles the line), so which lane it drives in is open
 
@@ -54,9 +53,7 @@ struct OuterBoundary {
 struct SlotState {
   double confidence = 0;
   double last_seen = -1e9;  // [s]
-  double unhidden_gap = 0;  // [s] time since last_seen in which the boundary was neither seen nor hidden
   bool seen_this_frame = false;
-  bool hidden = false;      // this frame: the predicted track lies mostly in vehicle boxes (track.hidden_share)
   MarkingTypeFilter marking;
   BoundaryFit fit;  // this frame's fit (valid or not)
 };
@@ -89,16 +86,7 @@ class LaneTrackerImpl final : public LaneTracker {
   Status update_camera(const cv::Mat& bgr);
   void find_candidates();
   int remove_vehicle_candidates(const VehicleMask& mask);
-  // Tracked: seen within track.max_coast, or within track.max_hidden_coast when the frames without a
-  // measurement since then were (but for max_coast of them) hidden by vehicles.
-  bool alive(int slot, double now) const {
-    const SlotState& st = slots_[slot];
-    const double unseen = now - st.last_seen;  // [s]
-    if (unseen <= p_.track.max_coast) return true;
-    return unseen <= p_.track.max_hidden_coast && st.unhidden_gap <= p_.track.max_coast;
-  }
-  void mark_hidden(const VehicleMask& mask);
-  void update_unhidden_gap(int slot);
+  bool alive(int slot, double now) const { return now - slots_[slot].last_seen <= p_.track.max_coast; }
   bool initialise_ego(double now);
   void track_ego(double now);
   void track_outer(double now);
@@ -275,36 +263,6 @@ int LaneTrackerImpl::remove_vehicle_candidates(const VehicleMask& mask) {
   return static_cast<int>(before - cands_.size());
 }
 
-// Section 5.4.1: a boundary under a vehicle is hidden, not absent. An outer boundary's predicted track is
-// sampled over the IPM's z range, each sample mapped into the image (Eq. 5.7) and tested as a marking
-// rectangle (Eq. 5.8); it is hidden when at least track.hidden_share of the samples inside the image are
-// covered. The ego sides are never marked: holding them from the Kalman prediction was measured worse than
-// dropping them (docs/lanes_integration.md, "Holding hidden boundaries").
-void LaneTrackerImpl::mark_hidden(const VehicleMask& mask) {
-  const auto& in = camera_->intrinsics();
-  for (auto& st : slots_) st.hidden = false;
-  // max_hidden_coast <= max_coast: off, the boundaries coast and decay as without boxes.
-  if (mask.empty() || p_.track.max_hidden_coast <= p_.track.max_coast) return;
-  for (int s : {kLeftLeft, kRightRight}) {
-    SlotState& st = slots_[s];
-    if (!outer_[s == kLeftLeft ? 0 : 1].active) continue;
-    int inside = 0, covered = 0;
-    for (double z = p_.ipm.z_min; z <= p_.ipm.z_max + 1e-9; z += kHiddenSampleStep) {
-      const std::optional<Eigen::Vector2d> uv = mapper_->image_of_ground(slot_x(s, z), z);
-      if (!uv || uv->x() < 0 || uv->y() < 0 || uv->x() > in.width_px - 1.0 || uv->y() > in.height_px - 1.0) continue;
-      ++inside;
-      if (mask.covers_marking(*uv)) ++covered;
-    }
-    st.hidden = inside > 0 && covered >= p_.track.hidden_share * inside;
-  }
-}
-
-void LaneTrackerImpl::update_unhidden_gap(int slot) {
-  SlotState& st = slots_[slot];
-  if (st.seen_this_frame) st.unhidden_gap = 0;
-  else if (!st.hidden) st.unhidden_gap += dt_;
-}
-
 double LaneTrackerImpl::slot_x(int slot, double z) const {
   switch (slot) {
     case kLeft: return kf_.left_x(z);
@@ -460,7 +418,6 @@ bool LaneTrackerImpl::initialise_ego(double now) {
     st.marking.reset();
     st.seen_this_frame = st.fit.valid;
     st.confidence = 0;
-    st.unhidden_gap = 0;
     if (st.fit.valid) st.last_seen = now;
   }
   return true;
@@ -506,8 +463,6 @@ void LaneTrackerImpl::track_ego(double now) {
   slots_[kRight].seen_this_frame = hr;
   if (hl) slots_[kLeft].last_seen = now;
   if (hr) slots_[kRight].last_seen = now;
-  update_unhidden_gap(kLeft);
-  update_unhidden_gap(kRight);
 }
 
 void LaneTrackerImpl::track_outer(double now) {
@@ -595,10 +550,6 @@ void LaneTrackerImpl::track_outer(double now) {
     st.last_seen = now;
   }
   for (int side = 0; side < 2; ++side) {
-    // Held only at its offset from an ego neighbour seen this frame.
-    SlotState& outer_slot = slots_[side == 0 ? kLeftLeft : kRightRight];
-    outer_slot.hidden = outer_slot.hidden && slots_[side == 0 ? kLeft : kRight].seen_this_frame;
-    update_unhidden_gap(side == 0 ? kLeftLeft : kRightRight);
     OuterBoundary& ob = outer_[side];
     ob.var_d = std::min(1.0, ob.var_d + p_.track.sigma_width * p_.track.sigma_width * dt_ * 4.0);
     if (ob.active && !alive(side == 0 ? kLeftLeft : kRightRight, now)) ob.active = false;
@@ -661,8 +612,6 @@ void LaneTrackerImpl::classify_markings() {
     SlotState& st = slots_[s];
     const bool tracked = (s == kLeft || s == kRight) ? kf_.initialised() : outer_[s == kLeftLeft ? 0 : 1].active;
     if (!tracked) continue;
-    // Hidden by a vehicle and not measured: no evidence on its paint either way; type and confidence hold.
-    if (st.hidden && !st.seen_this_frame) continue;
     profile.clear();
     const cv::Mat& valid = mapper_->valid_mask();
     for (int j = r_far; j <= r_near; ++j) {
@@ -888,7 +837,6 @@ Result<LaneFrameOutput> LaneTrackerImpl::process(const cv::Mat& bgr, TimestampNs
   for (auto& s : slots_) s.seen_this_frame = false;
   if (kf_.initialised()) {
     kf_.predict(dt_, speed_, yaw_rate_);
-    mark_hidden(*mask);
     track_ego(now);
   } else {
     initialise_ego(now);
@@ -931,14 +879,6 @@ Status validate(const LaneParams& p) {
   }
   if (!(p.track.max_lane_width > p.track.min_lane_width)) {
     return invalid_argument("lane.track: max_lane_width must exceed min_lane_width");
-  }
-  if (!(p.track.max_hidden_coast >= 0.0 && p.track.max_hidden_coast <= 60.0)) {
-    return invalid_argument("lane.track.max_hidden_coast = " + std::to_string(p.track.max_hidden_coast) +
-                            " s is out of range [0, 60]");
-  }
-  if (!(p.track.hidden_share >= 0.01 && p.track.hidden_share <= 1.0)) {
-    return invalid_argument("lane.track.hidden_share = " + std::to_string(p.track.hidden_share) +
-                            " is out of range [0.01, 1]");
   }
   auto mask = VehicleMask::create({}, p.vehicle_mask);  // checks lane.vehicle_mask's ranges
   if (!mask.ok()) return mask.status();

@@ -17,8 +17,6 @@ TEST(LaneParams, DeployConfigLoadsWithTheDefaults) {
   EXPECT_DOUBLE_EQ(p->filter.min_ridge_response, d.filter.min_ridge_response);
   EXPECT_DOUBLE_EQ(p->output.polyline_z_max, d.output.polyline_z_max);
   EXPECT_DOUBLE_EQ(p->track.max_coast, d.track.max_coast);
-  EXPECT_DOUBLE_EQ(p->track.max_hidden_coast, d.track.max_hidden_coast);
-  EXPECT_DOUBLE_EQ(p->track.hidden_share, d.track.hidden_share);
   EXPECT_DOUBLE_EQ(p->output.inferred_confidence, d.output.inferred_confidence);
 }
 
@@ -66,24 +64,6 @@ TEST(LaneParams, InferredConfidenceIsReadAndRangeChecked) {
   auto q = load_lane_params(bad->section("lane"));
   ASSERT_FALSE(q.ok());
   EXPECT_NE(q.status().message().find("lane.output.inferred_confidence"), std::string::npos) << q.status().message();
-}
-
-TEST(LaneParams, HiddenCoastKeysAreReadAndRangeChecked) {
-  auto cfg = ConfigReader::from_string("lane:\n  track:\n    max_hidden_coast: 4.0\n    hidden_share: 0.6\n");
-  ASSERT_TRUE(cfg.ok());
-  auto p = load_lane_params(cfg->section("lane"));
-  ASSERT_TRUE(p.ok()) << p.status().to_string();
-  EXPECT_DOUBLE_EQ(p->track.max_hidden_coast, 4.0);
-  EXPECT_DOUBLE_EQ(p->track.hidden_share, 0.6);
-  for (const char* bad_yaml : {"lane:\n  track:\n    max_hidden_coast: 61\n", "lane:\n  track:\n    hidden_share: 0\n"}) {
-    auto bad = ConfigReader::from_string(bad_yaml);
-    ASSERT_TRUE(bad.ok());
-    auto q = load_lane_params(bad->section("lane"));
-    ASSERT_FALSE(q.ok()) << bad_yaml;
-    const std::string key = std::string(bad_yaml).find("share") != std::string::npos ? "lane.track.hidden_share"
-                                                                                        : "lane.track.max_hidden_coast";
-    EXPECT_NE(q.status().message().find(key), std::string::npos) << q.status().message();
-  }
 }
 
 TEST(LaneParams, AnUnknownKeyIsAnError) {

@@ -49,15 +49,6 @@ struct TrackParams {
   double meas_sigma_curvature = 3e-4;  // [1/m]
   double default_speed = 0.0;       // [m/s] used when the caller gives no ego speed
   double max_coast = 1.5;           // [s] a boundary without measurements for longer is dropped
-  // Section 5.4.1: an outer boundary (left of the left lane, right of the right lane) whose predicted image
-  // track lies mostly (hidden_share) inside this frame's vehicle boxes, while its ego neighbour is seen, is
-  // hidden, not absent: it keeps its confidence and marking type and is reported at its tracked offset from
-  // that neighbour for up to max_hidden_coast since it was last seen. Frames in which it is neither seen nor
-  // hidden still count against max_coast. The ego sides are not held (measured worse, docs/lanes_integration.md).
-  // max_hidden_coast <= max_coast: off (the behaviour before). Chosen on development seeds 7 (dense), 9 (denser).
-  double max_hidden_coast = 5.0;    // [s] in [0, 60]
-  double hidden_share = 0.8;        // [-] in [0.01, 1]: share of the track's samples (ipm.z_min..z_max, in the
-                                    // image) that fall in a box
   double min_lane_width = 2.4;      // [m]
   double max_lane_width = 5.0;      // [m]
   double prior_lane_width = 3.6;    // [m] width assumed when only one ego boundary is seen
