@@ -9,12 +9,7 @@ namespace {
 
 using testing::PaintedBoundary;
 using testing::render_road;
-
-camera::PinholeCamera road_camera() {
-  camera::Extrinsics ex;
-  ex.pitch = 0.03;
-  return camera::PinholeCamera(camera::Intrinsics{}, ex);
-}
+using testing::road_camera;
 
 struct Drive {
   std::vector<LaneFrameOutput> outputs;

@@ -14,44 +14,15 @@ namespace surround::lane {
 namespace {
 
 using testing::PaintedBoundary;
+using testing::box_over_ground;
 using testing::render_road;
-
-camera::PinholeCamera road_camera() {
-  camera::Extrinsics ex;
-  ex.pitch = 0.03;
-  return camera::PinholeCamera(camera::Intrinsics{}, ex);
-}
+using testing::road_camera;
 
 const LaneEstimate* find(const LaneFrameOutput& out, BoundaryPosition pos) {
   for (const auto& e : out.lanes) {
     if (e.boundary.position == pos) return &e;
   }
   return nullptr;
-}
-
-// The image box [px] around the ground region x in [x0, x1], z in [z0, z1] [m], up to `height` [m]
-// above it (a vehicle standing there, seen from behind), clipped to the image.
-VehicleBox box_over_ground(const camera::PinholeCamera& cam, double x0, double x1, double z0, double z1,
-                           double height) {
-  double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
-  for (double x : {x0, x1}) {
-    for (double z : {z0, z1}) {
-      for (double h : {0.0, height}) {
-        auto p = cam.project(x, z, h);
-        if (!p) continue;
-        u0 = std::min(u0, p->x());
-        u1 = std::max(u1, p->x());
-        v0 = std::min(v0, p->y());
-        v1 = std::max(v1, p->y());
-      }
-    }
-  }
-  const auto& in = cam.intrinsics();
-  u0 = std::max(0.0, u0);
-  v0 = std::max(0.0, v0);
-  u1 = std::min<double>(in.width_px, u1);
-  v1 = std::min<double>(in.height_px, v1);
-  return {u0, v0, u1 - u0, v1 - v0};
 }
 
 // The lane-width prior on (the default, 0, never reports an unseen side).

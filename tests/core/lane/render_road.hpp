@@ -6,8 +6,11 @@
 #include <opencv2/core.hpp>
 #include <random>
 
+#include <algorithm>
+
 #include "surround/camera/pinhole_camera.hpp"
 #include "surround/common/types.hpp"
+#include "surround/lane/vehicle_mask.hpp"
 
 namespace surround::lane::testing {
 
@@ -65,6 +68,38 @@ inline cv::Mat render_road(const camera::PinholeCamera& cam, const std::vector<P
     }
   }
   return img;
+}
+
+// The camera of the rendered-road tests: default intrinsics, 1.3 m high, pitched 0.03 rad down.
+inline camera::PinholeCamera road_camera() {
+  camera::Extrinsics ex;
+  ex.pitch = 0.03;
+  return camera::PinholeCamera(camera::Intrinsics{}, ex);
+}
+
+// The image box [px] around the ground region x in [x0, x1], z in [z0, z1] [m], raised by `height` [m]
+// (a vehicle standing on that region seen from behind), clipped to the image.
+inline VehicleBox box_over_ground(const camera::PinholeCamera& cam, double x0, double x1, double z0, double z1,
+                                  double height = 0.0) {
+  double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
+  for (double x : {x0, x1}) {
+    for (double z : {z0, z1}) {
+      for (double h : {0.0, height}) {
+        auto p = cam.project(x, z, h);
+        if (!p) continue;
+        u0 = std::min(u0, p->x());
+        u1 = std::max(u1, p->x());
+        v0 = std::min(v0, p->y());
+        v1 = std::max(v1, p->y());
+      }
+    }
+  }
+  const auto& in = cam.intrinsics();
+  u0 = std::max(0.0, u0);
+  v0 = std::max(0.0, v0);
+  u1 = std::min<double>(in.width_px, u1);
+  v1 = std::min<double>(in.height_px, v1);
+  return {u0, v0, u1 - u0, v1 - v0};
 }
 
 }  // namespace surround::lane::testing
