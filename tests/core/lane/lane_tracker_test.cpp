@@ -8,6 +8,7 @@ namespace surround::lane {
 namespace {
 
 using testing::PaintedBoundary;
+using testing::find;
 using testing::render_road;
 using testing::road_camera;
 
@@ -31,13 +32,6 @@ Drive drive(const std::vector<PaintedBoundary>& boundaries, int frames, double s
     d.outputs.push_back(*out);
   }
   return d;
-}
-
-const LaneEstimate* find(const LaneFrameOutput& out, BoundaryPosition pos) {
-  for (const auto& e : out.lanes) {
-    if (e.boundary.position == pos) return &e;
-  }
-  return nullptr;
 }
 
 TEST(LaneTracker, TracksRenderedEgoBoundariesWithinTenCentimetres) {

@@ -15,15 +15,9 @@ namespace {
 
 using testing::PaintedBoundary;
 using testing::box_over_ground;
+using testing::find;
 using testing::render_road;
 using testing::road_camera;
-
-const LaneEstimate* find(const LaneFrameOutput& out, BoundaryPosition pos) {
-  for (const auto& e : out.lanes) {
-    if (e.boundary.position == pos) return &e;
-  }
-  return nullptr;
-}
 
 // The lane-width prior on (the default, 0, never reports an unseen side).
 LaneParams inferring() {

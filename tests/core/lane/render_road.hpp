@@ -10,6 +10,7 @@
 
 #include "surround/camera/pinhole_camera.hpp"
 #include "surround/common/types.hpp"
+#include "surround/lane/lane_tracker.hpp"
 #include "surround/lane/vehicle_mask.hpp"
 
 namespace surround::lane::testing {
@@ -100,6 +101,14 @@ inline VehicleBox box_over_ground(const camera::PinholeCamera& cam, double x0, d
   u1 = std::min<double>(in.width_px, u1);
   v1 = std::min<double>(in.height_px, v1);
   return {u0, v0, u1 - u0, v1 - v0};
+}
+
+// The boundary at `pos` in a tracker output, or nullptr when it is not reported.
+inline const LaneEstimate* find(const LaneFrameOutput& out, BoundaryPosition pos) {
+  for (const auto& e : out.lanes) {
+    if (e.boundary.position == pos) return &e;
+  }
+  return nullptr;
 }
 
 }  // namespace surround::lane::testing

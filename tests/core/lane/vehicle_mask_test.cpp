@@ -17,15 +17,9 @@ namespace {
 
 using testing::PaintedBoundary;
 using testing::box_over_ground;
+using testing::find;
 using testing::render_road;
 using testing::road_camera;
-
-const LaneEstimate* find(const LaneFrameOutput& out, BoundaryPosition pos) {
-  for (const auto& e : out.lanes) {
-    if (e.boundary.position == pos) return &e;
-  }
-  return nullptr;
-}
 
 // --- VehicleMask: Eq. 5.8 on rectangles ---
 
