@@ -189,8 +189,7 @@ class IntegrationStage final : public Stage {
     fusion::FusionInput in;
     in.timestamp_ns = t;
     in.image_tracks = shared_->image_tracks;
-    in.camera = shared_->camera;
-    if (!in.camera && shared_->lanes) in.camera = shared_->lanes->camera();  // the lane tracker's estimate
+    in.camera = shared_->active_camera();
     in.lanes = context.result.lanes;
     in.ego_lane_change = shared_->lane_change;
     in.lane_horizon_row_px = shared_->horizon_row_px;
@@ -312,10 +311,15 @@ std::vector<cv::Rect2d> SharedState::predicted_vehicle_boxes(TimestampNs t) cons
   return boxes;
 }
 
+std::optional<camera::PinholeCamera> SharedState::active_camera() const {
+  if (camera) return camera;
+  if (lanes) return lanes->camera();
+  return std::nullopt;
+}
+
 std::vector<cv::Rect2d> SharedState::object_track_boxes(TimestampNs t, const cv::Size& image_size) const {
   std::vector<cv::Rect2d> boxes;
-  std::optional<camera::PinholeCamera> cam = camera;
-  if (!cam && lanes) cam = lanes->camera();  // as the integration stage picks it
+  const std::optional<camera::PinholeCamera> cam = active_camera();
   if (!cam) return boxes;
   for (const TrackedObject& o : tracker.tracks_at(t, ego)) {
     const double height =

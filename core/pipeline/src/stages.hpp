@@ -49,6 +49,10 @@ struct SharedState {
   // when t is before the boxes or more than 0.5 s after them.
   std::vector<cv::Rect2d> predicted_vehicle_boxes(TimestampNs t) const;
 
+  // The camera the image stages project with: the calibrated one, else the lane tracker's estimate
+  // (seed 5.4.2); none without either.
+  std::optional<camera::PinholeCamera> active_camera() const;
+
   // The confirmed radar/lidar object tracks predicted to time t (the tracker's state is not
   // changed), each as the image box of its 3-D box (object_image_box) in an image of image_size,
   // with the calibrated camera, else the lane tracker's estimate; empty without either. Objects
