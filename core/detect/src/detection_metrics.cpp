@@ -1,7 +1,5 @@
 #include "surround/detect/detection_metrics.hpp"
 
-#include "surround/detect/vehicle_detector.hpp"
-
 #include <algorithm>
 
 #include "surround/detect/vehicle_detector.hpp"
