@@ -43,5 +43,26 @@ TEST(FrameList, BadEntriesAndMissingFilesAreNamed) {
   EXPECT_FALSE(read_frame_list(",,").ok());
 }
 
+TEST(NumberParsing, AcceptsOnlyAWholeFiniteNumber) {
+  EXPECT_EQ(parse_double("0.25"), 0.25);
+  EXPECT_EQ(parse_double("-3e2"), -300.0);
+  EXPECT_FALSE(parse_double("").has_value());
+  EXPECT_FALSE(parse_double("1.5x").has_value());
+  EXPECT_FALSE(parse_double("nan").has_value());
+  EXPECT_FALSE(parse_double("inf").has_value());
+  EXPECT_FALSE(parse_double("1e999").has_value());
+  EXPECT_EQ(parse_long("42"), 42);
+  EXPECT_EQ(parse_long("-7"), -7);
+  EXPECT_FALSE(parse_long("4.2").has_value());
+  EXPECT_FALSE(parse_long("12 ").has_value());
+  EXPECT_FALSE(parse_long("99999999999999999999999").has_value());
+}
+
+TEST(SplitNonempty, DropsEmptyItemsAndKeepsOrder) {
+  EXPECT_EQ(split_nonempty("24x18", 'x'), (std::vector<std::string>{"24", "18"}));
+  EXPECT_EQ(split_nonempty("b,,a,", ','), (std::vector<std::string>{"b", "a"}));
+  EXPECT_TRUE(split_nonempty("", ',').empty());
+}
+
 }  // namespace
 }  // namespace surround::tools

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -13,18 +14,33 @@ namespace fs = std::filesystem;
 
 namespace surround::tools {
 
-namespace {
-
-std::optional<long> parse_long(const std::string& t) {
-  if (t.empty()) return std::nullopt;
+std::optional<double> parse_double(const std::string& text) {
+  if (text.empty()) return std::nullopt;
   char* end = nullptr;
   errno = 0;
-  const long v = std::strtol(t.c_str(), &end, 10);
-  if (errno != 0 || end != t.c_str() + t.size()) return std::nullopt;
+  const double v = std::strtod(text.c_str(), &end);
+  if (errno != 0 || end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
   return v;
 }
 
-}  // namespace
+std::optional<long> parse_long(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (errno != 0 || end != text.c_str() + text.size()) return std::nullopt;
+  return v;
+}
+
+std::vector<std::string> split_nonempty(const std::string& text, char separator) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, separator)) {
+    if (!item.empty()) items.push_back(item);
+  }
+  return items;
+}
 
 Result<std::string> default_model_path(const char* argv0, const std::string& name) {
   std::vector<fs::path> tried;

@@ -17,6 +17,9 @@
 #include "surround/drive/mot_ground_truth.hpp"
 #include "surround/sim/drive_export.hpp"
 #include "surround/sim/scenario.hpp"
+#include "tool_support.hpp"
+
+using surround::tools::parse_double;
 
 namespace {
 
@@ -55,15 +58,6 @@ struct Options {
 int fail(const std::string& message) {
   std::cerr << "surround-sim: " << message << " (see --help)\n";
   return 2;
-}
-
-std::optional<double> parse_double(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (errno != 0 || end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
 }
 
 std::optional<std::uint64_t> parse_seed(const std::string& text) {

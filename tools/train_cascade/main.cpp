@@ -19,9 +19,13 @@
 
 #include "surround/detect/cascade_trainer.hpp"
 #include "surround/detect/training_samples.hpp"
+#include "tool_support.hpp"
 
 using namespace surround;
 using namespace surround::detect;
+using surround::tools::parse_double;
+using surround::tools::parse_long;
+using surround::tools::split_nonempty;
 
 namespace {
 
@@ -66,34 +70,6 @@ constexpr const char* kUsage =
 int fail(const std::string& m) {
   std::cerr << "surround-train-cascade: " << m << "\n";
   return 2;
-}
-
-std::optional<double> parse_double(const std::string& t) {
-  if (t.empty()) return std::nullopt;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(t.c_str(), &end);
-  if (errno != 0 || end != t.c_str() + t.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
-std::optional<long> parse_long(const std::string& t) {
-  if (t.empty()) return std::nullopt;
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(t.c_str(), &end, 10);
-  if (errno != 0 || end != t.c_str() + t.size()) return std::nullopt;
-  return v;
-}
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, sep)) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
 }
 
 // The crop cut to the window's aspect around its centre, grey, resized to the window.
@@ -175,13 +151,13 @@ int main(int argc, char** argv) {
       neg_videos.back().gt = v;
     } else if (a == "--neg-frames") {
       if (neg_videos.empty()) return fail("--neg-frames must follow a --neg-video");
-      for (const std::string& f : split(v, ',')) {
+      for (const std::string& f : split_nonempty(v, ',')) {
         const auto n = parse_long(f);
         if (!n || *n < 1) return fail("--neg-frames: '" + f + "' is not a 1-based frame number");
         neg_videos.back().frames.push_back(static_cast<int>(*n));
       }
     } else if (a == "--validation-groups") {
-      split_options.validation_groups = split(v, ',');
+      split_options.validation_groups = split_nonempty(v, ',');
     } else if (a == "--validation-block") {
       ok = whole(1, 100000000, split_options.block_size);
     } else if (a == "--validation-every") {
@@ -189,7 +165,7 @@ int main(int argc, char** argv) {
     } else if (a == "--validation-offset") {
       ok = whole(0, 100000000, split_options.validation_offset);
     } else if (a == "--window") {
-      const auto wh = split(v, 'x');
+      const auto wh = split_nonempty(v, 'x');
       const auto w = wh.size() == 2 ? parse_long(wh[0]) : std::nullopt;
       const auto h = wh.size() == 2 ? parse_long(wh[1]) : std::nullopt;
       if (!w || !h) return fail("--window: '" + v + "' is not WxH, e.g. 24x18");
