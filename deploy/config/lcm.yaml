@@ -51,5 +51,7 @@ lcm:
   unseen_closing_speed: 2.0    # [m/s] an unseen vehicle at the edge closes on the ego this fast, [0, 30]
   lane_entry_speed: 0.3        # [m/s] a neighbour drifting toward a lane this fast counts in it, [0, 5]
   lane_entry_margin: 0.4       # [m] ... as does one whose side is this close to it, [0, 3]
+  lane_entry_time: 0.0         # [s] ... or whose side reaches it this soon at its lateral speed (intent); 0 = off, [0, 30]
+  lane_entry_time_min_speed: 0.1  # [m/s] lateral speeds below this are noise for lane_entry_time, [0.01, 5]
   ego_length: 4.8              # [m], [1, 30]
   ego_centre_z: 1.4            # [m] rear axle (ego frame origin) to the ego's centre, forward, [-10, 10]

@@ -59,6 +59,8 @@ void visit(LcmParams& p, ParamCheck& c) {
   c.real("unseen_closing_speed", p.unseen_closing_speed, 0.0, 30.0);
   c.real("lane_entry_speed", p.lane_entry_speed, 0.0, 5.0);
   c.real("lane_entry_margin", p.lane_entry_margin, 0.0, 3.0);
+  c.real("lane_entry_time", p.lane_entry_time, 0.0, 30.0);
+  c.real("lane_entry_time_min_speed", p.lane_entry_time_min_speed, 0.01, 5.0);
   c.real("ego_length", p.ego_length, 1.0, 30.0);
   c.real("ego_centre_z", p.ego_centre_z, -10.0, 10.0);
   if (!c.status().ok()) return;

@@ -311,10 +311,17 @@ std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double e
     const double slope = 0.5 * (xs_ahead[o.lane + m] + xs_ahead[o.lane + m + 1] - left_edge - right_edge);  // dx/dz
     const double lateral_speed = o.object.velocity.x() - slope * o.object.velocity.y();  // [m/s] right positive
     const double half_width = 0.5 * o.object.width;                                       // [m]
-    const bool to_left = o.object.position.x() - half_width - left_edge < params.lane_entry_margin ||
-                         lateral_speed < -params.lane_entry_speed;
-    const bool to_right = right_edge - (o.object.position.x() + half_width) < params.lane_entry_margin ||
-                          lateral_speed > params.lane_entry_speed;
+    const double to_left_edge = o.object.position.x() - half_width - left_edge;     // [m] side to the line
+    const double to_right_edge = right_edge - (o.object.position.x() + half_width);  // [m]
+    // Time to line crossing below lane_entry_time (intent: it may be there within the manoeuvre).
+    auto crosses_within = [&](double distance, double speed_toward) {
+      return params.lane_entry_time > 0.0 && speed_toward >= params.lane_entry_time_min_speed &&
+             distance < params.lane_entry_time * speed_toward;
+    };
+    const bool to_left = to_left_edge < params.lane_entry_margin || lateral_speed < -params.lane_entry_speed ||
+                         crosses_within(to_left_edge, -lateral_speed);
+    const bool to_right = to_right_edge < params.lane_entry_margin || lateral_speed > params.lane_entry_speed ||
+                          crosses_within(to_right_edge, lateral_speed);
     if (to_left && o.lane - 1 >= -m) by_lane[o.lane - 1 + m].push_back(vehicle);
     if (to_right && o.lane + 1 <= m) by_lane[o.lane + 1 + m].push_back(vehicle);
   }

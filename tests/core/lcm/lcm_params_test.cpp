@@ -29,6 +29,8 @@ TEST(LcmParams, DeployedConfigHoldsEveryKeyWithTheDefaults) {
   EXPECT_EQ(params->rss_min_brake, d.rss_min_brake);
   EXPECT_EQ(params->rss_max_brake, d.rss_max_brake);
   EXPECT_EQ(params->rss_lane_change_duration, d.rss_lane_change_duration);
+  EXPECT_EQ(params->lane_entry_time, d.lane_entry_time);
+  EXPECT_EQ(params->lane_entry_time_min_speed, d.lane_entry_time_min_speed);
   EXPECT_EQ(params->ego_length, d.ego_length);
   EXPECT_EQ(params->ego_centre_z, d.ego_centre_z);
   EXPECT_TRUE(validate(d).ok());
@@ -51,6 +53,19 @@ TEST(LcmParams, RssBrakingOutOfRangeIsRejectedNamingTheKey) {
   LcmParams p;
   p.rss_max_brake = 20.0;
   EXPECT_FALSE(validate(p).ok());
+}
+
+TEST(LcmParams, LaneEntryTimeOutOfRangeIsRejectedNamingTheKey) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"lcm:\n  lane_entry_time: -1\n", "lcm.lane_entry_time "},
+      {"lcm:\n  lane_entry_time_min_speed: 0\n", "lcm.lane_entry_time_min_speed"}};
+  for (const auto& [text, key] : cases) {
+    auto cfg = ConfigReader::from_string(text);
+    ASSERT_TRUE(cfg.ok());
+    auto params = load_lcm_params(cfg->section("lcm"));
+    ASSERT_FALSE(params.ok()) << text;
+    EXPECT_NE(params.status().message().find(key), std::string::npos) << params.status().message();
+  }
 }
 
 TEST(LcmParams, AValidThresholdMustBeBelowTheInfeasibleCost) {

@@ -438,6 +438,88 @@ TEST(Recommender, AVehicleDriftingIntoTheTargetLaneCountsThere) {
   EXPECT_TRUE(drifting[0].best.valid);  // the left side does not care
 }
 
+// The cell beside the ego on the right, for a car two lanes right level with the ego drifting left
+// at `lateral_speed` [m/s] (its side 0.95 m from the right lane's edge), with lane_entry_time [s].
+bool right_beside_feasible(double lateral_speed, double lane_entry_time) {
+  Scene scene;
+  scene.ego_speed = 12.0;
+  LcmParams p = nominal();
+  p.lane_entry_time = lane_entry_time;
+  TrackedObject car = make_car(1, 7.4, p.ego_centre_z, 12.0);
+  car.velocity.x() = lateral_speed;
+  scene.objects = {car};
+  const auto plans = plan_maneuvers(settled_map(scene), 12.0, p);
+  EXPECT_TRUE(plans[0].best.valid);  // the left side does not care
+  return plans[1].forward.cells[1][0].feasible;
+}
+
+TEST(Recommender, AVehicleSlowlyDriftingTowardTheTargetLaneIsItsOccupantWithinTheLaneEntryTime) {
+  // 0.15 m/s is below lane_entry_speed (0.3): only the time-to-line-crossing rule sees it, 0.95 m
+  // in 6.3 s, within an 8 s horizon but not a 5 s one.
+  EXPECT_TRUE(right_beside_feasible(-0.15, 0.0));
+  EXPECT_FALSE(right_beside_feasible(-0.15, 8.0));
+  EXPECT_TRUE(right_beside_feasible(-0.15, 5.0));
+  // Driving straight, drifting slower than lane_entry_time_min_speed, or away: not an occupant.
+  EXPECT_TRUE(right_beside_feasible(0.0, 8.0));
+  EXPECT_TRUE(right_beside_feasible(-0.05, 8.0));
+  EXPECT_TRUE(right_beside_feasible(+0.15, 8.0));
+}
+
+TEST(Recommender, AnEgoLaneFollowerDriftingTowardTheTargetLaneIsCheckedThere) {
+  // The ego-lane follower 40 m behind at the ego's speed, no follower-may-pass rule: straight it
+  // does not matter to the left lane; drifting left at 0.15 m/s (side 0.95 m from the line, 6.3 s)
+  // it is RSS-checked as a left-lane vehicle and too close (RSS wants ~60 m at 20 m/s).
+  Scene scene;
+  scene.ego_speed = 20.0;
+  LcmParams p = nominal();
+  p.lane_entry_time = 8.0;
+  TrackedObject car = make_car(1, 0.0, p.ego_centre_z - 40.0, 20.0);
+  scene.objects = {car};
+  const auto straight = plan_maneuvers(settled_map(scene), 20.0, p);
+  car.velocity.x() = -0.15;
+  scene.objects = {car};
+  const auto drifting = plan_maneuvers(settled_map(scene), 20.0, p);
+  EXPECT_TRUE(straight[0].forward.cells[1][0].feasible) << describe(straight[0].forward);
+  EXPECT_FALSE(drifting[0].forward.cells[1][0].feasible) << describe(drifting[0].forward);
+  EXPECT_TRUE(drifting[1].forward.cells[1][0].feasible) << describe(drifting[1].forward);  // away from the right
+}
+
+TEST(Recommender, AMirroredSceneWithDriftingCarsGivesMirroredRecommendations) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  LcmParams p = nominal();
+  p.lane_entry_time = 8.0;
+  int valid = 0, invalid = 0;
+  for (int n = 0; n < 30; ++n) {
+    Scene scene;
+    scene.ego_speed = 8.0 + 20.0 * u(rng);
+    const int count = 1 + static_cast<int>(5 * u(rng));
+    for (int i = 0; i < count; ++i) {
+      const double lane = std::floor(5 * u(rng)) - 2;
+      scene.objects.push_back(make_car(i + 1, 3.7 * lane + 0.6 * u(rng) - 0.3, 120 * u(rng) - 60,
+                                       scene.ego_speed + 6 * u(rng) - 3));
+      scene.objects.back().velocity.x() = 0.5 * u(rng) - 0.25;
+    }
+    Scene mirror = scene;
+    mirror.lanes = mirrored(scene.lanes);
+    mirror.objects = mirrored(scene.objects);
+    const auto ra = plan_maneuvers(settled_map(scene, 10), scene.ego_speed, p);
+    const auto rb = plan_maneuvers(settled_map(mirror, 10), scene.ego_speed, p);
+    for (int s = 0; s < 2; ++s) {
+      SCOPED_TRACE("scene " + std::to_string(n) + " side " + std::to_string(s));
+      const Recommendation& x = ra[s].best;
+      const Recommendation& y = rb[1 - s].best;
+      EXPECT_EQ(x.valid, y.valid);
+      EXPECT_NEAR(x.cost, y.cost, 1e-9 * std::max(1.0, std::abs(x.cost)));
+      EXPECT_NEAR(x.acceleration, y.acceleration, 1e-9);
+      EXPECT_NEAR(x.timing, y.timing, 1e-9);
+      (x.valid ? valid : invalid)++;
+    }
+  }
+  EXPECT_GT(valid, 5);
+  EXPECT_GT(invalid, 5);
+}
+
 TEST(Recommender, WaitsForAFasterCarAlongsideToPassBeforeChanging) {
   // A car 8 m/s faster right beside the ego in the left lane at 12 m/s: changing now is infeasible;
   // after it has passed (a few seconds at constant speed) the change beside the ego is. With

@@ -75,6 +75,12 @@ struct LcmParams {
   // lane_entry_speed (relative to the lane's direction) or its side is within lane_entry_margin of it.
   double lane_entry_speed = 0.3;          // [m/s]
   double lane_entry_margin = 0.4;         // [m]
+  // Lane-change intent (the seed's Eq. 7.3 uses the tracked heading and yaw rate): a vehicle whose
+  // side, at its lateral speed toward a neighbouring lane (relative to the lane's direction, at
+  // least lane_entry_time_min_speed), reaches that lane's edge within lane_entry_time counts in
+  // that lane too (time-to-line-crossing within the manoeuvre). 0 = off: the two rules above only.
+  double lane_entry_time = 0.0;           // [s]
+  double lane_entry_time_min_speed = 0.1; // [m/s] below this the lateral speed is taken as noise
 
   // The ego vehicle.
   double ego_length = 4.8;             // [m]
