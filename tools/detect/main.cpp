@@ -67,6 +67,15 @@ constexpr const char* kUsage =
     "  --max-inside F        drop a detection lying more than F of its area inside a larger one\n"
     "                        (after NMS), in (0, 1], default 1 = off; --curve-out applies it at\n"
     "                        every threshold\n"
+    "  --ground-gate ROW     drop (before NMS) boxes that cannot be a whole vehicle on flat ground with\n"
+    "                        the horizon at image row ROW [px]: width / (bottom row - ROW) outside\n"
+    "                        --gate-width-per-row, or the bottom above the horizon (ground_gate.hpp);\n"
+    "                        default: off\n"
+    "  --gate-width-per-row A:B  the band of width / (bottom - horizon), default 0.7:2.8 (vehicles\n"
+    "                        1.4-2.8 m wide, camera 1.0-2.0 m high)\n"
+    "  --gate-tolerance PX   the horizon may be this far from ROW [px], default 10\n"
+    "  --gate-min-height-per-row F  boxes cut by the left/right image edge: height / (bottom - horizon)\n"
+    "                        at least F (their width is only checked against B), default 0.5\n"
     "  --help                this text\n";
 
 int fail(const std::string& m) {
@@ -143,6 +152,20 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     else if (a == "--nms-iou") ok = number(o.detect.nms_iou);
     else if (a == "--score-threshold") ok = number(o.detect.score_threshold);
     else if (a == "--max-inside") ok = number(o.detect.max_inside_fraction);
+    else if (a == "--ground-gate") {
+      ok = number(o.detect.ground_gate.horizon_row_px);
+      o.detect.ground_gate.enabled = true;
+    }
+    else if (a == "--gate-width-per-row") {
+      const auto colon = v.find(':');
+      const auto lo = colon == std::string::npos ? std::nullopt : parse_double(v.substr(0, colon));
+      const auto hi = colon == std::string::npos ? std::nullopt : parse_double(v.substr(colon + 1));
+      if (!lo || !hi) return fail("--gate-width-per-row: '" + v + "' must be A:B (two numbers)");
+      o.detect.ground_gate.min_width_per_row = *lo;
+      o.detect.ground_gate.max_width_per_row = *hi;
+    }
+    else if (a == "--gate-tolerance") ok = number(o.detect.ground_gate.horizon_tolerance_px);
+    else if (a == "--gate-min-height-per-row") ok = number(o.detect.ground_gate.min_height_per_row);
     else return fail("unknown flag '" + a + "' (see --help)");
     if (!ok) return fail(a + ": '" + v + "' is not a valid value (see --help)");
   }

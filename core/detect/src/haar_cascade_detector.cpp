@@ -72,6 +72,7 @@ class HaarCascadeDetector final : public VehicleDetector {
       d.detector = name();
       if (d.score >= options.score_threshold) out.push_back(std::move(d));
     }
+    out = apply_ground_gate(std::move(out), options.ground_gate, bgr.cols);
     return suppress_contained(non_max_suppression(std::move(out), options.nms_iou), options.max_inside_fraction);
   }
 

@@ -175,6 +175,8 @@ class HogSvmDetector final : public VehicleDetector {
       d.detector = name();
       out.push_back(std::move(d));
     }
+    // The ground gate before NMS: a box that cannot be a vehicle must not suppress one that can.
+    out = apply_ground_gate(std::move(out), options.ground_gate, image.cols);
     return suppress_contained(non_max_suppression(std::move(out), options.nms_iou), options.max_inside_fraction);
   }
   std::string name() const override { return "hog-svm"; }

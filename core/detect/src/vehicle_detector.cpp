@@ -40,6 +40,7 @@ Status validate(const DetectOptions& o) {
   if (!(o.max_inside_fraction > 0.0 && o.max_inside_fraction <= 1.0)) {
     return bad("max_inside_fraction", "in (0, 1] (1 = off)", o.max_inside_fraction);
   }
+  if (const Status st = validate(o.ground_gate); !st.ok()) return invalid_argument("DetectOptions." + st.message());
   return {};
 }
 

@@ -9,6 +9,7 @@
 
 #include "surround/common/perception_result.hpp"
 #include "surround/common/status.hpp"
+#include "surround/detect/ground_gate.hpp"
 
 namespace surround::detect {
 
@@ -33,6 +34,10 @@ struct DetectOptions {
   // share of its own area is dropped (a part of a vehicle reported beside the whole vehicle; see
   // suppress_contained). In (0, 1]; 1 (the default) = off.
   double max_inside_fraction = 1.0;
+  // Before NMS, a detection whose box cannot be a whole vehicle standing on the ground (too narrow
+  // or too wide for its bottom row, or above the horizon; see ground_gate.hpp) is dropped, so a
+  // part of a near vehicle cannot suppress the vehicle itself. Off by default (enabled = false).
+  GroundGateParams ground_gate;
 };
 
 // The region of the rows from horizon_row_px to the bottom of an image of that size.
