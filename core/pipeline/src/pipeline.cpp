@@ -4,32 +4,43 @@
 #include <filesystem>
 #include <cmath>
 #include <sstream>
-#include <tuple>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "stages.hpp"
+#include "surround/common/param_check.hpp"
 
 namespace surround::pipeline {
+
+namespace {
+
+// The `pipeline` section's scalar keys and their ranges, once: load_pipeline_params reads them and
+// Pipeline::create validates a struct filled in code with the same list.
+void visit_scalars(PipelineParams& params, ParamCheck& c) {
+  c.real("nominal_lane_width", params.nominal_lane_width, 2.0, 6.0);
+  c.flag("decode_camera", params.decode_camera);
+  c.flag("enable_lanes", params.enable_lanes);
+  c.flag("lane_vehicle_mask", params.lane_vehicle_mask);
+  c.flag("lane_mask_object_tracks", params.lane_mask_object_tracks);
+  c.real("lane_mask_car_height", params.lane_mask_car_height, 0.5, 5.0);
+  c.real("lane_mask_truck_height", params.lane_mask_truck_height, 0.5, 6.0);
+  c.flag("enable_map", params.enable_map);
+  c.flag("enable_detection", params.enable_detection);
+  c.real("detection_score_threshold", params.detection_score_threshold, 0.0, 1.0);
+  c.whole("detection_min_width_px", params.detection_min_width_px, 8, 4096);
+  c.real("detection_max_inside_fraction", params.detection_max_inside_fraction, 0.01, 1.0);  // 1 = off
+  c.flag("enable_image_tracking", params.enable_image_tracking);
+}
+
+}  // namespace
 
 Result<PipelineParams> load_pipeline_params(const ConfigReader& root) {
   PipelineParams params;
   ConfigReader p = root.section("pipeline");
-  p.read("nominal_lane_width", params.nominal_lane_width, 2.0, 6.0);
-  p.read("decode_camera", params.decode_camera);
-  p.read("enable_lanes", params.enable_lanes);
-  p.read("lane_vehicle_mask", params.lane_vehicle_mask);
-  p.read("lane_mask_object_tracks", params.lane_mask_object_tracks);
-  p.read("lane_mask_car_height", params.lane_mask_car_height, 0.5, 5.0);
-  p.read("lane_mask_truck_height", params.lane_mask_truck_height, 0.5, 6.0);
-  p.read("enable_map", params.enable_map);
-  p.read("enable_detection", params.enable_detection);
+  ParamCheck scalars = ParamCheck::reading(p);
+  visit_scalars(params, scalars);
   p.read("detection_model", params.detection_model);
-  p.read("detection_score_threshold", params.detection_score_threshold, 0.0, 1.0);
-  p.read("detection_min_width_px", params.detection_min_width_px, 8, 4096);
-  p.read("detection_max_inside_fraction", params.detection_max_inside_fraction, 0.01, 1.0);
-  p.read("enable_image_tracking", params.enable_image_tracking);
   // The image tracker's own section (core/track keys, errors name image_tracker.<key>); the older
   // pipeline.image_tracker_method, when given, still picks the method.
   auto image_tracker = track::load_image_tracker_params(root.section("image_tracker"));
@@ -248,16 +259,11 @@ class PipelineImpl final : public Pipeline {
 Result<std::unique_ptr<Pipeline>> Pipeline::create(const PipelineParams& params,
                                                    const std::optional<camera::PinholeCamera>& camera) {
   SURROUND_RETURN_IF_ERROR(fusion::validate(params.fusion));
-  for (auto [key, value, max] : {std::tuple{"lane_mask_car_height", params.lane_mask_car_height, 5.0},
-                                 std::tuple{"lane_mask_truck_height", params.lane_mask_truck_height, 6.0}}) {
-    if (!(value >= 0.5 && value <= max)) {
-      return invalid_argument(std::string("pipeline.") + key + " = " + num(value) + " m is out of range [0.5, " +
-                              num(max) + "]");
-    }
-  }
-  if (!(params.detection_max_inside_fraction >= 0.01 && params.detection_max_inside_fraction <= 1.0)) {
-    return invalid_argument("pipeline.detection_max_inside_fraction = " + num(params.detection_max_inside_fraction) +
-                            " is out of range [0.01, 1] (1 = off)");
+  {
+    PipelineParams copy = params;
+    ParamCheck scalars = ParamCheck::validating("pipeline");
+    visit_scalars(copy, scalars);
+    SURROUND_RETURN_IF_ERROR(scalars.status());
   }
   std::unique_ptr<PipelineImpl> p(new PipelineImpl(params, camera));
   if (params.decode_camera && params.enable_lanes) {
