@@ -43,6 +43,12 @@ Result<CameraFrame> CameraPath::process(const cv::Mat& bgr, std::uint64_t frame_
   out.detections = result->detections;
   out.timings = result->timings;
   if (params_.pipeline_integration && result->vehicles_valid) {
+    if (params_.report_image_tracks) {
+      // The pipeline's tracker ran on exactly these detections at this time: the copy gives its tracks.
+      auto tracks = image_tracker_->update(out.detections, ns_to_seconds(timestamp_ns));
+      if (!tracks.ok()) return tracks.status().with_context("copy of the pipeline's image tracker");
+      out.image_tracks = std::move(tracks).value();
+    }
     out.vehicles = result->vehicles;
     out.horizon_row_px = result->horizon_row_px;
     out.from_pipeline = true;
@@ -57,6 +63,7 @@ Status CameraPath::interim_vehicles(const cv::Mat& bgr, TimestampNs timestamp_ns
   const auto t0 = clock::now();
   auto tracks = image_tracker_->update(out.detections, ns_to_seconds(timestamp_ns));
   if (!tracks.ok()) return tracks.status();
+  out.image_tracks = *tracks;
   const auto t1 = clock::now();
   if (lanes_) {
     // Same image, time and (absent) ego motion as the pipeline's lane stage: the same vanishing point.

@@ -24,6 +24,9 @@ struct CameraPathParams {
   // false: the pipeline runs decode, lanes and detection only, and the interim integration below
   // tracks and gates (for when the pipeline's integration cannot be used).
   bool pipeline_integration = true;
+  // true: fill CameraFrame::image_tracks with the pipeline integration too (runs a copy of its
+  // image tracker, < 0.1 ms a frame; offline tools only).
+  bool report_image_tracks = false;
 };
 
 struct CameraFrame {
@@ -32,6 +35,10 @@ struct CameraFrame {
   double horizon_row_px = -1;                // [px] the horizon the gate used, -1 none (no lanes yet)
   std::vector<StageTiming> timings;          // [s] per pipeline stage, plus the interim stages below
   bool from_pipeline = false;                // vehicles came from PerceptionResult::vehicles
+  // Every live image track (tentative and confirmed) of this frame, for offline use (the fixed-lag
+  // backfill of surround-track): with the pipeline's integration, a copy of the pipeline's image
+  // tracker fed the same detections and times (so the same ids and boxes), else the interim tracker's.
+  std::vector<track::ImageTrack> image_tracks;
 };
 
 class CameraPath {
@@ -51,7 +58,7 @@ class CameraPath {
 
   CameraPathParams params_;
   std::unique_ptr<pipeline::Pipeline> pipeline_;
-  std::unique_ptr<track::ImageTracker> image_tracker_;  // interim only
+  std::unique_ptr<track::ImageTracker> image_tracker_;  // interim, or the copy of the pipeline's (image_tracks)
   std::unique_ptr<lane::LaneTracker> lanes_;            // interim only, null without lanes
 };
 

@@ -5,12 +5,17 @@
 #include <filesystem>
 #include <iostream>
 #include <opencv2/videoio.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
 #include <set>
 
 #include "camera_path.hpp"
 #include "cli_args.hpp"
 #include "surround/common/config.hpp"
 #include "surround/eval/motchallenge.hpp"
+#include "surround/track/backfill.hpp"
 #include "tool_support.hpp"
 
 namespace fs = std::filesystem;
@@ -21,7 +26,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: surround-track --video FILE --mot-out OUT [--frames LIST] [--no-lanes] [--model FILE]\n"
     "                      [--config FILE] [--image-tracker-config FILE] [--score-threshold P]\n"
-    "                      [--tracker kalman|particle] [--integration pipeline|tool]\n"
+    "                      [--tracker kalman|particle] [--integration pipeline|tool] [--backfill-out OUT]\n"
     "\n"
     "Runs the server's camera path (core/pipeline) on every frame of the video: vehicle detection,\n"
     "image tracking and, unless --no-lanes, the lane tracker whose vanishing point sets the horizon\n"
@@ -45,6 +50,12 @@ constexpr const char* kUsage =
     "  --integration WHERE   pipeline (default: the pipeline's image_tracking + integration stages, as\n"
     "                        the server) or tool (the pipeline detects, this tool tracks and applies the\n"
     "                        horizon gate: bottom edge below the lanes' vanishing-point row)\n"
+    "  --backfill-out OUT    also write an OFFLINE, NON-CAUSAL fixed-lag copy of --mot-out: when a track\n"
+    "                        is first reported, its boxes of the earlier frames on which it was still\n"
+    "                        tentative (each matched to a detection) are added to those frames, with the\n"
+    "                        track's score on its first reported frame. A track never confirmed (a\n"
+    "                        one-frame false positive) never appears. For evaluation only: the server\n"
+    "                        and --mot-out stay causal.\n"
     "  --help                this text\n";
 
 int fail(const std::string& m, int code = 2) {
@@ -68,7 +79,7 @@ Result<pipeline::PipelineParams> load_config(const std::string& path) {
 int main(int argc, char** argv) {
   auto args = cli::Args::parse(argc, argv,
                                {{"video"}, {"mot-out"}, {"frames"}, {"no-lanes", false}, {"model"}, {"config"},
-                                {"image-tracker-config"}, {"score-threshold"}, {"tracker"}, {"integration"}, {"help", false}});
+                                {"image-tracker-config"}, {"score-threshold"}, {"tracker"}, {"integration"}, {"backfill-out"}, {"help", false}});
   if (!args.ok()) return fail(args.status().message());
   if (args->has("help")) {
     std::cout << kUsage;
@@ -131,10 +142,15 @@ int main(int argc, char** argv) {
   if (integration != "pipeline" && integration != "tool") {
     return fail("--integration: '" + integration + "' is not pipeline or tool");
   }
-  auto path = tools::CameraPath::create({params, integration == "pipeline"});
+  const std::optional<std::string> backfill_out = args->get("backfill-out");
+  tools::CameraPathParams path_params{params, integration == "pipeline"};
+  path_params.report_image_tracks = backfill_out.has_value();
+  auto path = tools::CameraPath::create(path_params);
   if (!path.ok()) return fail(path.status().message());
 
-  std::vector<eval::MotRecord> records;
+  std::vector<eval::MotRecord> records, backfilled;  // backfilled: the boxes added by --backfill-out
+  track::TrackBackfill backfill;
+  long copy_mismatches = 0;  // reported vehicles whose box differs from the tracker copy's (should be 0)
   int frame = 0;
   long written_frames = 0, from_pipeline = 0;
   cv::Mat image;
@@ -146,6 +162,31 @@ int main(int argc, char** argv) {
     auto out = (*path)->process(image, static_cast<std::uint64_t>(frame - 1), t);
     if (!out.ok()) return fail("frame " + std::to_string(frame) + ": " + out.status().message(), 1);
     from_pipeline += out->from_pipeline;
+    if (backfill_out) {
+      std::vector<std::int32_t> reported;
+      for (const ImageVehicle& v : out->vehicles) {
+        reported.push_back(v.track_id);
+        bool same = false;
+        for (const track::ImageTrack& t : out->image_tracks) {
+          same = same || (t.id == v.track_id && std::abs(t.left_px - v.left_px) < 1e-6 &&
+                          std::abs(t.top_px - v.top_px) < 1e-6 && std::abs(t.width_px - v.width_px) < 1e-6 &&
+                          std::abs(t.height_px - v.height_px) < 1e-6);
+        }
+        copy_mismatches += !same;
+      }
+      for (const track::BackfillBox& b : backfill.update(frame, out->image_tracks, reported)) {
+        if (wanted && !wanted->count(static_cast<int>(b.frame))) continue;
+        eval::MotRecord r;
+        r.frame = static_cast<int>(b.frame);
+        r.id = b.id;
+        r.bb_left = b.left_px;
+        r.bb_top = b.top_px;
+        r.bb_width = b.width_px;
+        r.bb_height = b.height_px;
+        r.confidence = b.score;
+        backfilled.push_back(r);
+      }
+    }
     if (wanted && !wanted->count(frame)) continue;
     ++written_frames;
     for (const ImageVehicle& v : out->vehicles) {
@@ -166,6 +207,19 @@ int main(int argc, char** argv) {
               << frame << " frames\n";
   }
   if (const Status st = eval::write_motchallenge_file(*mot_out, records); !st.ok()) return fail(st.message(), 1);
+  if (backfill_out) {
+    std::vector<eval::MotRecord> all = records;
+    all.insert(all.end(), backfilled.begin(), backfilled.end());
+    std::stable_sort(all.begin(), all.end(), [](const eval::MotRecord& a, const eval::MotRecord& b) {
+      return a.frame != b.frame ? a.frame < b.frame : a.id < b.id;
+    });
+    if (const Status st = eval::write_motchallenge_file(*backfill_out, all); !st.ok()) return fail(st.message(), 1);
+    std::printf("backfill (offline, non-causal): %zu boxes added on written frames\n", backfilled.size());
+    if (copy_mismatches > 0) {
+      std::fprintf(stderr, "surround-track: %ld reported boxes differ from the tracker copy's (backfill may be wrong)\n",
+                   copy_mismatches);
+    }
+  }
   std::printf("frames %d  written %ld  vehicle boxes %zu  (integration: %s)\n",
               frame, written_frames, records.size(), from_pipeline == frame ? "pipeline" : from_pipeline ? "partly pipeline" : "tool (interim)");
   return 0;

@@ -73,7 +73,15 @@ class VehicleFusionImpl final : public VehicleFusion {
 
     for (auto& [id, state] : states_) state.lane.on_ego_lane_change(in.ego_lane_change);
 
+    // Gates (5.4.2 and the size gate); the survivors are the candidates for suppression.
+    struct Candidate {
+      const track::ImageTrack* track;
+      std::optional<Eigen::Vector2d> ground;
+      std::optional<double> width;
+      bool suppressed = false;
+    };
     std::unordered_set<std::int32_t> alive;
+    std::vector<Candidate> candidates;
     for (const track::ImageTrack& t : in.image_tracks) {
       if (!t.confirmed) continue;
       if (t.missed_frames > params_.max_coasting_frames) {
@@ -101,7 +109,15 @@ class VehicleFusionImpl final : public VehicleFusion {
           continue;
         }
       }
+      candidates.push_back({&t, ground, width});
+    }
+    suppress_duplicates(candidates, out);
+
+    for (const Candidate& c : candidates) {
+      const track::ImageTrack& t = *c.track;
       alive.insert(t.id);
+      if (c.suppressed) continue;  // its lane state is kept for when it is reported again
+      const std::optional<Eigen::Vector2d>& ground = c.ground;
       auto [it, born] = states_.try_emplace(t.id, params_);
       TrackState& state = it->second;
       if (born) state.last_detected_ns = in.timestamp_ns;
@@ -128,7 +144,7 @@ class VehicleFusionImpl final : public VehicleFusion {
         state.last_ground.reset();
       }
       out.vehicles.push_back(v);
-      widths_[t.id] = width;
+      widths_[t.id] = c.width;
     }
     std::erase_if(states_, [&](const auto& kv) { return !alive.count(kv.first); });
     std::erase_if(widths_, [&](const auto& kv) { return !alive.count(kv.first); });
@@ -139,6 +155,47 @@ class VehicleFusionImpl final : public VehicleFusion {
   }
 
  private:
+  // Track NMS (FusionParams::duplicate_max_iou / duplicate_max_inside_fraction): in priority order
+  // (older, then higher track score, then lower id), a candidate overlapping an already kept one
+  // too much is suppressed; suppressed candidates do not suppress others.
+  template <typename Candidate>
+  void suppress_duplicates(std::vector<Candidate>& candidates, FusionOutput& out) const {
+    const bool by_iou = params_.duplicate_max_iou < 1.0;
+    const bool by_inside = params_.duplicate_max_inside_fraction < 1.0;
+    if (!by_iou && !by_inside) return;
+    std::vector<std::size_t> order(candidates.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      const track::ImageTrack& x = *candidates[a].track;
+      const track::ImageTrack& y = *candidates[b].track;
+      if (x.age_frames != y.age_frames) return x.age_frames > y.age_frames;
+      if (x.score != y.score) return x.score > y.score;
+      return x.id < y.id;
+    });
+    std::vector<const track::ImageTrack*> kept;
+    for (std::size_t i : order) {
+      const track::ImageTrack& t = *candidates[i].track;
+      bool duplicate = false;
+      for (const track::ImageTrack* k : kept) {
+        const double iou =
+            track::box_iou(t.left_px, t.top_px, t.width_px, t.height_px, k->left_px, k->top_px, k->width_px, k->height_px);
+        const double overlap_w = std::min(t.left_px + t.width_px, k->left_px + k->width_px) - std::max(t.left_px, k->left_px);
+        const double overlap_h = std::min(t.top_px + t.height_px, k->top_px + k->height_px) - std::max(t.top_px, k->top_px);
+        const double inside = overlap_w > 0 && overlap_h > 0 ? overlap_w * overlap_h / (t.width_px * t.height_px) : 0.0;
+        if ((by_iou && iou > params_.duplicate_max_iou) || (by_inside && inside > params_.duplicate_max_inside_fraction)) {
+          duplicate = true;
+          break;
+        }
+      }
+      if (duplicate) {
+        candidates[i].suppressed = true;
+        ++out.rejected_duplicate;
+      } else {
+        kept.push_back(&t);
+      }
+    }
+  }
+
   void update_velocity(TrackState& s, const Eigen::Vector2d& ground, const FusionInput& in, double dt) {
     if (s.last_ground && dt > 0.0) {
       // The previous point in this frame's ego frame: the ego moved speed dt along the chord of its

@@ -30,6 +30,15 @@ TEST(FusionParams, BadValuesAreInvalidArgumentNamingTheKey) {
   EXPECT_NE(validate(p).message().find("fusion.max_coasting_frames"), std::string::npos);
 
   p = {};
+  p.duplicate_max_iou = 1.5;
+  EXPECT_NE(validate(p).message().find("fusion.duplicate_max_iou"), std::string::npos) << validate(p).message();
+
+  p = {};
+  p.duplicate_max_inside_fraction = -0.1;
+  EXPECT_NE(validate(p).message().find("fusion.duplicate_max_inside_fraction"), std::string::npos)
+      << validate(p).message();
+
+  p = {};
   p.velocity_smoothing = std::nan("");
   EXPECT_NE(validate(p).message().find("fusion.velocity_smoothing"), std::string::npos);
 }
@@ -50,6 +59,13 @@ TEST(FusionParams, LoadsFromConfigAndNamesBadOrUnknownKeys) {
   ASSERT_FALSE(q.ok());
   EXPECT_EQ(q.status().code(), StatusCode::kInvalidArgument);
   EXPECT_NE(q.status().message().find("fusion.lane_hold_frames"), std::string::npos) << q.status().message();
+
+  auto dup = ConfigReader::from_string("fusion:\n  duplicate_max_iou: 0.5\n  duplicate_max_inside_fraction: 2\n");
+  ASSERT_TRUE(dup.ok());
+  auto d = load_fusion_params(dup->section("fusion"));
+  ASSERT_FALSE(d.ok());
+  EXPECT_NE(d.status().message().find("fusion.duplicate_max_inside_fraction"), std::string::npos)
+      << d.status().message();
 
   auto typo = ConfigReader::from_string("fusion:\n  gate_lateal: 2.0\n");
   ASSERT_TRUE(typo.ok());

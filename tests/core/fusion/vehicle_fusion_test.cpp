@@ -267,6 +267,93 @@ TEST(VehicleFusion, ACoastingTrackIsReportedForAtMostMaxCoastingFrames) {
   EXPECT_TRUE(out->vehicles.empty());
 }
 
+FusionParams with_duplicate_suppression(double max_iou, double max_inside) {
+  FusionParams p;
+  p.duplicate_max_iou = max_iou;
+  p.duplicate_max_inside_fraction = max_inside;
+  return p;
+}
+
+TEST(VehicleFusion, ASecondTrackOnTheSameVehicleIsSuppressedAndTheOlderOneKept) {
+  const camera::PinholeCamera cam;
+  track::ImageTrack older = image_track(1, box_of_vehicle(cam, 0.0, 20.0));
+  older.age_frames = 30;
+  BoxPx shifted = box_of_vehicle(cam, 0.0, 20.0);
+  shifted.left_px += 0.1 * shifted.width_px;  // IoU ~0.82 with the older box
+  track::ImageTrack younger = image_track(2, shifted);
+  younger.age_frames = 4;
+  younger.score = 0.99;  // a higher score does not outrank age
+  std::vector<TrackedObject> tracks;
+  auto out = make(with_duplicate_suppression(0.5, 1.0))->process(frame(0, {younger, older}), tracks);
+  ASSERT_TRUE(out.ok()) << out.status().to_string();
+  ASSERT_EQ(out->vehicles.size(), 1u);
+  EXPECT_EQ(out->vehicles[0].track_id, 1);
+  EXPECT_EQ(out->rejected_duplicate, 1);
+  EXPECT_EQ(tracks.size(), 1u);  // one camera-only track, of the kept vehicle
+
+  // Off by default: both reported.
+  std::vector<TrackedObject> tracks2;
+  auto off = make()->process(frame(0, {younger, older}), tracks2);
+  ASSERT_TRUE(off.ok());
+  EXPECT_EQ(off->vehicles.size(), 2u);
+  EXPECT_EQ(off->rejected_duplicate, 0);
+}
+
+TEST(VehicleFusion, APartOfAnOlderVehicleIsSuppressedButTheVehicleNextToItKept) {
+  const camera::PinholeCamera cam;
+  const BoxPx car = box_of_vehicle(cam, 0.0, 15.0);
+  track::ImageTrack whole = image_track(1, car);
+  whole.age_frames = 40;
+  // A window over the car's lower-left part (its bottom edge on the car's, 1.17 m wide on the
+  // ground: it passes the size gate): IoU with the car 0.39, 100 % inside it.
+  track::ImageTrack part = image_track(2, BoxPx{car.left_px + 2, car.top_px + 0.4 * car.height_px,
+                                                0.65 * car.width_px, 0.6 * car.height_px});
+  part.age_frames = 10;
+  // The vehicle in the next lane, side by side with the car: separate (IoU 0, nothing inside).
+  track::ImageTrack neighbour = image_track(3, box_of_vehicle(cam, kLaneWidth, 15.0));
+  neighbour.age_frames = 5;
+  ASSERT_LT(track::box_iou(part.left_px, part.top_px, part.width_px, part.height_px, car.left_px, car.top_px,
+                           car.width_px, car.height_px), 0.5);
+  std::vector<TrackedObject> tracks;
+  auto out = make(with_duplicate_suppression(0.5, 0.8))->process(frame(0, {whole, part, neighbour}), tracks);
+  ASSERT_TRUE(out.ok()) << out.status().to_string();
+  EXPECT_NE(find(*out, 1), nullptr);
+  EXPECT_EQ(find(*out, 2), nullptr);
+  EXPECT_NE(find(*out, 3), nullptr);
+  EXPECT_EQ(out->rejected_duplicate, 1) << "size " << out->rejected_by_size << " horizon " << out->rejected_above_horizon;
+
+  // The IoU rule alone does not remove the part (IoU < 0.5).
+  std::vector<TrackedObject> tracks2;
+  auto iou_only = make(with_duplicate_suppression(0.5, 1.0))->process(frame(0, {whole, part, neighbour}), tracks2);
+  ASSERT_TRUE(iou_only.ok());
+  EXPECT_EQ(iou_only->vehicles.size(), 3u);
+}
+
+TEST(VehicleFusion, ASuppressedTrackDoesNotSuppressOthersAndIsReportedWhenAlone) {
+  const camera::PinholeCamera cam;
+  // A (oldest) suppresses B; C overlaps only B, so it stays.
+  BoxPx a = box_of_vehicle(cam, 0.0, 20.0);
+  BoxPx b = a, c = a;
+  b.left_px += 0.3 * a.width_px;  // IoU(a, b) ~0.54
+  c.left_px += 0.6 * a.width_px;  // IoU(a, c) ~0.25, IoU(b, c) ~0.54
+  track::ImageTrack ta = image_track(1, a), tb = image_track(2, b), tc = image_track(3, c);
+  ta.age_frames = 30;
+  tb.age_frames = 20;
+  tc.age_frames = 10;
+  std::vector<TrackedObject> tracks;
+  auto fusion = make(with_duplicate_suppression(0.5, 1.0));
+  auto out = fusion->process(frame(0, {ta, tb, tc}), tracks);
+  ASSERT_TRUE(out.ok());
+  EXPECT_NE(find(*out, 1), nullptr);
+  EXPECT_EQ(find(*out, 2), nullptr);
+  EXPECT_NE(find(*out, 3), nullptr);
+  // Once A has ended, B is reported again.
+  std::vector<TrackedObject> tracks2;
+  auto next = fusion->process(frame(1, {tb}), tracks2);
+  ASSERT_TRUE(next.ok());
+  EXPECT_NE(find(*next, 2), nullptr);
+}
+
 TEST(VehicleFusion, TheVehicleScoreIsTheTrackScore) {
   const camera::PinholeCamera cam;
   track::ImageTrack t = image_track(1, box_of_vehicle(cam, 0, 20));

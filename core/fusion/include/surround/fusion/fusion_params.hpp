@@ -24,6 +24,16 @@ struct FusionParams {
   // detected this frame); the image tracker keeps it alive longer to re-associate it.
   int max_coasting_frames = 1000;  // [frames] in [0, 1000]
 
+  // Duplicate and part suppression (the track analogue of non-maximum suppression; the seed's
+  // Condensation mixture has the same failure of several components on one vehicle). Among the
+  // confirmed tracks that pass the gates, taken in priority order (older first: more frames of
+  // life, ties by higher track score), a track is not reported when its box overlaps an already
+  // reported track's box by IoU > duplicate_max_iou, or when more than duplicate_max_inside_fraction
+  // of its own area lies inside such a box. Suppressed tracks stay in the image tracker (they may
+  // be reported again when the other track ends). 1 disables a rule.
+  double duplicate_max_iou = 1.0;             // [-] in [0, 1]; 1 = off
+  double duplicate_max_inside_fraction = 1.0;  // [-] in [0, 1]; 1 = off
+
   // Lane-level localization (seed 5.4.3, xi of Eq. 5.9 extended to -2..2).
   double nominal_lane_width = 3.7;  // [m] in [2, 6]; lane width when only one boundary is tracked
   int max_extrapolated_lanes = 1;   // [lanes] in [0, 2]; lanes beyond the outermost tracked boundary

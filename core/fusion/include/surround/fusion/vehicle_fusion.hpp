@@ -1,7 +1,7 @@
 // Lane and vehicle integration (seed 5.4.2-5.4.3) and camera / radar-lidar fusion, one frame at a
 // time:
 //   confirmed image tracks -> horizon gate (5.4.2) -> ground placement (Eq. 5.10) -> size gate
-//   (our extension) -> lane index xi (Eq. 5.9, -2..2) held per track with hysteresis and
+//   (our extension) -> duplicate / part suppression (track NMS) -> lane index xi (Eq. 5.9, -2..2) held per track with hysteresis and
 //   renumbered on ego lane changes -> one-to-one association with PerceptionResult::tracks ->
 //   unmatched vehicles become camera-only tracks.
 //
@@ -46,6 +46,7 @@ struct FusionOutput {
   int rejected_above_horizon = 0;      // confirmed tracks dropped by the horizon gate this frame
   int rejected_by_size = 0;            // ... by the size gate
   int rejected_degenerate = 0;         // ... for a non-positive box size (a coasting prediction that collapsed)
+  int rejected_duplicate = 0;          // ... as a duplicate or part of an older reported track (duplicate_max_*)
   int fused = 0;                       // vehicles associated with a radar/lidar track
   int camera_only = 0;                 // camera-only tracks appended
 };
