@@ -97,6 +97,7 @@ int main(int argc, char** argv) {
   int width = 704, height = 480, n_frames = 100, repeat = 2, horizon = 250, max_width = 400, min_width = 24;
   int up_top = 0, up_bottom = 0;  // [px] rows of DetectOptions::upsample_region; empty = off
   double max_inside = 1.0;
+  double gate_horizon = -1;  // [px] DetectOptions::ground_gate horizon row of the resized frame; < 0 = off
   double min_detections = 0.5, max_detections = 10, scale_factor = 1.2, score_threshold = 0.0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -104,7 +105,8 @@ int main(int argc, char** argv) {
     if (a == "--help" || a == "-h") {
       std::cout << "usage: surround-bench-detect [--video FILE] [--model FILE] [--peer FILE|none] [--frames N]\n"
                    "         [--size WxH] [--repeat N] [--horizon ROW] [--max-width PX] [--scale-factor F] [--score-threshold S]\n"
-                   "         [--min-width PX] [--upsample-rows A:B] [--max-inside F] [--min-detections F] [--max-detections F]\n"
+                   "         [--min-width PX] [--upsample-rows A:B] [--max-inside F] [--ground-gate ROW]\n"
+                   "         [--min-detections F] [--max-detections F]\n"
                    "  --video FILE        default $SURROUND_DATA/udacity-clips/project_video_shadow.mp4\n"
                    "  --model FILE        default models/hog_svm_vehicle.yml ($SURROUND_MODELS overrides)\n"
                    "  --peer FILE|none    the comparison cascade, default $SURROUND_DATA/peer-haar/cars.xml\n"
@@ -120,6 +122,8 @@ int main(int argc, char** argv) {
                    "  --upsample-rows A:B [px] rows of the resized frame searched with upsampled levels\n"
                    "                      (DetectOptions::upsample_region), default off\n"
                    "  --max-inside F      DetectOptions::max_inside_fraction, default 1 = off\n"
+                   "  --ground-gate ROW   DetectOptions::ground_gate with the horizon at row ROW [px] of the\n"
+                   "                      resized frame (default physical bounds), default off\n"
                    "  --min-detections F  least mean HOG-SVM detections (p >= 0.5) per frame, default 0.5\n"
                    "  --max-detections F  most, default 10\n";
       return 0;
@@ -137,6 +141,7 @@ int main(int argc, char** argv) {
     else if (a == "--score-threshold") score_threshold = std::atof(v.c_str());
     else if (a == "--min-width") min_width = std::atoi(v.c_str());
     else if (a == "--max-inside") max_inside = std::atof(v.c_str());
+    else if (a == "--ground-gate") gate_horizon = std::atof(v.c_str());
     else if (a == "--upsample-rows") {
       if (std::sscanf(v.c_str(), "%d:%d", &up_top, &up_bottom) != 2 || up_top < 0 || up_bottom <= up_top) {
         return fail("--upsample-rows needs A:B with 0 <= A < B (e.g. 210:290)");
@@ -174,6 +179,12 @@ int main(int argc, char** argv) {
   o.min_width_px = min_width;
   o.max_inside_fraction = max_inside;
   if (up_bottom > up_top) o.upsample_region = cv::Rect(0, up_top, width, up_bottom - up_top);
+  if (gate_horizon >= 0) {
+    o.ground_gate.enabled = true;
+    o.ground_gate.horizon_row_px = gate_horizon;
+    // The default tolerance is 10 px at 720 rows; keep the same angle at this height.
+    o.ground_gate.horizon_tolerance_px = 10.0 * height / 720.0;
+  }
   if (const Status st = detect::validate(o); !st.ok()) return fail(st.message());
 
   std::printf("frames %zu of %s at %dx%d, search rows >= %d, max width %d px, step %.2f, OpenCV threads %d, cores %d\n",
@@ -182,6 +193,11 @@ int main(int argc, char** argv) {
   if (up_bottom > up_top) {
     std::printf("upsampled levels in rows %d-%d down to %d px windows, max inside fraction %.2f\n", up_top, up_bottom,
                 min_width, max_inside);
+  }
+  if (o.ground_gate.enabled) {
+    std::printf("ground gate: horizon row %.1f, tolerance %.1f px, width / (bottom - horizon) in [%.2f, %.2f]\n",
+                o.ground_gate.horizon_row_px, o.ground_gate.horizon_tolerance_px, o.ground_gate.min_width_per_row,
+                o.ground_gate.max_width_per_row);
   }
   std::printf("load average before: %s\n", load_average().c_str());
   auto ours = detect::load_detector(model);

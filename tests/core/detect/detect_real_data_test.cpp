@@ -33,7 +33,14 @@ constexpr double kMaxFpPerFrame = 0.50;
 
 // The shipped model on the 25 annotated frames of both clips (rows >= kHorizonRow, p >= kScoreThreshold).
 // Empty when the data is absent (*skip says why).
-std::vector<EvalFrame> shipped_model_frames(const DetectOptions& extra, std::string* skip) {
+// The horizon row of each clip for the ground gate [px]: the median row of the lanes' vanishing point
+// over every frame of the clip (build/bin/surround-lanes --video CLIP --verbose; docs/detection.md),
+// not the vehicle boxes.
+constexpr double kShadowHorizonRow = 418;  // [px]
+constexpr double kSmall1HorizonRow = 423;  // [px]
+
+// With ground_gate_on, extra.ground_gate is enabled with the clip's horizon row.
+std::vector<EvalFrame> shipped_model_frames(const DetectOptions& extra, std::string* skip, bool ground_gate_on = false) {
   const fs::path u = data_dir() / "udacity-clips";
   std::vector<EvalFrame> frames;
   if (!fs::is_directory(u / "gt")) {
@@ -54,6 +61,10 @@ std::vector<EvalFrame> shipped_model_frames(const DetectOptions& extra, std::str
     const Status st = for_each_video_frame((u / video).string(), listed, [&](int f, const cv::Mat& image) -> Status {
       DetectOptions o = extra;
       o.search_region = below_horizon(kHorizonRow, image.size());
+      if (ground_gate_on) {
+        o.ground_gate.enabled = true;
+        o.ground_gate.horizon_row_px = clip == "shadow" ? kShadowHorizonRow : kSmall1HorizonRow;
+      }
       o.score_threshold = kScoreThreshold;
       auto dets = (*detector)->detect(image, o);
       if (!dets.ok()) return dets.status();
@@ -97,6 +108,23 @@ TEST(ShippedHogSvmModel, ContainmentRuleDropsPartsButNoVehicle) {
   EXPECT_GE(b.true_positives, a.true_positives);
   EXPECT_LE(b.false_positives, a.false_positives - 1);
   std::cout << "with max_inside_fraction 0.7: TP " << b.true_positives << " FP " << b.false_positives << " (without: "
+            << a.true_positives << " / " << a.false_positives << ")\n";
+}
+
+// The ground gate (default bounds) on the same frames: measured 36 TP / 4 FP against 36 / 6 without
+// it (docs/detection.md: the two boxes on the road surface in front, rows 577-686, whose width is
+// 0.47-0.48 of their depth below the horizon, far too narrow for a vehicle standing there): no
+// vehicle lost, at least one false positive fewer.
+TEST(ShippedHogSvmModel, GroundGateDropsFalsePositivesButNoVehicle) {
+  std::string skip;
+  const std::vector<EvalFrame> plain = shipped_model_frames(DetectOptions{}, &skip);
+  if (!skip.empty()) GTEST_SKIP() << skip;
+  const std::vector<EvalFrame> gated = shipped_model_frames(DetectOptions{}, &skip, /*ground_gate_on=*/true);
+  const DetectionCounts a = count_frames(plain, kScoreThreshold), b = count_frames(gated, kScoreThreshold);
+  ASSERT_EQ(b.vehicles, 48);
+  EXPECT_GE(b.true_positives, a.true_positives);
+  EXPECT_LE(b.false_positives, a.false_positives - 1);
+  std::cout << "with the ground gate: TP " << b.true_positives << " FP " << b.false_positives << " (without: "
             << a.true_positives << " / " << a.false_positives << ")\n";
 }
 
