@@ -55,6 +55,9 @@ constexpr const char* kUsage =
     "                         the width replaced by the edge column, as the scan pads), default 0.25\n"
     "  --occlude-share F      share of training positives also added with the bottom 15-35 % of the\n"
     "                         rows hidden by a flat band (vehicles behind a barrier), default 0\n"
+    "  --lowres-share F       share of training positives also added at low resolution: shrunk to\n"
+    "                         40-60 % of their size and enlarged back (bilinear), as the scan's upsampled\n"
+    "                         levels see a vehicle 38-58 px wide at the 96 px window, default 0\n"
     "  --mining-rounds N      hard-negative rounds, default 3\n"
     "  --mining-step N        every N-th clip frame is a mining frame, default 1\n"
     "  --mining-gap G         mining frames are >= G frames from any annotated frame, default 3\n"
@@ -109,6 +112,7 @@ struct Options {
   bool mining_horizon_given = false;
   double mining_max_iou = 0.3;
   double occlude_share = 0.0;  // share of positives also added with the bottom hidden
+  double lowres_share = 0.0;   // share of positives also added shrunk and enlarged back
   int mining_up_top = 0, mining_up_bottom = 0;  // [px] rows of the upsampled mining band; empty = off
   int mining_min_width = 40;                    // [px]
   int small_parts_per_frame = 60;
@@ -197,6 +201,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     }
     else if (a == "--mining-min-width") r = integer(o.mining_min_width, 24, 10000);
     else if (a == "--small-parts-per-frame") r = integer(o.small_parts_per_frame, 0, 10000);
+    else if (a == "--lowres-share") { if (!is_num || num < 0 || num > 1) return fail("--lowres-share must be in [0, 1]"); o.lowres_share = num; }
     else if (a == "--occlude-share") { if (!is_num || num < 0 || num > 1) return fail("--occlude-share must be in [0, 1]"); o.occlude_share = num; }
     else if (a == "--mining-margin") { if (!is_num || num < 0) return fail("--mining-margin must be >= 0"); o.mining_margin = num; }
     else return fail("unknown flag '" + a + "' (see --help)");
@@ -412,6 +417,30 @@ void add_bottom_occluded_positives(Dataset& train, const Options& o) {
   std::cerr << "positives with the bottom hidden: " << added << "\n";
 }
 
+// Small vehicles found on the scan's upsampled levels (DetectOptions::upsample_region) are blurred
+// enlargements of a few pixels: adds a share of the training positives (after the edge-cut and
+// bottom-hidden ones, so those are drawn from too) shrunk to 40-60 % of their size (INTER_AREA)
+// and enlarged back (INTER_LINEAR, as the scan). Off (no random draw) at share 0.
+void add_low_resolution_positives(Dataset& train, const Options& o) {
+  if (o.lowres_share <= 0) return;
+  std::mt19937 rng(o.seed + 303);
+  std::uniform_real_distribution<double> u(0.0, 1.0), shrink(0.40, 0.60);
+  const std::size_t n = train.crops.size();
+  long added = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (train.labels[i] != 1 || u(rng) >= o.lowres_share) continue;
+    const cv::Mat& c = train.crops[i];
+    const double f = shrink(rng);
+    cv::Mat small, back;
+    cv::resize(c, small, cv::Size(std::max(8, static_cast<int>(c.cols * f)), std::max(8, static_cast<int>(c.rows * f))), 0, 0,
+               cv::INTER_AREA);
+    cv::resize(small, back, c.size(), 0, 0, cv::INTER_LINEAR);
+    add(train, back, 1, "low-resolution");
+    ++added;
+  }
+  std::cerr << "low-resolution positives: " << added << "\n";
+}
+
 // The drives named by --synthetic-drives: each entry is a drive directory (holds drive.json) or a
 // folder of them. Sorted by path, so the validation split does not depend on the listing order.
 Result<std::vector<std::string>> synthetic_drive_dirs(const std::vector<std::string>& entries) {
@@ -525,6 +554,7 @@ Status load_synthetic(const Options& o, const HogParams& hog, Dataset& train, Da
   if (n_pos_train == 0) return failed_precondition("no positive crop in the training drives (check --min-visible/--min-height)");
   add_truncated_positives(train, o);
   add_bottom_occluded_positives(train, o);
+  add_low_resolution_positives(train, o);
   return {};
 }
 
@@ -577,6 +607,7 @@ int main(int argc, char** argv) {
   }
   add_truncated_positives(train, o);
   add_bottom_occluded_positives(train, o);
+  add_low_resolution_positives(train, o);
   for (int i : split->validation) add(validation, crops[static_cast<std::size_t>(i)].image, crops[static_cast<std::size_t>(i)].label, "crop");
 
   // 2. Mining frames from the udacity clips: never an annotated frame, >= mining_gap away from one.
@@ -726,6 +757,7 @@ int main(int argc, char** argv) {
        << (!o.synthetic_drives.empty() ? "synthetic drive frames" : o.mining_clips ? "udacity clip frames not annotated" : "no clip")
        << "; " << train.labels.size() << " training samples, " << validation.labels.size() << " held out";
   if (o.occlude_share > 0) prov << "; bottom-hidden positives share " << o.occlude_share;
+  if (o.lowres_share > 0) prov << "; low-resolution positives share " << o.lowres_share;
   if (o.mining_up_bottom > o.mining_up_top) {
     prov << "; upsampled part-of-vehicle mining in rows " << o.mining_up_top << "-" << o.mining_up_bottom << " down to "
          << o.mining_min_width << " px windows, " << o.small_parts_per_frame << " per frame";
