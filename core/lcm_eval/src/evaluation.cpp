@@ -57,6 +57,10 @@ void SystemStats::add(const SystemStats& o) {
   not_executed += o.not_executed;
   opportunities += o.opportunities;
   missed += o.missed;
+  robust_opportunities += o.robust_opportunities;
+  robust_missed += o.robust_missed;
+  unsafe_entering += o.unsafe_entering;
+  unsafe_entering_later += o.unsafe_entering_later;
   accelerations.insert(accelerations.end(), o.accelerations.begin(), o.accelerations.end());
 }
 
@@ -143,13 +147,21 @@ sim::ObjectSensorParams front_corner_radar(bool left) {
   return p;
 }
 
+struct OracleVerdict {
+  bool safe = false;    // the oracle: some grid manoeuvre legal and safe
+  bool robust = false;  // ... and robust_safe (ego-lane leader and follower judged in the target lane)
+};
+
 // Oracle: some grid manoeuvre, legal and safe on ground truth. Forks share the preparation of
-// each acceleration across the timings.
-bool oracle_finds_safe(const sim::Simulator& sim, Side side, const EvalParams& params) {
+// each acceleration across the timings. The search goes on past a safe manoeuvre until a robust
+// one is found (robust implies safe, so robust <= safe).
+OracleVerdict oracle_finds_safe(const sim::Simulator& sim, Side side, const EvalParams& params) {
+  OracleVerdict verdict;
   // Only where a change may be started now (the target lane exists, does not end, and the boundary
   // is dashed here): the rule that a solid boundary blocks until it turns dashed holds for
   // the oracle as for the system and the baselines.
-  if (!target_lane_open(sim.world(), side)) return false;
+  if (!target_lane_open(sim.world(), side)) return verdict;
+  const std::vector<std::int32_t> neighbours = ego_lane_neighbours(sim.world());
   std::vector<double> timings = params.oracle_timings;
   std::sort(timings.begin(), timings.end());
   for (double a : params.oracle_accelerations) {
@@ -166,11 +178,49 @@ bool oracle_finds_safe(const sim::Simulator& sim, Side side, const EvalParams& p
       t_done = t;
       if (collision) break;
       sim::Simulator change = prep;
-      const ManoeuvreOutcome o = execute_lane_change(change, side, params.safety);
-      if (o.safe() && o.legal) return true;
+      const ManoeuvreOutcome o = execute_lane_change(change, side, params.safety, false, neighbours);
+      if (o.safe() && o.legal) verdict.safe = true;
+      if (o.robust_safe() && o.legal) {
+        verdict.robust = true;
+        return verdict;
+      }
     }
   }
-  return false;
+  return verdict;
+}
+
+// Where the vehicle that gave an unsafe recommendation its worst RSS margin was at the decision:
+// 0 in the target lane; 1 changing into it (the simulator counts a changing vehicle in its target
+// lane from the change's first step, while its side is still in its old lane); 2 elsewhere, and
+// it began its change into the target lane after the decision (found by replaying the manoeuvre
+// in a fork as execute_manoeuvre runs it); 3 elsewhere, and it did not enter (not expected).
+int entry_of_worst_vehicle(const sim::Simulator& sim, const Manoeuvre& m, const ManoeuvreOutcome& o,
+                           const SafetyParams& safety) {
+  const sim::World& w = sim.world();
+  const int target = w.ego().lane + (m.side == Side::kLeft ? -1 : 1);
+  auto find = [&](const sim::World& world) -> const sim::Vehicle* {
+    for (const sim::Vehicle& v : world.vehicles) {
+      if (v.id == o.worst_vehicle) return &v;
+    }
+    return nullptr;
+  };
+  const sim::Vehicle* now = find(w);
+  if (!now) return 3;
+  if (now->occupies(target)) return now->lane_change && now->lane_change->to_lane == target ? 1 : 0;
+  sim::Simulator fork = sim;
+  fork.set_ego_override(sim::EgoCommand{m.acceleration, sim::LaneChangeRequest::kNone});
+  const int prep = static_cast<int>(std::lround(m.timing / sim.config().step));
+  const int change = static_cast<int>(std::ceil(safety.max_change_time / sim.config().step)) + 1;
+  for (int k = 0; k < prep + change; ++k) {
+    if (k == prep) {
+      fork.set_ego_override(sim::EgoCommand{std::nullopt, m.side == Side::kLeft ? sim::LaneChangeRequest::kLeft
+                                                                                : sim::LaneChangeRequest::kRight});
+    }
+    fork.step();
+    const sim::Vehicle* v = find(fork.world());
+    if (v && v->occupies(target)) return 2;
+  }
+  return 3;
 }
 
 // Diagnostics (SURROUND_LCM_EVAL_LOG_UNSAFE set): one unsafe recommendation with the ground truth
@@ -306,18 +356,36 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
         const Manoeuvre m{side, rec.acceleration, rec.timing};
         const ManoeuvreOutcome& o = cache.get(m);
         count(result.lcm, m, o);
+        if (o.unsafe() && o.worst_vehicle >= 0) {
+          const int entry = entry_of_worst_vehicle(sim, m, o, params.safety);
+          if (entry == 1 || entry == 2) ++result.lcm.unsafe_entering;
+          if (entry == 2) ++result.lcm.unsafe_entering_later;
+          if (log_unsafe) {
+            std::fprintf(stderr, "UNSAFE-ENTRY %d (0 in the target lane, 1 changing into it, 2 changed in later, 3 other)\n",
+                         entry);
+          }
+        }
         if (o.unsafe() && log_unsafe) log_unsafe_case(preset_name, seed, sim, m, o, tracks, *map);
       }
       const Manoeuvre now_change{side, 0.0, 0.0};
       if (mobil_valid) count(result.mobil, now_change, cache.get(now_change));
       if (gap_valid) count(result.time_gap, now_change, cache.get(now_change));
-      if (oracle_step && oracle_finds_safe(sim, side, params)) {
+      const OracleVerdict oracle = oracle_step ? oracle_finds_safe(sim, side, params) : OracleVerdict{};
+      if (oracle.safe) {
         ++result.lcm.opportunities;
         ++result.mobil.opportunities;
         ++result.time_gap.opportunities;
         if (!lcm_valid) ++result.lcm.missed;
         if (!mobil_valid) ++result.mobil.missed;
         if (!gap_valid) ++result.time_gap.missed;
+      }
+      if (oracle.robust) {
+        ++result.lcm.robust_opportunities;
+        ++result.mobil.robust_opportunities;
+        ++result.time_gap.robust_opportunities;
+        if (!lcm_valid) ++result.lcm.robust_missed;
+        if (!mobil_valid) ++result.mobil.robust_missed;
+        if (!gap_valid) ++result.time_gap.robust_missed;
       }
     }
   }

@@ -28,13 +28,16 @@ bool ego_collides(const sim::World& world) {
 
 namespace {
 
-// gap - d_min to the nearest-in-RSS-terms vehicle in `lane`; +inf with none.
-double rss_margin(const sim::World& world, int lane, const RssParams& rss, int* worst = nullptr) {
+// gap - d_min to the nearest-in-RSS-terms vehicle in `lane` (and, with `extra`, the vehicles with
+// those ids wherever they are); +inf with none.
+double rss_margin(const sim::World& world, int lane, const RssParams& rss, int* worst = nullptr,
+                  const std::vector<std::int32_t>* extra = nullptr) {
   const sim::Vehicle& ego = world.ego();
   double margin = 1e9;
   for (std::size_t i = 1; i < world.vehicles.size(); ++i) {
     const sim::Vehicle& v = world.vehicles[i];
-    if (!v.occupies(lane)) continue;
+    const bool listed = extra && std::find(extra->begin(), extra->end(), v.id) != extra->end();
+    if (!v.occupies(lane) && !listed) continue;
     const bool ahead = v.station >= ego.station;
     const double d_min = ahead ? rss_min_safe_distance(ego.speed, v.speed, rss) : rss_min_safe_distance(v.speed, ego.speed, rss);
     const double m = longitudinal_gap(ego, v) - d_min;
@@ -48,7 +51,27 @@ double rss_margin(const sim::World& world, int lane, const RssParams& rss, int* 
 
 }  // namespace
 
-ManoeuvreOutcome execute_lane_change(sim::Simulator& sim, Side side, const SafetyParams& params, bool collision_so_far) {
+std::vector<std::int32_t> ego_lane_neighbours(const sim::World& world) {
+  const sim::Vehicle& ego = world.ego();
+  const sim::Vehicle* ahead = nullptr;
+  const sim::Vehicle* behind = nullptr;
+  for (std::size_t i = 1; i < world.vehicles.size(); ++i) {
+    const sim::Vehicle& v = world.vehicles[i];
+    if (!v.occupies(ego.lane)) continue;
+    if (v.station >= ego.station) {
+      if (!ahead || v.station < ahead->station) ahead = &v;
+    } else if (!behind || v.station > behind->station) {
+      behind = &v;
+    }
+  }
+  std::vector<std::int32_t> ids;
+  if (ahead) ids.push_back(ahead->id);
+  if (behind) ids.push_back(behind->id);
+  return ids;
+}
+
+ManoeuvreOutcome execute_lane_change(sim::Simulator& sim, Side side, const SafetyParams& params, bool collision_so_far,
+                                     const std::vector<std::int32_t>& also_in_target) {
   ManoeuvreOutcome out;
   out.collision = collision_so_far;
   const int direction = side == Side::kLeft ? -1 : +1;
@@ -73,13 +96,17 @@ ManoeuvreOutcome execute_lane_change(sim::Simulator& sim, Side side, const Safet
       out.worst_time = (k + 1) * sim.config().step;
     }
     if (margin < 0.0) out.rss_violation = true;
+    if (out.rss_violation || (!also_in_target.empty() && rss_margin(w, target, params.rss, nullptr, &also_in_target) < 0.0)) {
+      out.robust_rss_violation = true;
+    }
     if (out.unsafe() || !w.ego().lane_change) break;  // verdict reached, or the change is complete
     sim.step();
   }
   return out;
 }
 
-ManoeuvreOutcome execute_manoeuvre(sim::Simulator& sim, const Manoeuvre& m, const SafetyParams& params) {
+ManoeuvreOutcome execute_manoeuvre(sim::Simulator& sim, const Manoeuvre& m, const SafetyParams& params,
+                                   const std::vector<std::int32_t>& also_in_target) {
   sim.set_ego_override(sim::EgoCommand{m.acceleration, sim::LaneChangeRequest::kNone});
   const int steps = static_cast<int>(std::lround(m.timing / sim.config().step));
   bool collision = false;
@@ -93,7 +120,7 @@ ManoeuvreOutcome execute_manoeuvre(sim::Simulator& sim, const Manoeuvre& m, cons
     out.executed = true;
     return out;
   }
-  return execute_lane_change(sim, m.side, params);
+  return execute_lane_change(sim, m.side, params, false, also_in_target);
 }
 
 }  // namespace surround::lcm_eval

@@ -18,12 +18,21 @@ TEST(Evaluation, OneScenarioRunReportsEveryKey) {
     EXPECT_LE(c.lcm.unsafe, c.lcm.recommendations);
     EXPECT_LE(c.lcm.missed, c.lcm.opportunities);
     EXPECT_EQ(c.lcm.opportunities, c.time_gap.opportunities);  // one oracle for all
+    // The fairer oracle counts a subset of the opportunities.
+    EXPECT_LE(c.lcm.robust_opportunities, c.lcm.opportunities);
+    EXPECT_LE(c.lcm.robust_missed, c.lcm.robust_opportunities);
+    EXPECT_LE(c.lcm.robust_missed, c.lcm.missed);
+    EXPECT_EQ(c.lcm.robust_opportunities, c.mobil.robust_opportunities);
+    EXPECT_LE(c.lcm.unsafe_entering_later, c.lcm.unsafe_entering);
+    EXPECT_LE(c.lcm.unsafe_entering, c.lcm.unsafe);
   }
   const std::string json = to_json(*result, 1, 11, params);
   for (const char* key : {"\"lanes\": \"ground_truth\"", "\"merge\"", "\"urban\"", "\"recommendations\"", "\"unsafe\"",
                           "\"opportunities\"", "\"missed\"", "\"mean_abs_accel\"", "\"pct_accel\"", "\"pct_decel\"",
                           "\"pct_constant\"", "\"segment_length_m_mean\"", "\"ego_speed_mean\"", "\"ego_speed_std\"",
-                          "\"ego_accel_mean\"", "\"ego_accel_std\"", "\"baselines\"", "\"mobil\"", "\"time_gap\""}) {
+                          "\"ego_accel_mean\"", "\"ego_accel_std\"", "\"baselines\"", "\"mobil\"", "\"time_gap\"",
+                          "\"robust_opportunities\"", "\"robust_missed\"", "\"robust_missed_pct\"",
+                          "\"unsafe_entering\"", "\"unsafe_entering_later\""}) {
     EXPECT_NE(json.find(key), std::string::npos) << key;
   }
 }

@@ -80,6 +80,57 @@ TEST(ExecuteManoeuvre, ChangeOnAnEmptyRoadIsSafe) {
   }
 }
 
+TEST(ExecuteManoeuvre, JudgingMoreVehiclesInTheTargetLaneOnlyRemovesSafeOutcomes) {
+  // A seeded urban drive at the evaluation's density; every 0.5 s both sides' change now and after
+  // 2 s at -1 m/s^2, judged as usual and with the ego lane's leader and follower as target-lane
+  // vehicles (the fairer oracle's question).
+  auto config = sim::preset("urban", 5).value();
+  config.traffic.density *= 0.35;
+  config.ego.autonomous_lane_changes = false;
+  config.ego.start_lane = 1;
+  sim::Simulator sim = sim::Simulator::create(config).value();
+  int safe = 0, robust = 0;
+  for (int k = 0; k < 900; ++k) {
+    sim.step();
+    if (k % 5 != 0 || sim.world().ego().lane_change) continue;
+    const sim::World& w = sim.world();
+    const std::vector<std::int32_t> ids = ego_lane_neighbours(w);
+    // The nearest ego-lane vehicles ahead and behind: nothing in the ego lane is nearer.
+    for (std::int32_t id : ids) {
+      const sim::Vehicle* n = nullptr;
+      for (const sim::Vehicle& v : w.vehicles) {
+        if (v.id == id) n = &v;
+      }
+      ASSERT_NE(n, nullptr);
+      ASSERT_TRUE(n->occupies(w.ego().lane));
+      const bool ahead = n->station >= w.ego().station;
+      for (std::size_t i = 1; i < w.vehicles.size(); ++i) {
+        const sim::Vehicle& v = w.vehicles[i];
+        if (!v.occupies(w.ego().lane) || (v.station >= w.ego().station) != ahead) continue;
+        EXPECT_GE(std::abs(v.station - w.ego().station), std::abs(n->station - w.ego().station));
+      }
+    }
+    for (const Side side : {Side::kLeft, Side::kRight}) {
+      for (const Manoeuvre m : {Manoeuvre{side, 0.0, 0.0}, Manoeuvre{side, -1.0, 2.0}}) {
+        sim::Simulator a = sim, b = sim;
+        const ManoeuvreOutcome plain = execute_manoeuvre(a, m, SafetyParams{});
+        const ManoeuvreOutcome with = execute_manoeuvre(b, m, SafetyParams{}, ids);
+        // The same run (the list only adds a judgement): the plain verdict is unchanged.
+        EXPECT_EQ(plain.safe(), with.safe());
+        EXPECT_EQ(plain.min_rss_margin, with.min_rss_margin);
+        EXPECT_EQ(plain.robust_rss_violation, plain.rss_violation);  // empty list: nothing more
+        if (with.robust_safe()) {
+          EXPECT_TRUE(with.safe());
+        }
+        safe += with.safe();
+        robust += with.robust_safe();
+      }
+    }
+  }
+  EXPECT_GT(robust, 0);     // the drive has robustly safe changes ...
+  EXPECT_LT(robust, safe);  // ... and safe ones that a neighbour changing along would make unsafe
+}
+
 TEST(ExecuteManoeuvre, RefusedWhenThereIsNoLane) {
   auto config = sim::preset("free-flow", 5).value();
   config.traffic.density = 0.0;

@@ -52,6 +52,18 @@ struct SystemStats {
   std::int64_t not_executed = 0;     // the target lane did not exist when the change was commanded
   std::int64_t opportunities = 0;    // oracle steps x side with a safe manoeuvre
   std::int64_t missed = 0;           // of those, the system said invalid
+  // The fairer oracle beside the issue's: an opportunity only if some grid manoeuvre is also safe
+  // with the ego lane's leader and follower (at the decision) judged as target-lane vehicles
+  // (ManoeuvreOutcome::robust_safe). robust_opportunities <= opportunities.
+  std::int64_t robust_opportunities = 0;
+  std::int64_t robust_missed = 0;    // of those, the system said invalid
+  // Unsafe recommendations whose worst vehicle (min RSS margin) was entering the target lane: by a
+  // change under way at the decision (ground truth already counts it in the target lane) or begun
+  // after it; unsafe_entering_later: the latter only (the simulator's drivers keep the lane centre
+  // until they change, so at the decision there was no lateral precursor to see).
+  // Recommender only (0 for the baselines).
+  std::int64_t unsafe_entering = 0;
+  std::int64_t unsafe_entering_later = 0;
   std::vector<double> accelerations; // [m/s^2] of every recommendation
   void add(const SystemStats& other);
 };

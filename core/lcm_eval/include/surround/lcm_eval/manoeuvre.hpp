@@ -5,6 +5,9 @@
 //   if (o.unsafe()) ...
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "surround/common/perception_result.hpp"
 #include "surround/sim/simulator.hpp"
 
@@ -44,18 +47,31 @@ struct ManoeuvreOutcome {
   double min_rss_margin = 1e9; // [m] min over the change of gap - d_min (negative = violation)
   int worst_vehicle = -1;      // sim id of the vehicle that gave min_rss_margin (-1: none)
   double worst_time = 0.0;     // [s] after the change was commanded
+  // The fairer oracle's question: with the vehicles of `also_in_target` (the ego lane's leader and
+  // follower at the decision, which may change with the ego) judged as target-lane vehicles too, a
+  // gap fell below rss_min_safe_distance. Implies nothing about rss_violation (those are judged as usual).
+  bool robust_rss_violation = false;
   bool unsafe() const { return collision || rss_violation; }
   bool safe() const { return executed && !unsafe(); }
+  bool robust_safe() const { return safe() && !robust_rss_violation; }
 };
 
 // Runs the manoeuvre on `sim` (modified; pass a copy) and judges it on ground truth. Requires the
 // ego not to be mid lane change.
-ManoeuvreOutcome execute_manoeuvre(sim::Simulator& sim, const Manoeuvre& manoeuvre, const SafetyParams& params);
+// `also_in_target`: sim ids of vehicles also RSS-judged as if in the target lane, for
+// robust_rss_violation (empty: robust_rss_violation = rss_violation's RSS part only).
+ManoeuvreOutcome execute_manoeuvre(sim::Simulator& sim, const Manoeuvre& manoeuvre, const SafetyParams& params,
+                                   const std::vector<std::int32_t>& also_in_target = {});
 
 // The second half only: command the lane change now and follow it. `collision_so_far` carries the
 // preparation's result.
 ManoeuvreOutcome execute_lane_change(sim::Simulator& sim, Side side, const SafetyParams& params,
-                                     bool collision_so_far = false);
+                                     bool collision_so_far = false,
+                                     const std::vector<std::int32_t>& also_in_target = {});
+
+// The ego lane's nearest vehicles ahead and behind (ground truth, sim ids; none: absent), the ones
+// the robust judgement treats as possibly changing with the ego.
+std::vector<std::int32_t> ego_lane_neighbours(const sim::World& world);
 
 // Whether the ego's box overlaps any other vehicle's (road coordinates).
 bool ego_collides(const sim::World& world);
