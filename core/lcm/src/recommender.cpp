@@ -25,6 +25,7 @@ struct DirectionInput {
   const ManeuverContext* context = nullptr;
   const std::vector<LaneVehicle>* ego_lane = nullptr;
   const std::vector<LaneVehicle>* target_lane = nullptr;
+  const std::vector<LaneVehicle>* beyond_lane = nullptr;  // the lane past the target lane, or null
   const std::array<LaneVehicle, 2>* unseen = nullptr;  // assumed vehicles at the sensors' reach (RSS only)
   int target_lane_index = 0;  // -1 left, +1 right
   int direction = 1;          // +1 forward, -1 rearward
@@ -169,6 +170,21 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
         if (v.offset >= 0.0 && (!leader || v.offset < leader->offset)) leader = &v;
       }
       if (leader) check(*leader);
+    }
+    // Vehicles of the lane beyond may change into the target lane from the other side: its nearest
+    // ones ahead and behind are checked as if there.
+    if (p.rss_beyond_lane_may_enter && in.beyond_lane) {
+      const LaneVehicle* ahead = nullptr;
+      const LaneVehicle* behind = nullptr;
+      for (const LaneVehicle& v : *in.beyond_lane) {
+        if (v.offset >= 0.0) {
+          if (!ahead || v.offset < ahead->offset) ahead = &v;
+        } else if (!behind || v.offset > behind->offset) {
+          behind = &v;
+        }
+      }
+      if (ahead) check(*ahead);
+      if (behind) check(*behind);
     }
     if (in.unseen) {
       for (const LaneVehicle& v : *in.unseen) {
@@ -368,6 +384,7 @@ std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double e
     in.ego_lane = m >= 0 ? &by_lane[m] : &kNone;
     in.target_lane = sp.lane_exists ? &by_lane[target_lane + m] : &kNone;
     in.target_lane_index = target_lane;
+    in.beyond_lane = sp.lane_exists && std::abs(2 * target_lane) <= m ? &by_lane[2 * target_lane + m] : nullptr;
     in.unseen = &unseen;
     in.ego_speed = ego_speed;
     in.direction = 1;

@@ -484,6 +484,22 @@ TEST(Recommender, AnEgoLaneFollowerDriftingTowardTheTargetLaneIsCheckedThere) {
   EXPECT_TRUE(drifting[1].forward.cells[1][0].feasible) << describe(drifting[1].forward);  // away from the right
 }
 
+TEST(Recommender, TheLaneBeyondTheTargetIsCheckedWhenItsVehiclesMayEnterIt) {
+  // A car two lanes right, 40 m behind at the ego's 20 m/s, driving straight: not a right-lane
+  // vehicle, unless the rule says the lane beyond may change into the target lane (RSS ~60 m).
+  Scene scene;
+  scene.ego_speed = 20.0;
+  LcmParams p = nominal();
+  scene.objects = {make_car(1, 7.4, p.ego_centre_z - 40.0, 20.0)};
+  const dpdm::DrivabilityMap map = settled_map(scene);
+  const auto off = plan_maneuvers(map, 20.0, p);
+  p.rss_beyond_lane_may_enter = true;
+  const auto on = plan_maneuvers(map, 20.0, p);
+  EXPECT_TRUE(off[1].forward.cells[1][0].feasible) << describe(off[1].forward);
+  EXPECT_FALSE(on[1].forward.cells[1][0].feasible) << describe(on[1].forward);
+  EXPECT_TRUE(on[0].forward.cells[1][0].feasible) << describe(on[0].forward);  // nothing beyond the left lane
+}
+
 TEST(Recommender, AMirroredSceneWithDriftingCarsGivesMirroredRecommendations) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);

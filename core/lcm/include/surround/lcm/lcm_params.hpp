@@ -50,6 +50,10 @@ struct LcmParams {
   // against the ego lane's leader too, as if in the target lane (it may change lanes meanwhile).
   bool rss_leader_may_change = false;
   double rss_leader_change_above = 0.0;  // [m/s^2]
+  // The nearest vehicles ahead and behind in the lane beyond the target lane are checked too, as if
+  // in the target lane (they may change into it from the other side during the manoeuvre: the
+  // simulator's drivers do so without a lateral precursor, docs/lcm_eval.md).
+  bool rss_beyond_lane_may_enter = false;
   // [m/s] speeding up during the change, the ego stays below its speed before or after the
   // preparation (the higher) plus this. The default, 50, leaves it uncapped: 2 m/s made every
   // held-out free-flow recommendation of surround-eval-lcm unsafe (docs/lcm_eval.md).
