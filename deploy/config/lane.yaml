@@ -39,6 +39,10 @@ lane:
     max_coast: 1.5             # [s] a boundary unseen for longer is dropped, range [0, 60]
     min_lane_width: 2.4        # [m] range [1, 10]
     max_lane_width: 5.0        # [m] range [1, 10]; must exceed min_lane_width
+    min_tracked_lane_width: 0.5  # [m] a tracked outer lane may taper (on-ramp end) down to this, range [0.05, 10];
+                               # <= min_lane_width (the narrowest a new lane may start at)
+    max_taper: 0.1             # [m/m] an outer lane's width may change by this per metre along the road (design
+                               # tapers are 1:15-1:70), range [0, 1]
     prior_lane_width: 3.6      # [m] assumed when only one ego boundary is seen; within [min, max]
     lane_change_margin: 0.15   # [m] a boundary this far past the camera re-indexes the lanes, range [0, 2]
   # Marking type from the response profile along each boundary
@@ -52,6 +56,11 @@ lane:
     solid_min_run: 8.0         # [m] a painted run this long reads solid even below solid_coverage (a vehicle
                                # hides the rest; dashes are 3-6 m), range [0.5, 150]
     smoothing: 0.2             # weight of one frame in the temporal vote, range [0.01, 1]
+    # Samples outside the image / IPM or under a vehicle box are unknown, neither paint nor gap
+    min_observed_length: 8.0   # [m] a frame observing less of the boundary keeps the filtered type, range [0, 150]
+    min_gap_length: 2.0        # [m] seen bare road this long is a dash gap (shorter: worn paint), range [0.1, 50]
+    unseen_support: 0.5        # [-] confidence support of an unfitted frame whose predicted boundary still runs over
+                               # >= fit.min_length of paint (between dashes), range [0, 1]
   # Without a calibration file: a default camera pitched/yawed to the estimated vanishing point
   calibration:
     default_height: 1.3        # [m] camera height, range [0.2, 10]

@@ -37,6 +37,8 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   track.read("max_coast", p.track.max_coast, 0.0, 60.0);
   track.read("min_lane_width", p.track.min_lane_width, 1.0, 10.0);
   track.read("max_lane_width", p.track.max_lane_width, 1.0, 10.0);
+  track.read("min_tracked_lane_width", p.track.min_tracked_lane_width, 0.05, 10.0);
+  track.read("max_taper", p.track.max_taper, 0.0, 1.0);
   track.read("prior_lane_width", p.track.prior_lane_width, 1.0, 10.0);
   track.read("lane_change_margin", p.track.lane_change_margin, 0.0, 2.0);
   ConfigReader marking = section.section("marking");
@@ -48,6 +50,9 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   marking.read("max_dot_gap", p.marking.max_dot_gap, 0.1, 20.0);
   marking.read("solid_min_run", p.marking.solid_min_run, 0.5, 150.0);
   marking.read("smoothing", p.marking.smoothing, 0.01, 1.0);
+  marking.read("min_observed_length", p.marking.min_observed_length, 0.0, 150.0);
+  marking.read("min_gap_length", p.marking.min_gap_length, 0.1, 50.0);
+  marking.read("unseen_support", p.marking.unseen_support, 0.0, 1.0);
   ConfigReader cal = section.section("calibration");
   cal.read("default_height", p.calibration.default_height, 0.2, 10.0);
   cal.read("default_focal_ratio", p.calibration.default_focal_ratio, 0.1, 10.0);
@@ -67,6 +72,9 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
     if (p.ipm.z_max <= p.ipm.z_min) section.fail("ipm.z_max", "must exceed ipm.z_min");
     if (p.track.max_lane_width <= p.track.min_lane_width) {
       section.fail("track.max_lane_width", "must exceed track.min_lane_width");
+    }
+    if (p.track.min_tracked_lane_width > p.track.min_lane_width) {
+      section.fail("track.min_tracked_lane_width", "must not exceed track.min_lane_width");
     }
     if (p.track.prior_lane_width < p.track.min_lane_width || p.track.prior_lane_width > p.track.max_lane_width) {
       section.fail("track.prior_lane_width", "must lie within [track.min_lane_width, track.max_lane_width]");

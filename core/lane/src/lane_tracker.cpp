@@ -48,6 +48,12 @@ struct OuterBoundary {
   double d = 3.6;         // [m] adjacent lane width at z = 0
   double e = 0.0;         // [-] its change per metre
   double var_d = 0.25;    // [m^2]
+  double var_e = 0.0025;  // [-] scatter of the measured e about the filtered one (low-passed squared innovation)
+  // The width's change per metre travelled used to predict d: a narrowing (e < 0: the lane tapers onto the ego
+  // boundary, which only a track can follow below track.min_lane_width) that stands out of its own scatter.
+  // Else 0: a widening lane stays wider than a new lane and is re-found by the search, and a slope pulled
+  // about by vehicles' edges must not carry d away.
+  double taper() const { return e < -2.0 * std::sqrt(var_e) ? e : 0.0; }
 };
 
 struct SlotState {
@@ -91,7 +97,7 @@ class LaneTrackerImpl final : public LaneTracker {
   void track_ego(double now);
   void track_outer(double now);
   void check_lane_change(LaneFrameOutput& out);
-  void classify_markings();
+  void classify_markings(const VehicleMask& mask);
   void refine_vanishing_point();
   void add_vanishing_point(const Eigen::Vector2d& vp);
   void add_lane_width();
@@ -473,7 +479,6 @@ void LaneTrackerImpl::track_outer(double now) {
     const double sign = side == 0 ? -1.0 : 1.0;  // outward
     OuterBoundary& ob = outer_[side];
     SlotState& st = slots_[slot];
-    st.seen_this_frame = false;
     st.fit = BoundaryFit{};
     // Inner boundary must be tracked (seen recently) for its neighbour to be searched.
     if (!alive(inner, now)) {
@@ -481,12 +486,20 @@ void LaneTrackerImpl::track_outer(double now) {
       continue;
     }
     std::vector<MarkingPoint> pts;
+    const double travelled = speed_ * dt_;  // [m]
     if (ob.active) {
+      // The lane's width changes along the road by e per metre: after `travelled`, d is d + e travelled.
+      ob.d += ob.taper() * travelled;
       const double gate = std::clamp(0.3 + 2.0 * std::sqrt(ob.var_d), 0.3, 1.0);
       for (const Candidate& c : cands_) {
         const double pred = slot_x(slot, c.z);
         const double inner_x = slot_x(inner, c.z);
-        if (std::abs(c.x - pred) < gate && sign * (c.x - inner_x) > 1.5) pts.push_back({c.x, c.z, c.w, 0});
+        // Nearer the predicted outer line than the inner one (a tapering lane brings them close).
+        const double out = sign * (c.x - inner_x);
+        if (std::abs(c.x - pred) < gate && out > 0.5 * p_.track.min_tracked_lane_width &&
+            std::abs(c.x - pred) < std::abs(c.x - inner_x)) {
+          pts.push_back({c.x, c.z, c.w, 0});
+        }
       }
     } else {
       // Search: histogram of the outward distance from the inner boundary.
@@ -520,7 +533,12 @@ void LaneTrackerImpl::track_outer(double now) {
     const BoundaryFit inner_model = slot_fit_model(inner);
     const double d_meas = sign * (bf.a - inner_model.a);
     const double e_meas = sign * (bf.b - inner_model.b);
-    if (d_meas < p_.track.min_lane_width || d_meas > p_.track.max_lane_width || std::abs(e_meas) > 0.1) continue;
+    if (d_meas > p_.track.max_lane_width || std::abs(e_meas) > p_.track.max_taper) continue;
+    if (d_meas < p_.track.min_lane_width) {
+      // Narrower than a new lane may be: only a tracked lane that narrows smoothly (a taper) keeps it.
+      if (!ob.active || d_meas < p_.track.min_tracked_lane_width) continue;
+      if (d_meas < ob.d - p_.track.max_taper * travelled - 2.0 * std::sqrt(ob.var_d)) continue;  // not smooth
+    }
     const bool slope_seen = bf.z_max - bf.z_min >= kMinSlopeSpan;
     if (!ob.active) {
       // A short first piece says where the boundary is, not its slope: parallel to the inner one.
@@ -537,6 +555,7 @@ void LaneTrackerImpl::track_outer(double now) {
       const double k = ob.var_d / (ob.var_d + r);
       if (slope_seen) {
         ob.d += k * (d_meas - ob.d);
+        ob.var_e = 0.9 * ob.var_e + 0.1 * (e_meas - ob.e) * (e_meas - ob.e);
         ob.e += 0.3 * (e_meas - ob.e);
       } else {
         const double z_c = 0.5 * (bf.z_min + bf.z_max);
@@ -603,38 +622,64 @@ void LaneTrackerImpl::check_lane_change(LaneFrameOutput& out) {
   P(kSlopeRight, kSlopeRight) += 1e-4;
 }
 
-void LaneTrackerImpl::classify_markings() {
+// The marking pattern along each tracked boundary (z_min .. marking.z_max of the IPM). A sample outside the
+// image or the IPM, or whose image point lies in a vehicle box given this frame, is unknown (not a gap):
+// see marking_classifier.hpp. A frame whose observed evidence cannot tell keeps the filtered type.
+void LaneTrackerImpl::classify_markings(const VehicleMask& mask) {
   const int r_far = std::max(0, static_cast<int>(std::lround(mapper_->row_of_z(p_.marking.z_max))));
   const int r_near = ridge_.rows - 1;
   const int half = std::max(1, static_cast<int>(std::lround(0.1 / p_.ipm.resolution_x)));
+  const cv::Mat& valid = mapper_->valid_mask();
   std::vector<float> profile;
+  std::vector<std::uint8_t> observed;
   for (int s = 0; s < kSlots; ++s) {
     SlotState& st = slots_[s];
     const bool tracked = (s == kLeft || s == kRight) ? kf_.initialised() : outer_[s == kLeftLeft ? 0 : 1].active;
     if (!tracked) continue;
     profile.clear();
-    const cv::Mat& valid = mapper_->valid_mask();
+    observed.clear();
     for (int j = r_far; j <= r_near; ++j) {
       const double z = mapper_->z_of_row(j);
-      const int c = static_cast<int>(std::lround(mapper_->col_of_x(slot_x(s, z))));
-      if (c - half < 0 || c + half >= ridge_.cols || !valid.at<std::uint8_t>(j, c)) continue;
-      const float* r = ridge_.ptr<float>(j);
+      const double x = slot_x(s, z);
+      const int c = static_cast<int>(std::lround(mapper_->col_of_x(x)));
+      bool seen = c - half >= 0 && c + half < ridge_.cols && valid.at<std::uint8_t>(j, c);
+      if (seen && !mask.empty()) {
+        const std::optional<Eigen::Vector2d> uv = mapper_->image_of_ground(x, z);  // Eq. 5.7
+        seen = uv && !mask.covers_pixel(*uv);
+      }
       float m = 0;
-      for (int i = c - half; i <= c + half; ++i) m = std::max(m, r[i]);
+      if (seen) {
+        const float* r = ridge_.ptr<float>(j);
+        for (int i = c - half; i <= c + half; ++i) m = std::max(m, r[i]);
+      }
       profile.push_back(m);
+      observed.push_back(seen ? 1 : 0);
     }
-    if (profile.size() < 10) continue;
-    const MarkingProfileFeatures f = marking_features(profile, p_.ipm.resolution_z, p_.marking, p_.filter.min_ridge_response);
-    const MarkingType vote = classify_marking(f, p_.marking, p_.filter.min_ridge_response);
-    st.marking.update(vote, p_.marking.smoothing);
-    // Confidence: low-pass of this frame's support (painted share and fit length).
-    double q = 0;
+    // Rows run far to near; the classifier reads the profile in either order alike.
+    const MarkingProfileFeatures f =
+        marking_features(profile, observed, p_.ipm.resolution_z, p_.marking, p_.filter.min_ridge_response);
+    if (f.observed_length <= 0) continue;
+    if (auto vote = vote_marking(f, p_.marking, p_.filter.min_ridge_response)) {
+      st.marking.update(*vote, p_.marking.smoothing);
+    } else if (!st.marking.started()) {
+      st.marking.update(classify_marking(f, p_.marking, p_.filter.min_ridge_response), p_.marking.smoothing);
+    }
+    // Confidence: low-pass of this frame's support (painted share and fit length). Without a fit, a predicted
+    // boundary that still runs over a painted run as long as a fit needs (between dashes) keeps some support,
+    // and a frame that could see only part of it (out of the image, under vehicles) weighs only that share:
+    // what was not observable is no evidence that the boundary is gone (track.max_coast still ends it).
+    double q = 0, weight = 0.3;
     if (st.seen_this_frame) {
       const double span = (p_.ipm.z_max - p_.ipm.z_min);
       const double len = std::clamp((st.fit.z_max - st.fit.z_min) / (0.5 * span), 0.0, 1.0);
       q = std::clamp(0.5 + 0.5 * len + f.coverage, 0.0, 1.0);
+    } else {
+      if (f.peak_response >= p_.filter.min_ridge_response && f.longest_run >= p_.fit.min_length) {
+        q = p_.marking.unseen_support;
+      }
+      weight *= std::clamp(f.observed_length / (p_.ipm.resolution_z * static_cast<double>(profile.size())), 0.0, 1.0);
     }
-    st.confidence = st.confidence <= 0 ? q : 0.7 * st.confidence + 0.3 * q;
+    st.confidence = st.confidence <= 0 ? q : (1.0 - weight) * st.confidence + weight * q;
   }
 }
 
@@ -856,7 +901,7 @@ Result<LaneFrameOutput> LaneTrackerImpl::process(const cv::Mat& bgr, TimestampNs
   }
   lap("track");
 
-  if (kf_.initialised()) classify_markings();
+  if (kf_.initialised()) classify_markings(*mask);
   for (int s = 0; s < kSlots; ++s) {
     if (!alive(s, now)) slots_[s].confidence = 0;
   }
@@ -879,6 +924,9 @@ Status validate(const LaneParams& p) {
   }
   if (!(p.track.max_lane_width > p.track.min_lane_width)) {
     return invalid_argument("lane.track: max_lane_width must exceed min_lane_width");
+  }
+  if (!(p.track.min_tracked_lane_width > 0) || p.track.min_tracked_lane_width > p.track.min_lane_width) {
+    return invalid_argument("lane.track.min_tracked_lane_width: must lie in (0, track.min_lane_width]");
   }
   auto mask = VehicleMask::create({}, p.vehicle_mask);  // checks lane.vehicle_mask's ranges
   if (!mask.ok()) return mask.status();

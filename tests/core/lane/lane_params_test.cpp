@@ -2,6 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "surround/lane/lane_tracker.hpp"
+
 namespace surround::lane {
 namespace {
 
@@ -73,6 +79,44 @@ TEST(LaneParams, AnUnknownKeyIsAnError) {
   const Status s = cfg->finish();
   EXPECT_FALSE(s.ok());
   EXPECT_NE(s.message().find("sigma"), std::string::npos);
+}
+
+
+TEST(LaneParams, TaperAndOcclusionKeysAreReadAndRangeChecked) {
+  auto cfg = ConfigReader::from_string(
+      "lane:\n  track:\n    min_tracked_lane_width: 0.8\n    max_taper: 0.05\n"
+      "  marking:\n    min_observed_length: 6\n    min_gap_length: 1.5\n    unseen_support: 0.4\n");
+  ASSERT_TRUE(cfg.ok());
+  auto p = load_lane_params(cfg->section("lane"));
+  ASSERT_TRUE(p.ok()) << p.status().to_string();
+  EXPECT_TRUE(cfg->finish().ok());
+  EXPECT_DOUBLE_EQ(p->track.min_tracked_lane_width, 0.8);
+  EXPECT_DOUBLE_EQ(p->track.max_taper, 0.05);
+  EXPECT_DOUBLE_EQ(p->marking.min_observed_length, 6.0);
+  EXPECT_DOUBLE_EQ(p->marking.min_gap_length, 1.5);
+  EXPECT_DOUBLE_EQ(p->marking.unseen_support, 0.4);
+  for (const auto& [yaml, key] : std::vector<std::pair<std::string, std::string>>{
+           {"lane:\n  marking:\n    unseen_support: 1.5\n", "lane.marking.unseen_support"},
+           {"lane:\n  marking:\n    min_gap_length: 0\n", "lane.marking.min_gap_length"},
+           {"lane:\n  marking:\n    min_observed_length: -1\n", "lane.marking.min_observed_length"},
+           {"lane:\n  track:\n    max_taper: 2\n", "lane.track.max_taper"},
+           {"lane:\n  track:\n    min_tracked_lane_width: 0\n", "lane.track.min_tracked_lane_width"},
+           // Wider than a new lane may start: a taper rule that could never apply.
+           {"lane:\n  track:\n    min_tracked_lane_width: 3.0\n", "track.min_tracked_lane_width"}}) {
+    auto bad = ConfigReader::from_string(yaml);
+    ASSERT_TRUE(bad.ok());
+    auto q = load_lane_params(bad->section("lane"));
+    ASSERT_FALSE(q.ok()) << yaml;
+    EXPECT_NE(q.status().message().find(key), std::string::npos) << q.status().message();
+  }
+}
+
+TEST(LaneParams, TrackerRejectsATrackedWidthAboveTheNewLaneWidth) {
+  LaneParams p;
+  p.track.min_tracked_lane_width = p.track.min_lane_width + 0.1;
+  auto t = LaneTracker::create(p, std::nullopt);
+  ASSERT_FALSE(t.ok());
+  EXPECT_NE(t.status().message().find("min_tracked_lane_width"), std::string::npos) << t.status().message();
 }
 
 }  // namespace

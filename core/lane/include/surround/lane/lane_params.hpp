@@ -49,7 +49,13 @@ struct TrackParams {
   double meas_sigma_curvature = 3e-4;  // [1/m]
   double default_speed = 0.0;       // [m/s] used when the caller gives no ego speed
   double max_coast = 1.5;           // [s] a boundary without measurements for longer is dropped
-  double min_lane_width = 2.4;      // [m]
+  double min_lane_width = 2.4;      // [m] narrowest lane a new boundary hypothesis may give
+  // A tracked outer boundary may follow its lane while it narrows below min_lane_width (an on-ramp's or a
+  // dropped lane's taper), down to this width; it must narrow smoothly: by at most max_taper per metre
+  // travelled (plus the track's 2-sigma uncertainty) and with |slope| <= max_taper. Road design tapers are
+  // 1:15 (urban, 50 km/h) to 1:70 (motorway), so 0.1 (1:10) admits every real one.
+  double min_tracked_lane_width = 0.5;  // [m] in (0, min_lane_width]
+  double max_taper = 0.1;               // [m/m] rate of change of an outer lane's width along the road
   double max_lane_width = 5.0;      // [m]
   double prior_lane_width = 3.6;    // [m] width assumed when only one ego boundary is seen
   double lane_change_margin = 0.15; // [m] a boundary this far past the camera triggers a re-index
@@ -66,6 +72,14 @@ struct MarkingParams {
   double solid_min_run = 8.0;       // [m] a painted run this long makes a boundary solid even below solid_coverage
                                     // (a vehicle hides part of it); dashes are 3 m (US) to 6 m (EU, China)
   double smoothing = 0.2;           // weight of one frame's vote in the temporal filter, (0, 1]
+  // Occlusion: samples outside the image / IPM or under a vehicle box are unknown, neither paint nor gap.
+  double min_observed_length = 8.0; // [m] observed profile below which a frame does not vote (the filtered type
+                                    // is kept): too little to see a dash and its gap, or a solid run
+  double min_gap_length = 2.0;      // [m] seen bare road this long is a dash gap; shorter holes are worn paint
+                                    // (dash gaps are >= 3 m, Botts' dots' ~0.9 m are caught before)
+  double unseen_support = 0.5;      // [-] support of a frame without a fit whose predicted boundary still runs
+                                    // over a painted run of >= fit.min_length (between dashes); a fitted frame
+                                    // gives ~1, an unseen one 0. In [0, 1]
 };
 
 struct CalibrationParams {
