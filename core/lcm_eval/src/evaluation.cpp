@@ -1,6 +1,7 @@
 #include "surround/lcm_eval/evaluation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -246,8 +247,12 @@ void log_unsafe_case(const std::string& preset, std::uint64_t seed, const sim::S
   }
   for (const dpdm::MapObject& mo : map.objects()) {
     if (mo.lane != target - ego.lane && mo.lane != 0) continue;
+    std::array<double, dpdm::kMaxBoundaries> xs{};
+    map.geometry().boundaries_x(mo.object.position.y(), xs.data());
+    const int k = mo.lane + map.geometry().lanes_per_side();  // its lane's left boundary
     os << "  track " << mo.object.track_id << " lane " << mo.lane << " z " << mo.object.position.y() << " x "
-       << mo.object.position.x() << " vz " << mo.object.velocity.y() << " vx " << mo.object.velocity.x() << "\n";
+       << mo.object.position.x() << " vz " << mo.object.velocity.y() << " vx " << mo.object.velocity.x()
+       << " w " << mo.object.width << " edges " << xs[k] << " " << xs[k + 1] << "\n";
   }
   (void)tracks;
   std::fprintf(stderr, "%s", os.str().c_str());
