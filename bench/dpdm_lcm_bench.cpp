@@ -126,6 +126,21 @@ void BM_LcmPlanOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_LcmPlanOnly)->Unit(benchmark::kMicrosecond);
 
+// The same with every opt-in check on (the session-5 held-out variant of docs/lcm_eval.md).
+void BM_LcmPlanOnlyAllChecks(benchmark::State& state) {
+  auto map = surround::dpdm::DrivabilityMap::create(surround::dpdm::DpdmParams{});
+  const std::vector<LaneBoundary> lanes = {boundary(BoundaryPosition::kEgoLeft, -1.85, MarkingType::kDashed),
+                                           boundary(BoundaryPosition::kEgoRight, 1.85, MarkingType::kDashed)};
+  (void)map->update(0, lanes, traffic(), 25.0, 0.01);
+  surround::lcm::LcmParams params;
+  params.rss_ego_idm = true;
+  params.rss_leader_may_change = true;
+  params.lane_entry_time = 6.0;
+  params.rss_beyond_lane_may_enter = true;
+  for (auto _ : state) benchmark::DoNotOptimize(surround::lcm::plan_maneuvers(*map, 25.0, params));
+}
+BENCHMARK(BM_LcmPlanOnlyAllChecks)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -242,7 +242,12 @@ void log_unsafe_case(const std::string& preset, std::uint64_t seed, const sim::S
     const double ds = v.station - ego.station;
     if (std::abs(ds) > 260.0 || (!v.occupies(target) && !v.occupies(ego.lane) && v.id != o.worst_vehicle)) continue;
     os << "  truth id " << v.id << (v.id == o.worst_vehicle ? "*" : "") << " lane " << v.lane
-       << (v.lane_change ? " changing" : "") << (v.occupies(target) ? " in-target" : "") << " ds " << ds << " v "
+       << (v.lane_change ? " changing" : "") << (v.occupies(target) ? " in-target" : "");
+    if (v.lane_change) {
+      os << " (" << v.lane_change->from_lane << "->" << v.lane_change->to_lane << " elapsed " << v.lane_change->elapsed
+         << " of " << v.lane_change->duration << " s, moved " << v.lateral - v.lane_change->start_lateral << " m)";
+    }
+    os << " ds " << ds << " v "
        << v.speed << " a " << v.acceleration << "\n";
   }
   for (const dpdm::MapObject& mo : map.objects()) {
