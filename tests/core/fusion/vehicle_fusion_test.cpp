@@ -194,10 +194,16 @@ TEST(VehicleFusion, TheGateGrowsWithDistance) {
 TEST(VehicleFusion, AssociationIsOneToOne) {
   const camera::PinholeCamera cam;
   std::vector<TrackedObject> tracks = {radar_track(5, 0.0, 20.3)};
-  auto out = make()->process(
+  // Two boxes 0.6 m apart overlap by IoU ~0.5: duplicate suppression off, both must reach the association.
+  FusionParams p;
+  p.duplicate_max_iou = 1.0;
+  p.duplicate_max_inside_fraction = 1.0;
+  auto out = make(p)->process(
       frame(0, {image_track(1, box_of_vehicle(cam, 0.6, 20.0)), image_track(2, box_of_vehicle(cam, 0.0, 20.0))}),
       tracks);
   ASSERT_TRUE(out.ok());
+  ASSERT_NE(find(*out, 1), nullptr);
+  ASSERT_NE(find(*out, 2), nullptr);
   EXPECT_EQ(find(*out, 2)->fused_track_id, 5);  // the nearer one
   EXPECT_EQ(find(*out, 1)->fused_track_id, -1);
   EXPECT_EQ(out->fused, 1);
@@ -284,16 +290,16 @@ TEST(VehicleFusion, ASecondTrackOnTheSameVehicleIsSuppressedAndTheOlderOneKept) 
   younger.age_frames = 4;
   younger.score = 0.99;  // a higher score does not outrank age
   std::vector<TrackedObject> tracks;
-  auto out = make(with_duplicate_suppression(0.5, 1.0))->process(frame(0, {younger, older}), tracks);
+  auto out = make()->process(frame(0, {younger, older}), tracks);  // the defaults (0.5, 0.8)
   ASSERT_TRUE(out.ok()) << out.status().to_string();
   ASSERT_EQ(out->vehicles.size(), 1u);
   EXPECT_EQ(out->vehicles[0].track_id, 1);
   EXPECT_EQ(out->rejected_duplicate, 1);
   EXPECT_EQ(tracks.size(), 1u);  // one camera-only track, of the kept vehicle
 
-  // Off by default: both reported.
+  // Switched off (1, 1): both reported.
   std::vector<TrackedObject> tracks2;
-  auto off = make()->process(frame(0, {younger, older}), tracks2);
+  auto off = make(with_duplicate_suppression(1.0, 1.0))->process(frame(0, {younger, older}), tracks2);
   ASSERT_TRUE(off.ok());
   EXPECT_EQ(off->vehicles.size(), 2u);
   EXPECT_EQ(off->rejected_duplicate, 0);

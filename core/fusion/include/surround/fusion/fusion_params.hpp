@@ -30,9 +30,11 @@ struct FusionParams {
   // life, ties by higher track score), a track is not reported when its box overlaps an already
   // reported track's box by IoU > duplicate_max_iou, or when more than duplicate_max_inside_fraction
   // of its own area lies inside such a box. Suppressed tracks stay in the image tracker (they may
-  // be reported again when the other track ends). 1 disables a rule.
-  double duplicate_max_iou = 1.0;             // [-] in [0, 1]; 1 = off
-  double duplicate_max_inside_fraction = 1.0;  // [-] in [0, 1]; 1 = off
+  // be reported again when the other track ends). 1 disables a rule. Defaults chosen on
+  // development data (udacity gt clips, synthetic dense seeds 8-10; docs/image_tracking.md):
+  // 0.3 / 0.6 dropped true vehicles at low detection thresholds.
+  double duplicate_max_iou = 0.5;              // [-] in [0, 1]; 1 = off
+  double duplicate_max_inside_fraction = 0.8;  // [-] in [0, 1]; 1 = off
 
   // Lane-level localization (seed 5.4.3, xi of Eq. 5.9 extended to -2..2).
   double nominal_lane_width = 3.7;  // [m] in [2, 6]; lane width when only one boundary is tracked
