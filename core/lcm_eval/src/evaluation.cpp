@@ -247,6 +247,7 @@ void log_unsafe_case(const std::string& preset, std::uint64_t seed, const sim::S
       os << " (" << v.lane_change->from_lane << "->" << v.lane_change->to_lane << " elapsed " << v.lane_change->elapsed
          << " of " << v.lane_change->duration << " s, moved " << v.lateral - v.lane_change->start_lateral << " m)";
     }
+    if (v.slowdown_remaining > 0.0) os << " (slowdown to " << v.slowdown_speed << " m/s for " << v.slowdown_remaining << " s)";
     os << " ds " << ds << " v "
        << v.speed << " a " << v.acceleration << "\n";
   }
