@@ -48,7 +48,7 @@ lcm:
   ego_idm_max_decel: 8.0       # [m/s^2] the IDM's braking is floored here, [0.1, 15]
   observed_range_ahead: 100.0  # [m] the sensors see the target lane this far ahead (front lidar), [0, 1000]
   observed_range_behind: 80.0  # [m] ... and this far behind (rear radars), [0, 1000]
-  lane_order_margin: 20.0      # [m] target-lane vehicles this far beyond the nearest are checked too, [0, 1000]
+  lane_order_margin: 20.0      # [m] target-lane vehicles this far beyond the nearest (as the change starts) are checked too, [0, 1000]
   unseen_closing_speed: 2.0    # [m/s] an unseen vehicle at the edge closes on the ego this fast, [0, 30]
   lane_entry_speed: 0.3        # [m/s] a neighbour drifting toward a lane this fast counts in it, [0, 5]
   lane_entry_margin: 0.4       # [m] ... as does one whose side is this close to it, [0, 3]

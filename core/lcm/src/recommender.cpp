@@ -95,27 +95,31 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
   if (in_target_lane && p.rss_enabled && feasible) {  // (an infeasible cell stays so)
     const double acceleration = c.preparation_acceleration + c.safe_acceleration;  // [m/s^2]
     const double time = std::max(c.preparation_time, c.safe_time);                 // [s]
-    // Within a lane vehicles keep their order, so the nearest ones ahead and behind stand between
-    // the ego and every other: only vehicles within lane_order_margin of the nearest are checked
-    // (the margin covers duplicate or mislocated tracks). An unseen vehicle at the edge of the
-    // sensors' reach matters only on a side where none is seen.
-    double nearest_ahead = std::numeric_limits<double>::infinity();    // [m] offsets
-    double nearest_behind = -std::numeric_limits<double>::infinity();
-    for (const LaneVehicle& v : vehicles) {
-      if (v.offset >= 0.0) {
-        nearest_ahead = std::min(nearest_ahead, v.offset);
-      } else {
-        nearest_behind = std::max(nearest_behind, v.offset);
-      }
-    }
-    // rss_ego_idm: the ego's driver during the change follows the nearest vehicle ahead when the
-    // change starts, in the target lane and (checking a follower) in the ego lane too.
-    EgoDriver leader_check, follower_check;
+    // Within a lane vehicles keep their order, so the nearest ones ahead and behind when the change
+    // starts stand between the ego and every other: only vehicles within lane_order_margin of those
+    // are checked (the margin covers duplicate or mislocated tracks). The order is the one at the
+    // start (predicted at constant speed), not now: a vehicle the ego passes while preparing no
+    // longer shields the ones beyond it. An unseen vehicle at the edge of the sensors' reach
+    // matters only on a side where none is seen at the start.
     // [m] the ego's travel over the preparation (as keeps_rss_distance: speed floored at 0)
     const double v_end = in.ego_speed + acceleration * time;
     const double prep_travel = v_end >= 0.0 || acceleration >= 0.0
                                    ? in.ego_speed * time + 0.5 * acceleration * time * time
                                    : in.ego_speed * in.ego_speed / (-2.0 * acceleration);
+    auto offset_at_start = [&](const LaneVehicle& v) { return v.offset + std::max(v.speed, 0.0) * time - prep_travel; };
+    double nearest_ahead = std::numeric_limits<double>::infinity();    // [m] offsets at the start
+    double nearest_behind = -std::numeric_limits<double>::infinity();
+    for (const LaneVehicle& v : vehicles) {
+      const double at_start = offset_at_start(v);
+      if (at_start >= 0.0) {
+        nearest_ahead = std::min(nearest_ahead, at_start);
+      } else {
+        nearest_behind = std::max(nearest_behind, at_start);
+      }
+    }
+    // rss_ego_idm: the ego's driver during the change follows the nearest vehicle ahead when the
+    // change starts, in the target lane and (checking a follower) in the ego lane too.
+    EgoDriver leader_check, follower_check;
     if (p.rss_ego_idm) {
       const double cruise = std::isfinite(in.context->ego_cruise_speed) ? in.context->ego_cruise_speed : in.ego_speed;
       leader_check.cruise_speed = cruise;
@@ -148,8 +152,9 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
       }
     };
     for (const LaneVehicle& v : vehicles) {
-      if (v.offset >= 0.0 ? v.offset <= nearest_ahead + p.lane_order_margin
-                          : v.offset >= nearest_behind - p.lane_order_margin) {
+      const double at_start = offset_at_start(v);
+      if (at_start >= 0.0 ? at_start <= nearest_ahead + p.lane_order_margin
+                          : at_start >= nearest_behind - p.lane_order_margin) {
         check(v);
       }
     }

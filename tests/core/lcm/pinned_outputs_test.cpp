@@ -2,6 +2,12 @@
 // occupancy, occupants and corners, the objects' lanes and predictions, and every side's DP table
 // and recommendation. Speed work on core/dpdm and core/lcm must not change any of them. The
 // golden values were printed by this test (SURROUND_PRINT_PINNED=1) before that work.
+// Re-pinned once, on purpose (session 5): the RSS rule's lane-order shielding now uses the order at
+// the change start, not now (a car the ego passes while preparing no longer hides the ones beyond
+// it). That changed frames 34, 35, 36 and 39 of 60, all on the left side's rearward plan: target
+// cells turned infeasible (their flags, the sums of their local and cumulative costs), and in frame
+// 36 the left recommendation itself (its cost, acceleration and timing); nothing else moved.
+// Recommender.ACarPassedWhilePreparingNoLongerShieldsTheOnesBeyondIt tests the rule.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -484,6 +484,28 @@ TEST(Recommender, AnEgoLaneFollowerDriftingTowardTheTargetLaneIsCheckedThere) {
   EXPECT_TRUE(drifting[1].forward.cells[1][0].feasible) << describe(drifting[1].forward);  // away from the right
 }
 
+TEST(Recommender, ACarPassedWhilePreparingNoLongerShieldsTheOnesBeyondIt) {
+  // Left lane: a slower car alongside (19 m/s) and one 150 m ahead (21.6 m/s); the ego at 24 m/s.
+  // Accelerating to a cell ahead, the ego passes the near car before changing, and the far one is
+  // then its leader: it must be RSS-checked (before, only cars within lane_order_margin of the
+  // nearest one *now* were). Without the far car the same cell is feasible.
+  Scene scene;
+  scene.ego_speed = 24.0;
+  const LcmParams p = nominal();
+  scene.objects = {make_car(1, -3.7, p.ego_centre_z + 3.0, 19.0)};
+  const auto near_only = plan_maneuvers(settled_map(scene), 24.0, p);
+  scene.objects.push_back(make_car(2, -3.7, p.ego_centre_z + 150.0, 21.6));
+  const auto both = plan_maneuvers(settled_map(scene), 24.0, p);
+  int blocked = 0;
+  for (std::size_t j = 1; j < both[0].forward.cells[1].size(); ++j) {
+    const bool without = near_only[0].forward.cells[1][j].feasible;
+    const bool with = both[0].forward.cells[1][j].feasible;
+    EXPECT_TRUE(without || !with) << "cell " << j;  // a car more can only remove feasible cells
+    blocked += without && !with;
+  }
+  EXPECT_GT(blocked, 0) << describe(near_only[0].forward) << describe(both[0].forward);
+}
+
 TEST(Recommender, TheLaneBeyondTheTargetIsCheckedWhenItsVehiclesMayEnterIt) {
   // A car two lanes right, 40 m behind at the ego's 20 m/s, driving straight: not a right-lane
   // vehicle, unless the rule says the lane beyond may change into the target lane (RSS ~60 m).

@@ -73,7 +73,7 @@ struct LcmParams {
   double ego_idm_max_decel = 8.0;         // [m/s^2] the IDM's braking is floored here
   double observed_range_ahead = 100.0;    // [m] from the ego's centre: the target lane is seen this far ahead
   double observed_range_behind = 80.0;    // [m] ... and this far behind (the default sensor suite's reach)
-  double lane_order_margin = 20.0;        // [m] target-lane vehicles this much beyond the nearest are checked too
+  double lane_order_margin = 20.0;        // [m] target-lane vehicles this much beyond the nearest (at the change start) are checked too
   double unseen_closing_speed = 2.0;      // [m/s] an unseen vehicle's speed relative to the ego (toward it)
   // A vehicle of a neighbouring lane counts in that lane too when it moves toward it faster than
   // lane_entry_speed (relative to the lane's direction) or its side is within lane_entry_margin of it.
