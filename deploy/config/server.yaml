@@ -30,6 +30,15 @@ pipeline:
   detection_score_threshold: 0.86  # [0, 1] below this not reported; 0.86 is the HOG-SVM card's operating point
   detection_min_width_px: 48    # [px] narrowest window searched; [8, 4096]
   detection_max_inside_fraction: 1.0  # a box inside a larger one by more than this share of its area is dropped; [0.01, 1], 1 = off
+  # Seed 5.4: a raw window must fit a vehicle standing on the road below the horizon the pipeline
+  # knows (the lanes' vanishing point, else the calibration): width / (bottom row - horizon) in
+  # [min_width_per_row, max_width_per_row] (core/detect/ground_gate.hpp; boxes cut by the image edge
+  # are judged by their height). Off by default.
+  detection_ground_gate:
+    enabled: false
+    horizon_tolerance_px: 10    # [px] how far the true horizon may be from the estimate
+    min_width_per_row: 0.7      # [1] narrowest vehicle / highest camera: 1.4 m / 2.0 m
+    max_width_per_row: 2.8      # [1] widest vehicle front / lowest camera: 2.8 m / 1.0 m
   enable_image_tracking: true   # image-plane tracks of the detections (core/track); ids on the detections
 
 # Image-plane vehicle tracking (core/track, seed 3.6, 5.3.2, 6.3.3); every key of

@@ -41,6 +41,9 @@ Result<PipelineParams> load_pipeline_params(const ConfigReader& root) {
   ParamCheck scalars = ParamCheck::reading(p);
   visit_scalars(params, scalars);
   p.read("detection_model", params.detection_model);
+  auto ground_gate = detect::load_ground_gate_params(p.section("detection_ground_gate"));
+  if (!ground_gate.ok()) return ground_gate.status();
+  params.detection_ground_gate = *ground_gate;
   // The image tracker's own section (core/track keys, errors name image_tracker.<key>); the older
   // pipeline.image_tracker_method, when given, still picks the method.
   auto image_tracker = track::load_image_tracker_params(root.section("image_tracker"));
@@ -264,6 +267,9 @@ Result<std::unique_ptr<Pipeline>> Pipeline::create(const PipelineParams& params,
     ParamCheck scalars = ParamCheck::validating("pipeline");
     visit_scalars(copy, scalars);
     SURROUND_RETURN_IF_ERROR(scalars.status());
+  }
+  if (const Status s = detect::validate(params.detection_ground_gate); !s.ok()) {
+    return invalid_argument("pipeline.detection_" + s.message());  // "pipeline.detection_ground_gate.<key> ..."
   }
   std::unique_ptr<PipelineImpl> p(new PipelineImpl(params, camera));
   if (params.decode_camera && params.enable_lanes) {

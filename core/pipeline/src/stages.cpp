@@ -129,6 +129,8 @@ class DetectionStage final : public Stage {
       // searching from a little above it keeps the whole of a near vehicle's box in the region.
       const int top = std::max(0, static_cast<int>(*horizon) - context.image.rows / 10);
       options.search_region = detect::below_horizon(top, context.image.size());
+      options.ground_gate = shared_->params.detection_ground_gate;
+      options.ground_gate.horizon_row_px = *horizon;
     }
     auto detections = shared_->detector->detect(context.image, options);
     if (!detections.ok()) return detections.status();

@@ -1,4 +1,7 @@
 #include "surround/pipeline/pipeline.hpp"
+#include "surround/detect/ground_gate.hpp"
+#include "surround/sim/camera_renderer.hpp"
+#include "surround/sim/simulator.hpp"
 
 #include <cmath>
 
@@ -141,6 +144,89 @@ TEST(Pipeline, DetectionStageRunsTheConfiguredModelOnFramesWithAnImage) {
     EXPECT_GE(d.left_px, -1.0);
     EXPECT_LE(d.left_px + d.width_px, img.cols + 1.0);
   }
+}
+
+// Seed 5.4 in the pipeline: with pipeline.detection_ground_gate on, every reported detection fits a
+// vehicle standing on the ground below the horizon the pipeline knows (here the calibrated camera's;
+// the lane tracker is off so no vanishing point replaces it), and the same frames without the gate
+// report boxes that do not (so the gate, not the images, makes the difference). Rendered dense
+// traffic and the synthetic model, every score kept.
+TEST(Pipeline, GroundGateUsesThePipelinesHorizonAndDropsBoxesThatCannotStandOnTheRoad) {
+  auto config = sim::preset("dense", 3);
+  ASSERT_TRUE(config.ok());
+  auto sim = sim::Simulator::create(*config);
+  ASSERT_TRUE(sim.ok());
+  const camera::PinholeCamera camera(config->camera_intrinsics, config->camera_extrinsics);
+  auto renderer = sim::CameraRenderer::create(camera, config->camera_render, 3);
+  ASSERT_TRUE(renderer.ok());
+  std::vector<std::vector<std::uint8_t>> images;
+  for (int f = 0; f < 4; ++f) {
+    for (int s = 0; s < 50; ++s) sim->step();
+    std::vector<std::uint8_t> png;
+    cv::imencode(".png", renderer->render(sim->world(), nullptr), png);
+    images.push_back(std::move(png));
+  }
+  auto run = [&](bool gate) {
+    PipelineParams params;
+    params.enable_lanes = false;
+    params.enable_detection = true;
+    params.detection_score_threshold = 0.0;
+    params.detection_min_width_px = 24;
+    params.detection_model = std::string(SURROUND_SOURCE_DIR) + "/models/hog_svm_synthetic.yml";
+    params.detection_ground_gate.enabled = gate;
+    params.detection_ground_gate.horizon_row_px = -5000.0;  // replaced by the pipeline's horizon
+    std::vector<ImageDetection> all;
+    auto p = Pipeline::create(params, camera);
+    EXPECT_TRUE(p.ok()) << p.status().to_string();
+    if (!p.ok()) return all;
+    for (std::size_t i = 0; i < images.size(); ++i) {
+      auto f = frame_at(static_cast<int>(i), 1.0 + 0.1 * static_cast<double>(i));
+      f.camera = CameraInput{"front", images[i], {}};
+      auto r = (*p)->process(f);
+      EXPECT_TRUE(r.ok()) << r.status().to_string();
+      if (r.ok()) all.insert(all.end(), r->detections.begin(), r->detections.end());
+    }
+    return all;
+  };
+  detect::GroundGateParams check;
+  check.enabled = true;
+  check.horizon_row_px = camera.horizon_row_px();
+  const int width = camera.intrinsics().width_px;
+  const std::vector<ImageDetection> ungated = run(false);
+  const std::vector<ImageDetection> gated = run(true);
+  int ungated_failing = 0;
+  for (const ImageDetection& d : ungated) ungated_failing += detect::passes_ground_gate(d, check, width) ? 0 : 1;
+  EXPECT_GT(ungated_failing, 0) << ungated.size() << " detections without the gate";
+  EXPECT_FALSE(gated.empty());
+  for (const ImageDetection& d : gated) {
+    EXPECT_TRUE(detect::passes_ground_gate(d, check, width))
+        << d.left_px << "," << d.top_px << " " << d.width_px << "x" << d.height_px;
+  }
+}
+
+TEST(PipelineParams, GroundGateSectionIsReadAndItsErrorsNameTheKey) {
+  auto cfg = ConfigReader::from_string(
+      "pipeline:\n  detection_ground_gate:\n    enabled: true\n    max_width_per_row: 2.5\n");
+  ASSERT_TRUE(cfg.ok());
+  auto params = load_pipeline_params(*cfg);
+  ASSERT_TRUE(params.ok()) << params.status().to_string();
+  EXPECT_TRUE(params->detection_ground_gate.enabled);
+  EXPECT_DOUBLE_EQ(params->detection_ground_gate.max_width_per_row, 2.5);
+  EXPECT_FALSE(PipelineParams{}.detection_ground_gate.enabled);  // off by default
+
+  auto bad = ConfigReader::from_string("pipeline:\n  detection_ground_gate:\n    min_width_per_row: -1\n");
+  ASSERT_TRUE(bad.ok());
+  auto rejected = load_pipeline_params(*bad);
+  ASSERT_FALSE(rejected.ok());
+  EXPECT_NE(rejected.status().message().find("pipeline.detection_ground_gate.min_width_per_row"), std::string::npos)
+      << rejected.status().message();
+
+  PipelineParams direct;
+  direct.detection_ground_gate.max_width_per_row = 0.1;  // below min_width_per_row
+  auto p = Pipeline::create(direct, std::nullopt);
+  ASSERT_FALSE(p.ok());
+  EXPECT_NE(p.status().message().find("pipeline.detection_ground_gate.max_width_per_row"), std::string::npos)
+      << p.status().to_string();
 }
 
 TEST(Pipeline, AMissingOrUnnamedDetectionModelIsAClearError) {

@@ -23,6 +23,7 @@
 #include "surround/common/perception_result.hpp"
 #include "surround/common/status.hpp"
 #include "surround/common/types.hpp"
+#include "surround/detect/ground_gate.hpp"
 #include "surround/dpdm/dpdm_params.hpp"
 #include "surround/fusion/fusion_params.hpp"
 #include "surround/lane/lane_params.hpp"
@@ -76,6 +77,11 @@ struct PipelineParams {
   // A detection lying inside a larger one by more than this share of its own area is dropped (a part
   // of a vehicle beside the whole; DetectOptions::max_inside_fraction). [0.01, 1]; 1 = off.
   double detection_max_inside_fraction = 1.0;
+  // Seed 5.4 (lanes help vehicles): the ground-plane size gate of core/detect on the detector's raw
+  // windows, with the horizon the pipeline knows on each frame (the lanes' vanishing point, else the
+  // calibrated camera's horizon; no horizon known: the frame is not gated). Its horizon_row_px is
+  // replaced by that row on every frame. Off by default (enabled: false).
+  detect::GroundGateParams detection_ground_gate;
   // Image-plane tracking of the detections (core/track, seed 3.6 / 6.3.3): with detection on, every
   // detection that overlaps a confirmed image track (IoU > 0.5) carries that track's id.
   bool enable_image_tracking = true;
@@ -89,7 +95,8 @@ struct PipelineParams {
 // Reads the `pipeline` (nominal_lane_width, decode_camera, enable_lanes, lane_vehicle_mask,
 // lane_mask_object_tracks, lane_mask_car_height, lane_mask_truck_height, enable_map,
 // enable_detection, detection_model, detection_score_threshold, detection_min_width_px,
-// detection_max_inside_fraction, enable_image_tracking, image_tracker_method), `image_tracker`
+// detection_max_inside_fraction, enable_image_tracking, image_tracker_method, and the
+// detection_ground_gate section with core/detect's ground-gate keys), `image_tracker`
 // (core/track's keys; pipeline.image_tracker_method overrides its method), `tracker`,
 // `lane`, `dpdm`, `lcm` and `fusion` sections. detection_model is returned as written (a caller that knows
 // the config file's folder resolves a relative path).
