@@ -35,6 +35,7 @@ lcm:
   rss_leader_may_change: false # an accelerating manoeuvre is checked against the ego-lane leader as if in the target lane (it may change too)
   rss_leader_change_above: 0.0 # [m/s^2] ... a manoeuvre with an acceleration above this, [-10, 10]
   rss_beyond_lane_may_enter: false  # the lane beyond the target's nearest vehicles checked as if in the target lane too
+  rss_passed_accel: 0.0         # [m/s^2] a target-lane car passed while preparing may speed up this hard (0 = rss_other_accel), [0, 10]
   # The ego during the change as its own IDM driver toward its cruise speed (ACC set speed, else its
   # speed) behind the nearest vehicle ahead; the fixed drift above (rss_ego_change_accel,
   # rss_ego_return_decel, rss_ego_speed_margin) applies only with rss_ego_idm: false. Off: on the

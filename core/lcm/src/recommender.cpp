@@ -144,10 +144,20 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
       }
     }
     auto check = [&](const LaneVehicle& v) {
+      if (!feasible) return;
       // Ahead or behind as the change starts (as keeps_rss_distance decides it).
       const bool ahead_at_start = v.offset + std::max(v.speed, 0.0) * time - prep_travel >= 0.0;
       const EgoDriver* driver = p.rss_ego_idm ? (ahead_at_start ? &leader_check : &follower_check) : nullptr;
-      if (feasible && !keeps_rss_distance(v.offset, v.speed, v.length, in.ego_speed, acceleration, time, p, driver)) {
+      if (v.offset >= 0.0 && !ahead_at_start && p.rss_passed_accel > p.rss_other_accel) {
+        // Passed while preparing: it may speed up harder (and then not be passed at all).
+        LcmParams passed = p;
+        passed.rss_other_accel = p.rss_passed_accel;
+        if (!keeps_rss_distance(v.offset, v.speed, v.length, in.ego_speed, acceleration, time, passed, driver)) {
+          feasible = false;
+        }
+        return;
+      }
+      if (!keeps_rss_distance(v.offset, v.speed, v.length, in.ego_speed, acceleration, time, p, driver)) {
         feasible = false;
       }
     };

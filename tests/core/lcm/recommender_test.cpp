@@ -506,6 +506,31 @@ TEST(Recommender, ACarPassedWhilePreparingNoLongerShieldsTheOnesBeyondIt) {
   EXPECT_GT(blocked, 0) << describe(near_only[0].forward) << describe(both[0].forward);
 }
 
+TEST(Recommender, ACarPassedWhilePreparingMayDriveOffWithRssPassedAccel) {
+  // Urban: a car stopped 31 m ahead in the left lane (0.5 m/s), the ego at 9 m/s. The cheapest left
+  // manoeuvres pass it while preparing and change in front of it; if it may drive off at 2 m/s^2
+  // no manoeuvre that passes it is feasible any more.
+  Scene scene;
+  scene.ego_speed = 9.0;
+  LcmParams p = nominal();
+  scene.objects = {make_car(1, -3.7, p.ego_centre_z + 31.0, 0.5)};
+  const dpdm::DrivabilityMap map = settled_map(scene);
+  const auto constant = plan_maneuvers(map, 9.0, p);
+  p.rss_passed_accel = 2.0;
+  const auto drive_off = plan_maneuvers(map, 9.0, p);
+  int blocked = 0;
+  for (std::size_t j = 1; j < constant[0].forward.cells[1].size(); ++j) {
+    const bool before = constant[0].forward.cells[1][j].feasible;
+    const bool after = drive_off[0].forward.cells[1][j].feasible;
+    EXPECT_TRUE(before || !after) << "cell " << j;  // only ever stricter
+    blocked += before && !after;
+  }
+  EXPECT_GT(blocked, 0) << describe(constant[0].forward) << describe(drive_off[0].forward);
+  // The right side, with nothing in it, does not change.
+  EXPECT_EQ(constant[1].best.valid, drive_off[1].best.valid);
+  EXPECT_EQ(constant[1].best.cost, drive_off[1].best.cost);
+}
+
 TEST(Recommender, TheLaneBeyondTheTargetIsCheckedWhenItsVehiclesMayEnterIt) {
   // A car two lanes right, 40 m behind at the ego's 20 m/s, driving straight: not a right-lane
   // vehicle, unless the rule says the lane beyond may change into the target lane (RSS ~60 m).

@@ -54,6 +54,10 @@ struct LcmParams {
   // in the target lane (they may change into it from the other side during the manoeuvre: the
   // simulator's drivers do so without a lateral precursor, docs/lcm_eval.md).
   bool rss_beyond_lane_may_enter = false;
+  // [m/s^2] a target-lane vehicle the ego passes while preparing (ahead now, behind when the change
+  // starts) is assumed to speed up at this, not rss_other_accel (a stopped or slow car may drive
+  // off: the simulator's stop-and-go slowdowns end). 0 = off (rss_other_accel).
+  double rss_passed_accel = 0.0;
   // [m/s] speeding up during the change, the ego stays below its speed before or after the
   // preparation (the higher) plus this. The default, 50, leaves it uncapped: 2 m/s made every
   // held-out free-flow recommendation of surround-eval-lcm unsafe (docs/lcm_eval.md).
