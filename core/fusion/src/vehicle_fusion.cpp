@@ -112,6 +112,12 @@ class VehicleFusionImpl final : public VehicleFusion {
       candidates.push_back({&t, ground, width});
     }
     suppress_duplicates(candidates, out);
+    if (params_.duplicate_sticky) {
+      std::erase_if(sticky_suppressed_, [&](std::int32_t id) {
+        return std::none_of(in.image_tracks.begin(), in.image_tracks.end(),
+                            [&](const track::ImageTrack& t) { return t.id == id; });
+      });
+    }
 
     for (const Candidate& c : candidates) {
       const track::ImageTrack& t = *c.track;
@@ -159,7 +165,7 @@ class VehicleFusionImpl final : public VehicleFusion {
   // (older, then higher track score, then lower id), a candidate overlapping an already kept one
   // too much is suppressed; suppressed candidates do not suppress others.
   template <typename Candidate>
-  void suppress_duplicates(std::vector<Candidate>& candidates, FusionOutput& out) const {
+  void suppress_duplicates(std::vector<Candidate>& candidates, FusionOutput& out) {
     const bool by_iou = params_.duplicate_max_iou < 1.0;
     const bool by_inside = params_.duplicate_max_inside_fraction < 1.0;
     if (!by_iou && !by_inside) return;
@@ -175,8 +181,9 @@ class VehicleFusionImpl final : public VehicleFusion {
     std::vector<const track::ImageTrack*> kept;
     for (std::size_t i : order) {
       const track::ImageTrack& t = *candidates[i].track;
-      bool duplicate = false;
+      bool duplicate = params_.duplicate_sticky && sticky_suppressed_.count(t.id) > 0;
       for (const track::ImageTrack* k : kept) {
+        if (duplicate) break;
         const double iou =
             track::box_iou(t.left_px, t.top_px, t.width_px, t.height_px, k->left_px, k->top_px, k->width_px, k->height_px);
         const double overlap_w = std::min(t.left_px + t.width_px, k->left_px + k->width_px) - std::max(t.left_px, k->left_px);
@@ -190,6 +197,7 @@ class VehicleFusionImpl final : public VehicleFusion {
       if (duplicate) {
         candidates[i].suppressed = true;
         ++out.rejected_duplicate;
+        if (params_.duplicate_sticky) sticky_suppressed_.insert(t.id);
       } else {
         kept.push_back(&t);
       }
@@ -295,7 +303,8 @@ class VehicleFusionImpl final : public VehicleFusion {
   FusionParams params_;
   std::optional<TimestampNs> last_ns_;
   std::unordered_map<std::int32_t, TrackState> states_;
-  std::unordered_map<std::int32_t, std::optional<double>> widths_;  // [m] this frame's ground width per vehicle
+  std::unordered_map<std::int32_t, std::optional<double>> widths_;
+  std::unordered_set<std::int32_t> sticky_suppressed_;  // ids suppressed once (duplicate_sticky)  // [m] this frame's ground width per vehicle
 };
 
 }  // namespace

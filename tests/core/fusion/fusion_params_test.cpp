@@ -60,6 +60,13 @@ TEST(FusionParams, LoadsFromConfigAndNamesBadOrUnknownKeys) {
   EXPECT_EQ(q.status().code(), StatusCode::kInvalidArgument);
   EXPECT_NE(q.status().message().find("fusion.lane_hold_frames"), std::string::npos) << q.status().message();
 
+  auto sticky = ConfigReader::from_string("fusion:\n  duplicate_sticky: true\n  duplicate_max_iou: 0.4\n");
+  ASSERT_TRUE(sticky.ok());
+  auto st = load_fusion_params(sticky->section("fusion"));
+  ASSERT_TRUE(st.ok()) << st.status().to_string();
+  EXPECT_TRUE(st->duplicate_sticky);
+  EXPECT_DOUBLE_EQ(st->duplicate_max_iou, 0.4);
+
   auto dup = ConfigReader::from_string("fusion:\n  duplicate_max_iou: 0.5\n  duplicate_max_inside_fraction: 2\n");
   ASSERT_TRUE(dup.ok());
   auto d = load_fusion_params(dup->section("fusion"));

@@ -273,6 +273,8 @@ TEST(VehicleFusion, ACoastingTrackIsReportedForAtMostMaxCoastingFrames) {
   EXPECT_TRUE(out->vehicles.empty());
 }
 
+BoxPx part_box_of(const track::ImageTrack& t) { return {t.left_px, t.top_px, t.width_px, t.height_px}; }
+
 FusionParams with_duplicate_suppression(double max_iou, double max_inside) {
   FusionParams p;
   p.duplicate_max_iou = max_iou;
@@ -358,6 +360,30 @@ TEST(VehicleFusion, ASuppressedTrackDoesNotSuppressOthersAndIsReportedWhenAlone)
   auto next = fusion->process(frame(1, {tb}), tracks2);
   ASSERT_TRUE(next.ok());
   EXPECT_NE(find(*next, 2), nullptr);
+}
+
+TEST(VehicleFusion, WithStickySuppressionAPartStaysSuppressedAfterTheWholeTrackEnds) {
+  const camera::PinholeCamera cam;
+  const BoxPx car = box_of_vehicle(cam, 0.0, 15.0);
+  track::ImageTrack whole = image_track(1, car);
+  whole.age_frames = 40;
+  track::ImageTrack part = image_track(2, BoxPx{car.left_px + 2, car.top_px + 0.4 * car.height_px,
+                                                0.65 * car.width_px, 0.6 * car.height_px});
+  FusionParams p;
+  p.duplicate_sticky = true;
+  auto fusion = make(p);
+  std::vector<TrackedObject> tracks;
+  ASSERT_TRUE(fusion->process(frame(0, {whole, part}), tracks).ok());
+  tracks.clear();
+  auto alone = fusion->process(frame(1, {part}), tracks);  // the whole-car track has ended
+  ASSERT_TRUE(alone.ok());
+  EXPECT_TRUE(alone->vehicles.empty());
+  EXPECT_EQ(alone->rejected_duplicate, 1);
+  // A new track (new id) at the same place is reported: the suppression belongs to the track.
+  tracks.clear();
+  auto fresh = fusion->process(frame(2, {image_track(3, part_box_of(part))}), tracks);
+  ASSERT_TRUE(fresh.ok());
+  EXPECT_NE(find(*fresh, 3), nullptr);
 }
 
 TEST(VehicleFusion, TheVehicleScoreIsTheTrackScore) {

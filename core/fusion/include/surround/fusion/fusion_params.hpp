@@ -35,6 +35,9 @@ struct FusionParams {
   // 0.3 / 0.6 dropped true vehicles at low detection thresholds.
   double duplicate_max_iou = 0.5;              // [-] in [0, 1]; 1 = off
   double duplicate_max_inside_fraction = 0.8;  // [-] in [0, 1]; 1 = off
+  // true: a track once suppressed by either rule is never reported again while it lives (a part of
+  // a vehicle stays a part after the whole-vehicle track ends). Off: measured, see docs/image_tracking.md.
+  bool duplicate_sticky = false;
 
   // Lane-level localization (seed 5.4.3, xi of Eq. 5.9 extended to -2..2).
   double nominal_lane_width = 3.7;  // [m] in [2, 6]; lane width when only one boundary is tracked
