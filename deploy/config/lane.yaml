@@ -59,8 +59,10 @@ lane:
     # Samples outside the image / IPM or under a vehicle box are unknown, neither paint nor gap
     min_observed_length: 8.0   # [m] a frame observing less of the boundary keeps the filtered type, range [0, 150]
     min_gap_length: 2.0        # [m] seen bare road this long is a dash gap (shorter: worn paint), range [0.1, 50]
-    unseen_support: 0.5        # [-] confidence support of an unfitted frame whose predicted boundary still runs over
-                               # >= fit.min_length of paint (between dashes), range [0, 1]
+    unseen_support: 0.5        # [-] confidence support of an unfitted frame whose predicted outer boundary still runs
+                               # over >= fit.min_length of paint (between dashes), range [0, 1]
+    max_hidden_travel: 18.0    # [m] an outer boundary unseen for less than this distance travelled loses confidence
+                               # only by the observed share of its profile (the longest dash cycle), range [0, 1000]
   # Without a calibration file: a default camera pitched/yawed to the estimated vanishing point
   calibration:
     default_height: 1.3        # [m] camera height, range [0.2, 10]

@@ -53,6 +53,7 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   marking.read("min_observed_length", p.marking.min_observed_length, 0.0, 150.0);
   marking.read("min_gap_length", p.marking.min_gap_length, 0.1, 50.0);
   marking.read("unseen_support", p.marking.unseen_support, 0.0, 1.0);
+  marking.read("max_hidden_travel", p.marking.max_hidden_travel, 0.0, 1000.0);
   ConfigReader cal = section.section("calibration");
   cal.read("default_height", p.calibration.default_height, 0.2, 10.0);
   cal.read("default_focal_ratio", p.calibration.default_focal_ratio, 0.1, 10.0);

@@ -97,7 +97,7 @@ class LaneTrackerImpl final : public LaneTracker {
   void track_ego(double now);
   void track_outer(double now);
   void check_lane_change(LaneFrameOutput& out);
-  void classify_markings(const VehicleMask& mask);
+  void classify_markings(const VehicleMask& mask, double now);
   void refine_vanishing_point();
   void add_vanishing_point(const Eigen::Vector2d& vp);
   void add_lane_width();
@@ -625,7 +625,7 @@ void LaneTrackerImpl::check_lane_change(LaneFrameOutput& out) {
 // The marking pattern along each tracked boundary (z_min .. marking.z_max of the IPM). A sample outside the
 // image or the IPM, or whose image point lies in a vehicle box given this frame, is unknown (not a gap):
 // see marking_classifier.hpp. A frame whose observed evidence cannot tell keeps the filtered type.
-void LaneTrackerImpl::classify_markings(const VehicleMask& mask) {
+void LaneTrackerImpl::classify_markings(const VehicleMask& mask, double now) {
   const int r_far = std::max(0, static_cast<int>(std::lround(mapper_->row_of_z(p_.marking.z_max))));
   const int r_near = ridge_.rows - 1;
   const int half = std::max(1, static_cast<int>(std::lround(0.1 / p_.ipm.resolution_x)));
@@ -664,20 +664,25 @@ void LaneTrackerImpl::classify_markings(const VehicleMask& mask) {
     } else if (!st.marking.started()) {
       st.marking.update(classify_marking(f, p_.marking, p_.filter.min_ridge_response), p_.marking.smoothing);
     }
-    // Confidence: low-pass of this frame's support (painted share and fit length). Without a fit, a predicted
-    // boundary that still runs over a painted run as long as a fit needs (between dashes) keeps some support,
-    // and a frame that could see only part of it (out of the image, under vehicles) weighs only that share:
-    // what was not observable is no evidence that the boundary is gone (track.max_coast still ends it).
+    // Confidence: low-pass of this frame's support (painted share and fit length). An outer boundary without a
+    // fit whose predicted line still runs over a painted run as long as a fit needs (between dashes) keeps some
+    // support, and while it is unseen for less than marking.max_hidden_travel, a frame that could observe only
+    // part of it (out of the image, under vehicles) weighs only that share: what was not observable is no
+    // evidence that it is gone. Not for the ego boundaries: in dense traffic (the vehicle ahead hides them for
+    // long) the frames this added were ~45 cm off at 20 m, four times the others (docs/lanes.md).
     double q = 0, weight = 0.3;
+    const bool outer = s == kLeftLeft || s == kRightRight;
     if (st.seen_this_frame) {
       const double span = (p_.ipm.z_max - p_.ipm.z_min);
       const double len = std::clamp((st.fit.z_max - st.fit.z_min) / (0.5 * span), 0.0, 1.0);
       q = std::clamp(0.5 + 0.5 * len + f.coverage, 0.0, 1.0);
-    } else {
+    } else if (outer) {
       if (f.peak_response >= p_.filter.min_ridge_response && f.longest_run >= p_.fit.min_length) {
         q = p_.marking.unseen_support;
       }
-      weight *= std::clamp(f.observed_length / (p_.ipm.resolution_z * static_cast<double>(profile.size())), 0.0, 1.0);
+      if ((now - st.last_seen) * speed_ <= p_.marking.max_hidden_travel) {
+        weight *= std::clamp(f.observed_length / (p_.ipm.resolution_z * static_cast<double>(profile.size())), 0.0, 1.0);
+      }
     }
     st.confidence = st.confidence <= 0 ? q : (1.0 - weight) * st.confidence + weight * q;
   }
@@ -901,7 +906,7 @@ Result<LaneFrameOutput> LaneTrackerImpl::process(const cv::Mat& bgr, TimestampNs
   }
   lap("track");
 
-  if (kf_.initialised()) classify_markings(*mask);
+  if (kf_.initialised()) classify_markings(*mask, now);
   for (int s = 0; s < kSlots; ++s) {
     if (!alive(s, now)) slots_[s].confidence = 0;
   }

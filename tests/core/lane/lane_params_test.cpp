@@ -85,7 +85,8 @@ TEST(LaneParams, AnUnknownKeyIsAnError) {
 TEST(LaneParams, TaperAndOcclusionKeysAreReadAndRangeChecked) {
   auto cfg = ConfigReader::from_string(
       "lane:\n  track:\n    min_tracked_lane_width: 0.8\n    max_taper: 0.05\n"
-      "  marking:\n    min_observed_length: 6\n    min_gap_length: 1.5\n    unseen_support: 0.4\n");
+      "  marking:\n    min_observed_length: 6\n    min_gap_length: 1.5\n    unseen_support: 0.4\n"
+      "    max_hidden_travel: 12\n");
   ASSERT_TRUE(cfg.ok());
   auto p = load_lane_params(cfg->section("lane"));
   ASSERT_TRUE(p.ok()) << p.status().to_string();
@@ -95,9 +96,11 @@ TEST(LaneParams, TaperAndOcclusionKeysAreReadAndRangeChecked) {
   EXPECT_DOUBLE_EQ(p->marking.min_observed_length, 6.0);
   EXPECT_DOUBLE_EQ(p->marking.min_gap_length, 1.5);
   EXPECT_DOUBLE_EQ(p->marking.unseen_support, 0.4);
+  EXPECT_DOUBLE_EQ(p->marking.max_hidden_travel, 12.0);
   for (const auto& [yaml, key] : std::vector<std::pair<std::string, std::string>>{
            {"lane:\n  marking:\n    unseen_support: 1.5\n", "lane.marking.unseen_support"},
            {"lane:\n  marking:\n    min_gap_length: 0\n", "lane.marking.min_gap_length"},
+           {"lane:\n  marking:\n    max_hidden_travel: -1\n", "lane.marking.max_hidden_travel"},
            {"lane:\n  marking:\n    min_observed_length: -1\n", "lane.marking.min_observed_length"},
            {"lane:\n  track:\n    max_taper: 2\n", "lane.track.max_taper"},
            {"lane:\n  track:\n    min_tracked_lane_width: 0\n", "lane.track.min_tracked_lane_width"},

@@ -77,9 +77,13 @@ struct MarkingParams {
                                     // is kept): too little to see a dash and its gap, or a solid run
   double min_gap_length = 2.0;      // [m] seen bare road this long is a dash gap; shorter holes are worn paint
                                     // (dash gaps are >= 3 m, Botts' dots' ~0.9 m are caught before)
-  double unseen_support = 0.5;      // [-] support of a frame without a fit whose predicted boundary still runs
+  double unseen_support = 0.5;      // [-] support of a frame without a fit whose predicted outer boundary still runs
                                     // over a painted run of >= fit.min_length (between dashes); a fitted frame
                                     // gives ~1, an unseen one 0. In [0, 1]
+  double max_hidden_travel = 18.0;  // [m] while an outer boundary unseen for less than this distance travelled is partly
+                                    // unobservable, its confidence weighs only the observed share of its profile;
+                                    // 18 m is the longest dash cycle (6 m dash + 12 m gap): between dashes, not
+                                    // behind a vehicle for long
 };
 
 struct CalibrationParams {
