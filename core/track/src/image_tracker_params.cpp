@@ -35,6 +35,7 @@ Status validate_image_tracker_params(const ImageTrackerParams& p) {
   }
   SURROUND_RETURN_IF_ERROR(check_range("confirm_frames", p.confirm_frames, 1, true, 100, true));
   SURROUND_RETURN_IF_ERROR(check_range("max_missed_frames", p.max_missed_frames, 1, true, 1000, true));
+  SURROUND_RETURN_IF_ERROR(check_range("instant_confirm_score", p.instant_confirm_score, 0, true, 1, true));
   SURROUND_RETURN_IF_ERROR(check_range("gate_min_iou", p.gate_min_iou, 0, true, 1, true));
   SURROUND_RETURN_IF_ERROR(
       check_range("gate_max_center_distance_px", p.gate_max_center_distance_px, 0, true, 10000, true));
@@ -67,6 +68,7 @@ Result<ImageTrackerParams> load_image_tracker_params(ConfigReader section) {
   section.read("method", p.method, {"kalman", "particle"});
   section.read("confirm_frames", p.confirm_frames, 1, 100);
   section.read("max_missed_frames", p.max_missed_frames, 1, 1000);
+  section.read("instant_confirm_score", p.instant_confirm_score, -kAny, kAny);
   section.read("gate_min_iou", p.gate_min_iou, 0.0, 1.0);
   section.read("gate_max_center_distance_px", p.gate_max_center_distance_px, 0.0, 10000.0);
   section.read("track_score_gain", p.track_score_gain, -kAny, kAny);

@@ -32,15 +32,18 @@ TrackLifecycle start_lifecycle(std::int32_t id, double score, const ImageTracker
   track.id = id;
   track.age_frames = 1;
   track.consecutive_hits = 1;
+  track.total_hits = 1;
   track.detection_score = score;
   accumulate(track, score, params);  // from no evidence (0)
-  track.confirmed = params.confirm_frames <= 1;
+  track.confirmed = params.confirm_frames <= 1 ||
+                    (params.instant_confirm_score > 0 && score >= params.instant_confirm_score);
   return track;
 }
 
 void record_hit(TrackLifecycle& track, double score, const ImageTrackerParams& params) {
   ++track.age_frames;
   ++track.consecutive_hits;
+  ++track.total_hits;
   track.missed_frames = 0;
   track.detection_score = score;
   accumulate(track, score, params);
@@ -52,7 +55,8 @@ bool record_miss(TrackLifecycle& track, const ImageTrackerParams& params) {
   track.consecutive_hits = 0;
   ++track.missed_frames;
   accumulate(track, params.track_score_miss_evidence, params);
-  if (!track.confirmed) return false;
+  // Tentative, or confirmed at once (instant_confirm_score) but not yet seen confirm_frames times.
+  if (!track.confirmed || track.total_hits < params.confirm_frames) return false;
   return track.missed_frames < params.max_missed_frames;
 }
 

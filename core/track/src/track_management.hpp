@@ -26,6 +26,7 @@ struct TrackLifecycle {
   std::int32_t id = -1;
   int age_frames = 0;
   int consecutive_hits = 0;
+  int total_hits = 0;
   int missed_frames = 0;
   bool confirmed = false;
   double track_score = 0;      // [-] ImageTrack::score

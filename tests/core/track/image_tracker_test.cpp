@@ -143,6 +143,29 @@ TEST_P(BothTrackers, AOneFrameFalsePositiveNeverBecomesConfirmed) {
   }
 }
 
+TEST_P(BothTrackers, InstantConfirmationConfirmsAConfidentNewTrackAndDropsItOnAnEarlyMiss) {
+  ImageTrackerParams p = params();
+  p.instant_confirm_score = 0.97;
+  auto tracker = make(p);
+  ASSERT_NE(tracker, nullptr);
+  // Frame 0: a confident box (confirmed at once) and a weaker one (tentative).
+  auto first = tracker->update({box(100, 200, 80, 60, 0.98), box(500, 50, 40, 30, 0.9)}, 0.0);
+  ASSERT_TRUE(first.ok()) << first.status().to_string();
+  ASSERT_EQ(first->size(), 2u);
+  for (const ImageTrack& t : *first) EXPECT_EQ(t.confirmed, t.left_px < 300) << "left " << t.left_px;
+  // Frame 1: neither is seen again: the instantly confirmed track does not coast, it is dropped.
+  auto second = tracker->update({}, kFrameStepS);
+  ASSERT_TRUE(second.ok());
+  EXPECT_TRUE(second->empty());
+  // Off (the default): the same confident box is tentative.
+  auto off = make(params());
+  ASSERT_NE(off, nullptr);
+  auto tracks = off->update({box(100, 200, 80, 60, 0.98)}, 0.0);
+  ASSERT_TRUE(tracks.ok());
+  ASSERT_EQ(tracks->size(), 1u);
+  EXPECT_FALSE((*tracks)[0].confirmed);
+}
+
 TEST_P(BothTrackers, TrackScoreRisesForAPersistentVehicleAndFallsWhileItCoasts) {
   ImageTrackerParams p = params();
   p.track_score_gain = 0.3;
@@ -336,6 +359,7 @@ TEST(ImageTrackerParams, BadValuesNameTheField) {
       {"method", [](ImageTrackerParams& p) { p.method = "meanshift"; }},
       {"confirm_frames", [](ImageTrackerParams& p) { p.confirm_frames = 0; }},
       {"max_missed_frames", [](ImageTrackerParams& p) { p.max_missed_frames = 0; }},
+      {"instant_confirm_score", [](ImageTrackerParams& p) { p.instant_confirm_score = 1.5; }},
       {"gate_min_iou", [](ImageTrackerParams& p) { p.gate_min_iou = 1.5; }},
       {"gate_max_center_distance_px", [](ImageTrackerParams& p) { p.gate_max_center_distance_px = -1; }},
       {"track_score_gain", [](ImageTrackerParams& p) { p.track_score_gain = 0; }},

@@ -23,6 +23,11 @@ struct ImageTrackerParams {
   // Track management (both methods).
   int confirm_frames = 3;     // [frames] consecutive hits to confirm, seed section 5.3.2; [1, 100]
   int max_missed_frames = 5;  // [frames] a track missed this many frames in a row is dropped; [1, 1000]
+  // Instant confirmation (our extension, off by default): a new track whose first detection scores
+  // >= instant_confirm_score is confirmed on that frame; until it has confirm_frames hits it is
+  // still dropped on its first miss (a confident one-frame false positive is reported once, never
+  // coasted). 0 = off.
+  double instant_confirm_score = 0.0;  // [-] in [0, 1]; 0 = off
 
   // Association gate: a detection may match a track if IoU >= gate_min_iou, or if the box
   // centres are within gate_max_center_distance_px (catches fast motion with small overlap).
