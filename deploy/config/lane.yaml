@@ -84,4 +84,5 @@ lane:
   vehicle_mask:
     marking_size_px: 5.0       # [px] n: a candidate mapped into the image (Eq. 5.7) is an n x n box there, range [1, 100]
     box_margin_px: 0.0         # [px] vehicle boxes grow by this on every side first, range [0, 200]
-    mask_ridge: false          # also zero the ridge image under the boxes (marking types ignore vehicles)
+    mask_ridge: false          # also zero the ridge image under the boxes and drop candidates on those IPM cells (the
+                               # marking stage treats samples under a box as unknown with or without it)

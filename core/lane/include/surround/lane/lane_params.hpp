@@ -112,8 +112,8 @@ struct VehicleMaskParams {
   double marking_size_px = 5.0;  // [px] n: each candidate, mapped into the image by Eq. 5.7, is an n x n
                                  // rectangle there; it is removed when it overlaps a vehicle box (Eq. 5.8)
   double box_margin_px = 0.0;    // [px] each vehicle box grows by this on every side first
-  bool mask_ridge = false;       // also zero the ridge image under the boxes, so the marking types and
-                                 // confidences (read from the ridge along each boundary) ignore vehicles
+  bool mask_ridge = false;       // also zero the ridge image under the boxes (and drop candidates on those IPM
+                                 // cells); the marking stage treats samples under a box as unknown either way
 };
 
 struct LaneParams {
