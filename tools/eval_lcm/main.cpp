@@ -27,6 +27,9 @@ constexpr const char* kUsage =
     "  --density-scale X             traffic density relative to each class's preset, default 0.35, [0, 3]\n"
     "  --long-range-radar M          reach of the added forward and backward long-range radars [m],\n"
     "                                default 250; 0 = the default sensors only\n"
+    "  --judge-lanes index|overlap   which vehicles the judge, the oracle and the baselines count in a lane:\n"
+    "                                overlap (default) = the body overlaps the lane; index = the simulator's\n"
+    "                                lane index (switches at a change's decision, before any lateral motion)\n"
     "  --lcm-config FILE.yaml        the recommender's LcmParams (the lcm: section, as deploy/config/lcm.yaml)\n"
     "  --lcm-safe-time-gap SEC       recommender's t_s (LcmParams::safe_time_gap), default 1\n"
     "  --lcm-min-gap M               recommender's min_gap [m], default 2\n"
@@ -46,7 +49,7 @@ int main(int argc, char** argv) {
   auto args = cli::Args::parse(argc, argv,
                                {{"scenarios"}, {"seed"}, {"out"}, {"histogram"}, {"duration-per-scenario"},
                                 {"threads"}, {"classes"}, {"density-scale"}, {"long-range-radar"}, {"lcm-config"},
-                                {"lcm-safe-time-gap"}, {"lcm-min-gap"}, {"lcm-ttc-threshold"}, {"help", false}});
+                                {"lcm-safe-time-gap"}, {"lcm-min-gap"}, {"lcm-ttc-threshold"}, {"judge-lanes"}, {"help", false}});
   if (!args.ok()) return fail(args.status().message());
   if (args->has("help")) {
     std::cout << kUsage;
@@ -66,6 +69,11 @@ int main(int argc, char** argv) {
     if (!loaded.ok()) return fail("--lcm-config '" + *file + "': " + loaded.status().message());
     if (const Status s = cfg->finish(); !s.ok()) return fail("--lcm-config '" + *file + "': " + s.message());
     params.lcm = *loaded;
+  }
+  if (auto lanes = args->get("judge-lanes")) {
+    auto rule = lcm_eval::parse_judge_lanes(*lanes);
+    if (!rule.ok()) return fail("--judge-lanes: unknown value '" + *lanes + "' (use index or overlap)");
+    params.safety.lanes = *rule;
   }
   auto duration = args->number_or("duration-per-scenario", params.duration, 1, 3600);
   auto threads = args->integer_or("threads", params.threads, 1, 256);

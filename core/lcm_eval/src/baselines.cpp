@@ -14,11 +14,11 @@ namespace {
 int direction_of(Side side) { return side == Side::kLeft ? -1 : +1; }
 
 // The nearest vehicle occupying `lane` ahead of (or behind) vehicle `of`, by station.
-std::optional<std::size_t> neighbour(const sim::World& w, int lane, std::size_t of, bool ahead) {
+std::optional<std::size_t> neighbour(const sim::World& w, int lane, std::size_t of, bool ahead, JudgeLanes rule) {
   std::optional<std::size_t> best;
   const double s = w.vehicles[of].station;
   for (std::size_t i = 0; i < w.vehicles.size(); ++i) {
-    if (i == of || !w.vehicles[i].occupies(lane)) continue;
+    if (i == of || !in_lane(w, w.vehicles[i], lane, rule)) continue;
     const double ds = w.vehicles[i].station - s;
     if (ahead ? ds < 0.0 : ds >= 0.0) continue;
     if (!best || std::abs(ds) < std::abs(w.vehicles[*best].station - s)) best = i;
@@ -44,14 +44,14 @@ bool target_lane_open(const sim::World& world, Side side) {
   return world.road->crossable(direction < 0 ? ego.lane : ego.lane + 1, ego.station);
 }
 
-bool mobil_accepts(const sim::World& w, Side side, const MobilBaselineParams& p) {
+bool mobil_accepts(const sim::World& w, Side side, const MobilBaselineParams& p, JudgeLanes rule) {
   if (!target_lane_open(w, side)) return false;
   const sim::Vehicle& ego = w.ego();
   const int target = ego.lane + direction_of(side);
-  const auto old_leader = neighbour(w, ego.lane, 0, true);
-  const auto old_follower = neighbour(w, ego.lane, 0, false);
-  const auto new_leader = neighbour(w, target, 0, true);
-  const auto new_follower = neighbour(w, target, 0, false);
+  const auto old_leader = neighbour(w, ego.lane, 0, true, rule);
+  const auto old_follower = neighbour(w, ego.lane, 0, false, rule);
+  const auto new_leader = neighbour(w, target, 0, true, rule);
+  const auto new_follower = neighbour(w, target, 0, false, rule);
   // A vehicle alongside leaves no gap at all.
   if (new_leader && longitudinal_gap(ego, w.vehicles[*new_leader]) <= 0.0) return false;
   if (new_follower && longitudinal_gap(ego, w.vehicles[*new_follower]) <= 0.0) return false;
@@ -72,15 +72,15 @@ bool mobil_accepts(const sim::World& w, Side side, const MobilBaselineParams& p)
   return incentive > p.threshold;
 }
 
-bool time_gap_accepts(const sim::World& w, Side side, const TimeGapBaselineParams& p) {
+bool time_gap_accepts(const sim::World& w, Side side, const TimeGapBaselineParams& p, JudgeLanes rule) {
   if (!target_lane_open(w, side)) return false;
   const sim::Vehicle& ego = w.ego();
   const int target = ego.lane + direction_of(side);
-  if (const auto l = neighbour(w, target, 0, true)) {
+  if (const auto l = neighbour(w, target, 0, true, rule)) {
     const sim::Vehicle& v = w.vehicles[*l];
     if (longitudinal_gap(ego, v) < std::max(p.min_gap, p.time_gap * std::max(0.0, ego.speed - v.speed))) return false;
   }
-  if (const auto f = neighbour(w, target, 0, false)) {
+  if (const auto f = neighbour(w, target, 0, false, rule)) {
     const sim::Vehicle& v = w.vehicles[*f];
     if (longitudinal_gap(ego, v) < std::max(p.min_gap, p.time_gap * std::max(0.0, v.speed - ego.speed))) return false;
   }

@@ -162,7 +162,7 @@ OracleVerdict oracle_finds_safe(const sim::Simulator& sim, Side side, const Eval
   // is dashed here): the issue's rule that a solid boundary blocks until it turns dashed holds for
   // the oracle as for the system and the baselines.
   if (!target_lane_open(sim.world(), side)) return verdict;
-  const std::vector<std::int32_t> neighbours = ego_lane_neighbours(sim.world());
+  const std::vector<std::int32_t> neighbours = ego_lane_neighbours(sim.world(), params.safety.lanes);
   std::vector<double> timings = params.oracle_timings;
   std::sort(timings.begin(), timings.end());
   for (double a : params.oracle_accelerations) {
@@ -190,11 +190,12 @@ OracleVerdict oracle_finds_safe(const sim::Simulator& sim, Side side, const Eval
   return verdict;
 }
 
-// Where the vehicle that gave an unsafe recommendation its worst RSS margin was at the decision:
-// 0 in the target lane; 1 changing into it (the simulator counts a changing vehicle in its target
-// lane from the change's first step, while its side is still in its old lane); 2 elsewhere, and
-// it began its change into the target lane after the decision (found by replaying the manoeuvre
-// in a fork as execute_manoeuvre runs it); 3 elsewhere, and it did not enter (not expected).
+// Where the vehicle that gave an unsafe recommendation its worst RSS margin was at the decision,
+// by the judge's lane rule (safety.lanes): 0 in the target lane; 1 in it and changing into it (the
+// index rule counts a changing vehicle in its target lane from the change's first step, while its
+// side is still in its old lane); 2 not in it, and it entered it after the decision (found by
+// replaying the manoeuvre in a fork as execute_manoeuvre runs it); 3 not in it, and it did not
+// enter (not expected).
 int entry_of_worst_vehicle(const sim::Simulator& sim, const Manoeuvre& m, const ManoeuvreOutcome& o,
                            const SafetyParams& safety) {
   const sim::World& w = sim.world();
@@ -207,7 +208,7 @@ int entry_of_worst_vehicle(const sim::Simulator& sim, const Manoeuvre& m, const 
   };
   const sim::Vehicle* now = find(w);
   if (!now) return 3;
-  if (now->occupies(target)) return now->lane_change && now->lane_change->to_lane == target ? 1 : 0;
+  if (in_lane(w, *now, target, safety.lanes)) return now->lane_change && now->lane_change->to_lane == target ? 1 : 0;
   sim::Simulator fork = sim;
   fork.set_ego_override(sim::EgoCommand{m.acceleration, sim::LaneChangeRequest::kNone});
   const int prep = static_cast<int>(std::lround(m.timing / sim.config().step));
@@ -219,7 +220,7 @@ int entry_of_worst_vehicle(const sim::Simulator& sim, const Manoeuvre& m, const 
     }
     fork.step();
     const sim::Vehicle* v = find(fork.world());
-    if (v && v->occupies(target)) return 2;
+    if (v && in_lane(fork.world(), *v, target, safety.lanes)) return 2;
   }
   return 3;
 }
@@ -228,7 +229,7 @@ int entry_of_worst_vehicle(const sim::Simulator& sim, const Manoeuvre& m, const 
 // of the vehicle that violated RSS and of the target lane, and what the tracker gave the map.
 void log_unsafe_case(const std::string& preset, std::uint64_t seed, const sim::Simulator& sim, const Manoeuvre& m,
                      const ManoeuvreOutcome& o, const std::vector<TrackedObject>& tracks,
-                     const dpdm::DrivabilityMap& map) {
+                     const dpdm::DrivabilityMap& map, JudgeLanes lanes) {
   const sim::World& w = sim.world();
   const sim::Vehicle& ego = w.ego();
   const int target = ego.lane + (m.side == Side::kLeft ? -1 : 1);
@@ -236,13 +237,14 @@ void log_unsafe_case(const std::string& preset, std::uint64_t seed, const sim::S
   os << "UNSAFE " << preset << " seed " << seed << " t " << ns_to_seconds(sim.now()) << " side "
      << (m.side == Side::kLeft ? "L" : "R") << " a " << m.acceleration << " timing " << m.timing << " collision "
      << o.collision << " margin " << o.min_rss_margin << " worst " << o.worst_vehicle << " at " << o.worst_time
-     << " ego v " << ego.speed << " v0 " << ego.idm.desired_speed << "\n";
+     << " ego v " << ego.speed << " v0 " << ego.idm.desired_speed << " judge " << to_string(lanes) << "\n";
   for (std::size_t i = 1; i < w.vehicles.size(); ++i) {
     const sim::Vehicle& v = w.vehicles[i];
     const double ds = v.station - ego.station;
     if (std::abs(ds) > 260.0 || (!v.occupies(target) && !v.occupies(ego.lane) && v.id != o.worst_vehicle)) continue;
     os << "  truth id " << v.id << (v.id == o.worst_vehicle ? "*" : "") << " lane " << v.lane
-       << (v.lane_change ? " changing" : "") << (v.occupies(target) ? " in-target" : "");
+       << (v.lane_change ? " changing" : "") << (v.occupies(target) ? " in-target" : "")
+       << (in_lane(w, v, target, JudgeLanes::kOverlap) ? " overlaps-target" : "") << " lat_v " << v.lateral_speed;
     if (v.lane_change) {
       os << " (" << v.lane_change->from_lane << "->" << v.lane_change->to_lane << " elapsed " << v.lane_change->elapsed
          << " of " << v.lane_change->duration << " s, moved " << v.lateral - v.lane_change->start_lateral << " m)";
@@ -358,8 +360,8 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
         if (r.side == side) rec = r;
       }
       const bool lcm_valid = rec.valid;
-      const bool mobil_valid = mobil_accepts(w, side, params.mobil);
-      const bool gap_valid = time_gap_accepts(w, side, params.time_gap);
+      const bool mobil_valid = mobil_accepts(w, side, params.mobil, params.safety.lanes);
+      const bool gap_valid = time_gap_accepts(w, side, params.time_gap, params.safety.lanes);
       ++result.lcm.decisions;
       ++result.mobil.decisions;
       ++result.time_gap.decisions;
@@ -376,7 +378,7 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
                          entry);
           }
         }
-        if (o.unsafe() && log_unsafe) log_unsafe_case(preset_name, seed, sim, m, o, tracks, *map);
+        if (o.unsafe() && log_unsafe) log_unsafe_case(preset_name, seed, sim, m, o, tracks, *map, params.safety.lanes);
       }
       const Manoeuvre now_change{side, 0.0, 0.0};
       if (mobil_valid) count(result.mobil, now_change, cache.get(now_change));

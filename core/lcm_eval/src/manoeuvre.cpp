@@ -17,6 +17,24 @@ double longitudinal_gap(const sim::Vehicle& a, const sim::Vehicle& b) {
   return std::abs(a.station - b.station) - 0.5 * (a.length + b.length);
 }
 
+Result<JudgeLanes> parse_judge_lanes(const std::string& text) {
+  if (text == "index") return JudgeLanes::kIndex;
+  if (text == "overlap") return JudgeLanes::kOverlap;
+  return invalid_argument("judge_lanes: unknown value '" + text + "' (use index or overlap)");
+}
+
+const char* to_string(JudgeLanes lanes) { return lanes == JudgeLanes::kIndex ? "index" : "overlap"; }
+
+bool in_lane(const sim::World& world, const sim::Vehicle& v, int lane, JudgeLanes rule) {
+  if (rule == JudgeLanes::kIndex) return v.occupies(lane);
+  if (lane < 0 || !world.road->lane_exists(lane, v.station)) return false;
+  const double width = world.road->lane_width(lane, v.station);  // [m]
+  if (!(width > 0.0)) return false;
+  const double centre = world.road->lane_center(lane, v.station);  // [m]
+  // Open intervals: a body touching the lane's edge is not in it.
+  return v.lateral + 0.5 * v.width > centre - 0.5 * width && v.lateral - 0.5 * v.width < centre + 0.5 * width;
+}
+
 bool ego_collides(const sim::World& world) {
   const sim::Vehicle& ego = world.ego();
   for (std::size_t i = 1; i < world.vehicles.size(); ++i) {
@@ -30,14 +48,14 @@ namespace {
 
 // gap - d_min to the nearest-in-RSS-terms vehicle in `lane` (and, with `extra`, the vehicles with
 // those ids wherever they are); +inf with none.
-double rss_margin(const sim::World& world, int lane, const RssParams& rss, int* worst = nullptr,
+double rss_margin(const sim::World& world, int lane, const RssParams& rss, JudgeLanes rule, int* worst = nullptr,
                   const std::vector<std::int32_t>* extra = nullptr) {
   const sim::Vehicle& ego = world.ego();
   double margin = 1e9;
   for (std::size_t i = 1; i < world.vehicles.size(); ++i) {
     const sim::Vehicle& v = world.vehicles[i];
     const bool listed = extra && std::find(extra->begin(), extra->end(), v.id) != extra->end();
-    if (!v.occupies(lane) && !listed) continue;
+    if (!listed && !in_lane(world, v, lane, rule)) continue;
     const bool ahead = v.station >= ego.station;
     const double d_min = ahead ? rss_min_safe_distance(ego.speed, v.speed, rss) : rss_min_safe_distance(v.speed, ego.speed, rss);
     const double m = longitudinal_gap(ego, v) - d_min;
@@ -51,13 +69,13 @@ double rss_margin(const sim::World& world, int lane, const RssParams& rss, int* 
 
 }  // namespace
 
-std::vector<std::int32_t> ego_lane_neighbours(const sim::World& world) {
+std::vector<std::int32_t> ego_lane_neighbours(const sim::World& world, JudgeLanes rule) {
   const sim::Vehicle& ego = world.ego();
   const sim::Vehicle* ahead = nullptr;
   const sim::Vehicle* behind = nullptr;
   for (std::size_t i = 1; i < world.vehicles.size(); ++i) {
     const sim::Vehicle& v = world.vehicles[i];
-    if (!v.occupies(ego.lane)) continue;
+    if (!in_lane(world, v, ego.lane, rule)) continue;
     if (v.station >= ego.station) {
       if (!ahead || v.station < ahead->station) ahead = &v;
     } else if (!behind || v.station > behind->station) {
@@ -89,14 +107,14 @@ ManoeuvreOutcome execute_lane_change(sim::Simulator& sim, Side side, const Safet
     const sim::World& w = sim.world();
     if (ego_collides(w)) out.collision = true;
     int worst = -1;
-    const double margin = rss_margin(w, target, params.rss, &worst);
+    const double margin = rss_margin(w, target, params.rss, params.lanes, &worst);
     if (margin < out.min_rss_margin) {
       out.min_rss_margin = margin;
       out.worst_vehicle = worst;
       out.worst_time = (k + 1) * sim.config().step;
     }
     if (margin < 0.0) out.rss_violation = true;
-    if (out.rss_violation || (!also_in_target.empty() && rss_margin(w, target, params.rss, nullptr, &also_in_target) < 0.0)) {
+    if (out.rss_violation || (!also_in_target.empty() && rss_margin(w, target, params.rss, params.lanes, nullptr, &also_in_target) < 0.0)) {
       out.robust_rss_violation = true;
     }
     if (out.unsafe() || !w.ego().lane_change) break;  // verdict reached, or the change is complete

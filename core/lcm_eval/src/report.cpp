@@ -72,6 +72,7 @@ std::string to_json(const std::vector<ClassResult>& classes, int scenarios, std:
     << ",\n  \"duration_per_scenario\": " << num(p.duration) << ",\n  \"warmup\": " << num(p.warmup)
     << ",\n  \"decision_period\": " << num(p.decision_period) << ",\n  \"oracle_period\": " << num(p.oracle_period)
     << ",\n  \"lanes\": \"ground_truth\",\n  \"objects\": \"sensor_models_tracker\""
+    << ",\n  \"judge_lanes\": \"" << to_string(p.safety.lanes) << "\""
     << ",\n  \"rss\": {\"response_time\": " << num(p.safety.rss.response_time)
     << ", \"max_acceleration\": " << num(p.safety.rss.max_acceleration)
     << ", \"min_braking\": " << num(p.safety.rss.min_braking) << ", \"max_braking\": " << num(p.safety.rss.max_braking)

@@ -32,7 +32,7 @@ TEST(Evaluation, OneScenarioRunReportsEveryKey) {
                           "\"pct_constant\"", "\"segment_length_m_mean\"", "\"ego_speed_mean\"", "\"ego_speed_std\"",
                           "\"ego_accel_mean\"", "\"ego_accel_std\"", "\"baselines\"", "\"mobil\"", "\"time_gap\"",
                           "\"robust_opportunities\"", "\"robust_missed\"", "\"robust_missed_pct\"",
-                          "\"unsafe_entering\"", "\"unsafe_entering_later\""}) {
+                          "\"unsafe_entering\"", "\"unsafe_entering_later\"", "\"judge_lanes\": \"overlap\""}) {
     EXPECT_NE(json.find(key), std::string::npos) << key;
   }
 }
@@ -46,6 +46,17 @@ TEST(Evaluation, SameSeedSameResultWhateverTheThreadCount) {
   auto two = run_classes({"free-flow", "dense"}, 1, 2, params);
   ASSERT_TRUE(one.ok() && two.ok());
   EXPECT_EQ(to_json(*one, 1, 2, params), to_json(*two, 1, 2, params));
+}
+
+TEST(Evaluation, TheJudgeLaneRuleIsRecordedAndTheIndexRuleStillRuns) {
+  EvalParams params;
+  params.duration = 5.0;
+  params.threads = 1;
+  params.safety.lanes = JudgeLanes::kIndex;
+  auto result = run_classes({"urban"}, 1, 5, params);
+  ASSERT_TRUE(result.ok()) << result.status().message();
+  EXPECT_GT((*result)[0].lcm.decisions, 0);
+  EXPECT_NE(to_json(*result, 1, 5, params).find("\"judge_lanes\": \"index\""), std::string::npos);
 }
 
 TEST(Evaluation, RejectsBadParams) {

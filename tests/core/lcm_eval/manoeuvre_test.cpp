@@ -94,7 +94,7 @@ TEST(ExecuteManoeuvre, JudgingMoreVehiclesInTheTargetLaneOnlyRemovesSafeOutcomes
     sim.step();
     if (k % 5 != 0 || sim.world().ego().lane_change) continue;
     const sim::World& w = sim.world();
-    const std::vector<std::int32_t> ids = ego_lane_neighbours(w);
+    const std::vector<std::int32_t> ids = ego_lane_neighbours(w, JudgeLanes::kIndex);
     // The nearest ego-lane vehicles ahead and behind: nothing in the ego lane is nearer.
     for (std::int32_t id : ids) {
       const sim::Vehicle* n = nullptr;
@@ -129,6 +129,133 @@ TEST(ExecuteManoeuvre, JudgingMoreVehiclesInTheTargetLaneOnlyRemovesSafeOutcomes
   }
   EXPECT_GT(robust, 0);     // the drive has robustly safe changes ...
   EXPECT_LT(robust, safe);  // ... and safe ones that a neighbour changing along would make unsafe
+}
+
+// An empty three-lane free-flow road with the ego in the middle lane where both boundaries are dashed.
+sim::World empty_three_lane_world() {
+  auto config = sim::preset("free-flow", 5).value();
+  config.traffic.density = 0.0;
+  config.ego.start_lane = 1;
+  config.ego.autonomous_lane_changes = false;
+  sim::Simulator sim = sim::Simulator::create(config).value();
+  for (int k = 0; k < 3000; ++k) {
+    sim.step();
+    if (k > 10 && target_lane_open(sim.world(), Side::kLeft) && target_lane_open(sim.world(), Side::kRight)) break;
+  }
+  return sim.world();
+}
+
+// A car `ahead` [m] in front of the ego whose lane index is `lane` (with a change from `from_lane`
+// just decided when they differ) and whose centre is at `lateral` [m].
+sim::Vehicle car_at(const sim::World& w, double ahead, int lane, int from_lane, double lateral) {
+  sim::Vehicle v;
+  v.id = 77;
+  v.width = 1.8;
+  v.length = 4.5;
+  v.station = w.ego().station + ahead;
+  v.speed = w.ego().speed;
+  v.lateral = lateral;
+  v.lane = lane;
+  if (lane != from_lane) v.lane_change = sim::LaneChange{from_lane, lane, lateral, 0.0, 5.0};
+  return v;
+}
+
+// The lateral coordinate mirrored about the middle lane's centre (lane 1 of 3 <-> itself, 0 <-> 2).
+double mirrored(const sim::World& w, double lateral, double station) {
+  return 2.0 * w.road->lane_center(1, station) - lateral;
+}
+
+TEST(JudgeLanes, AVehicleWhoseIndexSwitchedButWhoseBodyIsInItsOldLaneIsNotInTheTargetLaneByOverlap) {
+  const sim::World w = empty_three_lane_world();
+  ASSERT_EQ(w.ego().lane, 1);
+  const double s = w.ego().station + 20.0;
+  // An ego-lane car that has just decided to change left: index 0, still on the ego lane's centre.
+  const sim::Vehicle v = car_at(w, 20.0, 0, 1, w.road->lane_center(1, s));
+  EXPECT_TRUE(in_lane(w, v, 0, JudgeLanes::kIndex));
+  EXPECT_FALSE(in_lane(w, v, 0, JudgeLanes::kOverlap));
+  EXPECT_TRUE(in_lane(w, v, 1, JudgeLanes::kOverlap));  // it is where its body is
+  EXPECT_TRUE(in_lane(w, v, 1, JudgeLanes::kIndex));    // origin lane mid-change
+  // Its side exactly on the boundary (touching) is not yet in; 1 cm over it is.
+  const double boundary = w.road->lane_center(0, s) + 0.5 * w.road->lane_width(0, s);
+  EXPECT_FALSE(in_lane(w, car_at(w, 20.0, 0, 1, boundary + 0.9), 0, JudgeLanes::kOverlap));
+  EXPECT_TRUE(in_lane(w, car_at(w, 20.0, 0, 1, boundary + 0.89), 0, JudgeLanes::kOverlap));
+  // A car beyond the road's lanes (lane -1) is in no lane.
+  EXPECT_FALSE(in_lane(w, v, -1, JudgeLanes::kOverlap));
+}
+
+TEST(JudgeLanes, AVehicleStraddlingTheLineIsInBothLanes) {
+  const sim::World w = empty_three_lane_world();
+  const double s = w.ego().station + 20.0;
+  const double boundary = w.road->lane_center(0, s) + 0.5 * w.road->lane_width(0, s);
+  for (const sim::Vehicle& v : {car_at(w, 20.0, 0, 1, boundary), car_at(w, 20.0, 1, 1, boundary - 0.5)}) {
+    EXPECT_TRUE(in_lane(w, v, 0, JudgeLanes::kOverlap)) << v.lateral;
+    EXPECT_TRUE(in_lane(w, v, 1, JudgeLanes::kOverlap)) << v.lateral;
+    EXPECT_FALSE(in_lane(w, v, 2, JudgeLanes::kOverlap)) << v.lateral;
+  }
+  // Index 1 and no change: the index rule counts it only in lane 1, whatever its body straddles.
+  EXPECT_FALSE(in_lane(w, car_at(w, 20.0, 1, 1, boundary - 0.5), 0, JudgeLanes::kIndex));
+}
+
+TEST(JudgeLanes, MirroredSceneGivesMirroredVerdicts) {
+  const sim::World w = empty_three_lane_world();
+  ASSERT_TRUE(target_lane_open(w, Side::kLeft) && target_lane_open(w, Side::kRight));
+  const double s = w.ego().station + 8.0;
+  int in_left = 0, out_left = 0;
+  for (double lateral = w.road->lane_center(0, s) - 1.0; lateral <= w.road->lane_center(1, s) + 1.0; lateral += 0.05) {
+    for (const JudgeLanes rule : {JudgeLanes::kIndex, JudgeLanes::kOverlap}) {
+      const sim::Vehicle left = car_at(w, 8.0, 0, 1, lateral);
+      const sim::Vehicle right = car_at(w, 8.0, 2, 1, mirrored(w, lateral, s));
+      for (int lane = 0; lane < 3; ++lane) {
+        EXPECT_EQ(in_lane(w, left, lane, rule), in_lane(w, right, 2 - lane, rule)) << lateral << " lane " << lane;
+      }
+      // A decision on the hand-built world: the time-gap baseline (10 m minimum gap) against a car
+      // 8 m ahead that has just decided to change into the target lane.
+      sim::World wl = w, wr = w;
+      wl.vehicles.push_back(left);
+      wr.vehicles.push_back(right);
+      const TimeGapBaselineParams gap;
+      const bool accept_left = time_gap_accepts(wl, Side::kLeft, gap, rule);
+      EXPECT_EQ(accept_left, time_gap_accepts(wr, Side::kRight, gap, rule)) << lateral;
+      // Accepted exactly when the judge's rule does not count the car in the target lane.
+      EXPECT_EQ(accept_left, !in_lane(wl, wl.vehicles.back(), 0, rule)) << lateral;
+      if (rule == JudgeLanes::kOverlap) (accept_left ? out_left : in_left) += 1;
+    }
+  }
+  EXPECT_GT(in_left, 0);   // the sweep covers both verdicts
+  EXPECT_GT(out_left, 0);
+}
+
+TEST(JudgeLanes, SeededDriveHasIndexSwitchedVehiclesTheOverlapRuleLeavesInTheirOldLane) {
+  // In the simulator a change switches Vehicle::lane at its first step; the body moves later.
+  auto config = sim::preset("dense", 2).value();
+  sim::Simulator sim = sim::Simulator::create(config).value();
+  int fresh = 0;
+  for (int k = 0; k < 3000; ++k) {
+    sim.step();
+    const sim::World& w = sim.world();
+    for (std::size_t i = 1; i < w.vehicles.size(); ++i) {
+      const sim::Vehicle& v = w.vehicles[i];
+      if (!v.lane_change || v.lane_change->elapsed > 0.15) continue;
+      ++fresh;
+      EXPECT_TRUE(in_lane(w, v, v.lane_change->to_lane, JudgeLanes::kIndex));
+      EXPECT_FALSE(in_lane(w, v, v.lane_change->to_lane, JudgeLanes::kOverlap)) << "moved " << v.lateral - v.lane_change->start_lateral;
+      EXPECT_TRUE(in_lane(w, v, v.lane_change->from_lane, JudgeLanes::kOverlap));
+    }
+  }
+  EXPECT_GT(fresh, 0) << "no lane change started in the seeded drive";
+}
+
+TEST(JudgeLanes, ParsesIndexAndOverlapAndRejectsAnythingElseNamingTheValue) {
+  EXPECT_EQ(parse_judge_lanes("index").value(), JudgeLanes::kIndex);
+  EXPECT_EQ(parse_judge_lanes("overlap").value(), JudgeLanes::kOverlap);
+  for (const char* bad : {"", "Overlap", "geometry", "index "}) {
+    const auto r = parse_judge_lanes(bad);
+    ASSERT_FALSE(r.ok()) << bad;
+    EXPECT_NE(r.status().message().find(std::string("'") + bad + "'"), std::string::npos) << r.status().message();
+    EXPECT_NE(r.status().message().find("index or overlap"), std::string::npos);
+  }
+  EXPECT_STREQ(to_string(JudgeLanes::kIndex), "index");
+  EXPECT_STREQ(to_string(JudgeLanes::kOverlap), "overlap");
 }
 
 TEST(ExecuteManoeuvre, RefusedWhenThereIsNoLane) {

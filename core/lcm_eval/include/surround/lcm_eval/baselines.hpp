@@ -3,6 +3,7 @@
 #pragma once
 
 #include "surround/common/perception_result.hpp"
+#include "surround/lcm_eval/manoeuvre.hpp"
 #include "surround/sim/world.hpp"
 
 namespace surround::lcm_eval {
@@ -22,7 +23,10 @@ struct TimeGapBaselineParams {
 
 // Both baselines also require the target lane to exist and the boundary to be crossable here.
 bool target_lane_open(const sim::World& world, Side side);
-bool mobil_accepts(const sim::World& world, Side side, const MobilBaselineParams& params);
-bool time_gap_accepts(const sim::World& world, Side side, const TimeGapBaselineParams& params);
+// `rule`: which vehicles count in a lane (the judge's rule, so the baselines see what it judges).
+bool mobil_accepts(const sim::World& world, Side side, const MobilBaselineParams& params,
+                   JudgeLanes rule = JudgeLanes::kOverlap);
+bool time_gap_accepts(const sim::World& world, Side side, const TimeGapBaselineParams& params,
+                      JudgeLanes rule = JudgeLanes::kOverlap);
 
 }  // namespace surround::lcm_eval

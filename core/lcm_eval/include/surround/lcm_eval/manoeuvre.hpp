@@ -6,9 +6,11 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "surround/common/perception_result.hpp"
+#include "surround/common/status.hpp"
 #include "surround/sim/simulator.hpp"
 
 namespace surround::lcm_eval {
@@ -26,10 +28,29 @@ struct RssParams {
 // Delegates to surround::lcm::rss_min_safe_distance, the recommender's feasibility rule.
 double rss_min_safe_distance(double rear_speed, double front_speed, const RssParams& params);
 
+// Which vehicles the judge (and the oracle and baselines) count "in" a lane at a time step.
+//   kIndex:   Vehicle::occupies(lane): its lane index, and its origin lane mid-change. The
+//             simulator switches the index in one step at the decision, before any lateral motion,
+//             so a vehicle counts in its target lane while its body is still wholly in its old one.
+//   kOverlap: its body (true lateral position +- half its true width, on the road's lateral
+//             coordinate) overlaps the lane's extent (lane_center +- lane_width / 2 at its
+//             station); a lane absent or of zero width there holds nobody. The literal reading of
+//             "a vehicle in the target lane" (RSS's longitudinal rule is for laterally
+//             overlapping vehicles). Heading is ignored (the body is taken along the road).
+enum class JudgeLanes { kIndex, kOverlap };
+
+// "index" / "overlap"; anything else: an error naming the value and the allowed ones.
+Result<JudgeLanes> parse_judge_lanes(const std::string& text);
+const char* to_string(JudgeLanes lanes);
+
 struct SafetyParams {
   RssParams rss;
   double max_change_time = 8.0;  // [s] the lane change is followed at most this long after it starts
+  JudgeLanes lanes = JudgeLanes::kOverlap;  // lane membership of the other vehicles (see JudgeLanes)
 };
+
+// Whether `v` is in `lane` at this step under `rule` (see JudgeLanes).
+bool in_lane(const sim::World& world, const sim::Vehicle& v, int lane, JudgeLanes rule);
 
 // Accelerate at `acceleration` for `timing`, then command the lane change (the simulator runs its
 // 4-6 s quintic profile under the ego's IDM).
@@ -71,7 +92,7 @@ ManoeuvreOutcome execute_lane_change(sim::Simulator& sim, Side side, const Safet
 
 // The ego lane's nearest vehicles ahead and behind (ground truth, sim ids; none: absent), the ones
 // the robust judgement treats as possibly changing with the ego.
-std::vector<std::int32_t> ego_lane_neighbours(const sim::World& world);
+std::vector<std::int32_t> ego_lane_neighbours(const sim::World& world, JudgeLanes rule = JudgeLanes::kOverlap);
 
 // Whether the ego's box overlaps any other vehicle's (road coordinates).
 bool ego_collides(const sim::World& world);
