@@ -47,6 +47,7 @@ image_tracker:
   method: kalman                # kalman (Eq. 6.6-6.7) or particle (Condensation, Eq. 3.2-3.4)
   confirm_frames: 3             # [frames] consecutive hits to confirm (5.3.2); [1, 100]
   max_missed_frames: 5          # [frames] a track missed this many frames in a row is dropped; [1, 1000]
+  instant_confirm_score: 0.0    # [-] > 0: a new track whose first detection scores >= this is confirmed at once (0 = off; docs/image_tracking.md); [0, 1]
   track_score_gain: 0.3         # weight of the newest frame in the track score; (0, 1], 1 = the last detection's score
 
 # Lane/vehicle integration and camera/radar fusion (core/fusion, seed 5.4.2-5.4.3); the
