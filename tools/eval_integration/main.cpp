@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   options.pipeline.enable_detection = true;
   if (auto model = args->get("model")) {
     options.pipeline.detection_model = *model;
-  } else if (!args->has("config")) {
+  } else if (options.pipeline.detection_model.empty()) {  // neither --model nor the config names one
     auto model_path = tools::default_model_path(argv[0], "hog_svm_synthetic.yml");
     if (!model_path.ok()) return fail(model_path.status().message());
     options.pipeline.detection_model = *model_path;
