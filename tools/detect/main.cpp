@@ -30,6 +30,8 @@
 
 namespace fs = std::filesystem;
 using namespace surround;
+using surround::tools::parse_double;
+using surround::tools::parse_long;
 
 namespace {
 
@@ -81,24 +83,6 @@ constexpr const char* kUsage =
 int fail(const std::string& m) {
   std::cerr << "surround-detect: " << m << "\n";
   return 2;
-}
-
-std::optional<double> parse_double(const std::string& t) {
-  if (t.empty()) return std::nullopt;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(t.c_str(), &end);
-  if (errno != 0 || end != t.c_str() + t.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
-std::optional<long> parse_long(const std::string& t) {
-  if (t.empty()) return std::nullopt;
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(t.c_str(), &end, 10);
-  if (errno != 0 || end != t.c_str() + t.size()) return std::nullopt;
-  return v;
 }
 
 struct Options {

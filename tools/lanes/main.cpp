@@ -26,6 +26,7 @@
 
 namespace fs = std::filesystem;
 using namespace surround;
+using surround::tools::parse_double;
 using lane::ImageLane;
 
 namespace {
@@ -68,15 +69,6 @@ constexpr const char* kUsage =
 int fail(const std::string& m) {
   std::cerr << "surround-lanes: " << m << "\n";
   return 2;
-}
-
-std::optional<double> parse_double(const std::string& t) {
-  if (t.empty()) return std::nullopt;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(t.c_str(), &end);
-  if (errno != 0 || end != t.c_str() + t.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
 }
 
 struct Options {
