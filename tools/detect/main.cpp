@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "surround/detect/combined_detector.hpp"
 #include "surround/detect/detection_metrics.hpp"
 #include "surround/detect/vehicle_detector.hpp"
 #include "surround/eval/motchallenge.hpp"
@@ -78,6 +79,13 @@ constexpr const char* kUsage =
     "  --gate-tolerance PX   the horizon may be this far from ROW [px], default 10\n"
     "  --gate-min-height-per-row F  boxes cut by the left/right image edge: height / (bottom - horizon)\n"
     "                        at least F (their width is only checked against B), default 0.5\n"
+    "Second, small-window model (combined_detector.hpp; default: none):\n"
+    "  --small-model FILE    also run this model (e.g. a 32x24 HOG-SVM) for windows narrower than\n"
+    "                        --model's window; detections merged by NMS (--nms-iou), then --max-inside\n"
+    "  --small-max-width PX  widest window of the small model [px], default 0 = the big model's window\n"
+    "                        width - 1 (95 px for the 96 px window)\n"
+    "  --small-rows A:B      the small model searches only image rows [A, B) [px] (within --horizon);\n"
+    "                        default: the whole search region\n"
     "  --help                this text\n";
 
 int fail(const std::string& m) {
@@ -89,6 +97,8 @@ struct Options {
   std::string model, video, images, mot_out, gt, curve_out, frames;
   std::optional<long> horizon;
   std::optional<std::pair<int, int>> upsample_rows;  // [px] first row, one past the last row
+  std::string small_model;
+  detect::CombinedDetectorParams combined;
   detect::DetectOptions detect;
 };
 
@@ -130,6 +140,21 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
       if (ok) o.upsample_rows = std::make_pair(static_cast<int>(*top), static_cast<int>(*bottom));
       if (!ok) return fail("--upsample-rows: '" + v + "' must be A:B with 0 <= A < B (rows [px])");
     }
+    else if (a == "--small-model") o.small_model = v;
+    else if (a == "--small-max-width") {
+      const auto w = parse_long(v);
+      if (!w || *w < 0 || *w > 1000000) return fail("--small-max-width: '" + v + "' must be a width >= 0 [px] (0 = the big window - 1)");
+      o.combined.small_max_width_px = static_cast<int>(*w);
+    }
+    else if (a == "--small-rows") {
+      const auto colon = v.find(':');
+      const auto top = colon == std::string::npos ? std::nullopt : parse_long(v.substr(0, colon));
+      const auto bottom = colon == std::string::npos ? std::nullopt : parse_long(v.substr(colon + 1));
+      if (!(top && bottom && *top >= 0 && *bottom > *top && *bottom <= 1000000)) {
+        return fail("--small-rows: '" + v + "' must be A:B with 0 <= A < B (rows [px])");
+      }
+      o.combined.small_region = cv::Rect(0, static_cast<int>(*top), 1, static_cast<int>(*bottom - *top));
+    }
     else if (a == "--max-width") ok = integer(o.detect.max_width_px);
     else if (a == "--scale-factor") ok = number(o.detect.scale_factor);
     else if (a == "--min-neighbors") ok = integer(o.detect.min_neighbors);
@@ -156,6 +181,9 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
   if (o.video.empty() == o.images.empty()) return fail("give exactly one of --video FILE or --images DIR");
   if (o.mot_out.empty() && o.gt.empty()) return fail("nothing to do: give --mot-out OUT and/or --gt FILE");
   if (!o.curve_out.empty() && o.gt.empty()) return fail("--curve-out needs --gt FILE");
+  if (o.small_model.empty() && (o.combined.small_max_width_px != 0 || o.combined.small_region.height > 0)) {
+    return fail("--small-max-width and --small-rows need --small-model FILE");
+  }
   if (const Status st = detect::validate(o.detect); !st.ok()) return fail(st.message());
   return std::nullopt;
 }
@@ -223,6 +251,13 @@ int main(int argc, char** argv) {
   }
   auto detector = detect::load_detector(o.model);
   if (!detector.ok()) return fail(detector.status().message());
+  if (!o.small_model.empty()) {
+    auto small = detect::load_detector(o.small_model);
+    if (!small.ok()) return fail("--small-model: " + small.status().message());
+    auto combined = detect::create_combined_detector(std::move(*detector), std::move(*small), o.combined);
+    if (!combined.ok()) return fail(combined.status().message());
+    detector = std::move(combined);
+  }
 
   std::optional<std::set<int>> wanted;
   if (!o.frames.empty()) {

@@ -1,0 +1,40 @@
+// Two detectors run as one (issue 5, session 5): a "big" model for the usual window sizes and a
+// "small" model (a smaller HOG window, e.g. 32x24) that searches only windows narrower than the big
+// model's window, optionally only in a band of rows (where small, distant vehicles can stand). Their
+// detections are merged: union, then greedy NMS (DetectOptions::nms_iou), then the containment rule
+// (DetectOptions::max_inside_fraction). Each part applies the score threshold and the ground gate
+// itself (before its own NMS), so the merged list at a score threshold is the merged list of a
+// lower-threshold run cut at that threshold (NMS commutes with a threshold), as at_score_threshold
+// assumes.
+#pragma once
+
+#include <memory>
+#include <opencv2/core.hpp>
+
+#include "surround/common/status.hpp"
+#include "surround/detect/vehicle_detector.hpp"
+
+namespace surround::detect {
+
+struct CombinedDetectorParams {
+  // [px] widest window the small model searches; 0 = one pixel less than the big model's window
+  // width. Otherwise >= the small model's window width.
+  int small_max_width_px = 0;
+  // [px] rows the small model searches (intersected with DetectOptions::search_region); an empty
+  // rectangle = the whole search region. Only y and height are used (every column is searched).
+  cv::Rect small_region;
+};
+
+// Checks the params against the two window sizes; the message names the field.
+Status validate(const CombinedDetectorParams& params, cv::Size big_window_px, cv::Size small_window_px);
+
+// The big detector gets the DetectOptions unchanged except max_inside_fraction (applied after the
+// merge). The small one gets max_width_px = min(small_max_width_px, options.max_width_px if set),
+// min_width_px unchanged, no upsample_region, search_region restricted to small_region's rows.
+// name() = "<big>+<small>", window_size() = the big model's. Errors: kInvalidArgument (null
+// detector or bad params, naming the field).
+Result<std::unique_ptr<VehicleDetector>> create_combined_detector(std::unique_ptr<VehicleDetector> big,
+                                                                   std::unique_ptr<VehicleDetector> small,
+                                                                   const CombinedDetectorParams& params = {});
+
+}  // namespace surround::detect
