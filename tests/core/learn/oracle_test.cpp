@@ -9,19 +9,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/detections.hpp"
+
 namespace surround::learn {
 namespace {
 
 namespace fs = std::filesystem;
 
-ImageDetection det(double l, double t, double w, double h, double score) {
-  ImageDetection d;
-  d.left_px = l;
-  d.top_px = t;
-  d.width_px = w;
-  d.height_px = h;
-  d.score = score;
-  return d;
+ImageDetection det(double left, double top, double width, double height, double score) {
+  return test_support::detection_box(left, top, width, height, score);
 }
 
 AnnotationTimeModel distinct_times() {

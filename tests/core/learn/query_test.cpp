@@ -7,17 +7,13 @@
 #include <algorithm>
 #include <set>
 
+#include "support/detections.hpp"
+
 namespace surround::learn {
 namespace {
 
-ImageDetection det(double l, double t, double w, double h, double score) {
-  ImageDetection d;
-  d.left_px = l;
-  d.top_px = t;
-  d.width_px = w;
-  d.height_px = h;
-  d.score = score;
-  return d;
+ImageDetection det(double left, double top, double width, double height, double score) {
+  return test_support::detection_box(left, top, width, height, score);
 }
 
 TEST(QueryRandom, DrawsDistinctIndicesOfThePoolReproducibly) {

@@ -7,19 +7,15 @@
 #include <random>
 #include <vector>
 
+#include "support/detections.hpp"
+
 namespace surround::track {
 namespace {
 
 constexpr double kFrameStepS = 1.0 / 30.0;  // [s]
 
 ImageDetection box(double left, double top, double width, double height, double score = 0.9) {
-  ImageDetection d;
-  d.left_px = left;
-  d.top_px = top;
-  d.width_px = width;
-  d.height_px = height;
-  d.score = score;
-  return d;
+  return test_support::detection_box(left, top, width, height, score);
 }
 
 std::vector<std::int32_t> confirmed_ids(const std::vector<ImageTrack>& tracks) {

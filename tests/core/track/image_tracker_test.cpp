@@ -10,19 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "support/detections.hpp"
+
 namespace surround::track {
 namespace {
 
 constexpr double kFrameStepS = 1.0 / 30.0;  // [s] 30 Hz camera
 
 ImageDetection box(double left, double top, double width, double height, double score = 1.0) {
-  ImageDetection d;
-  d.left_px = left;
-  d.top_px = top;
-  d.width_px = width;
-  d.height_px = height;
-  d.score = score;
-  return d;
+  return test_support::detection_box(left, top, width, height, score);
 }
 
 // A car moving right at 60 px/s from (100, 200), 80 x 60 px, with seeded +-1 px detector jitter.

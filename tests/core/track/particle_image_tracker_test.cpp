@@ -6,19 +6,15 @@
 #include <cmath>
 #include <map>
 
+#include "support/detections.hpp"
+
 namespace surround::track {
 namespace {
 
 constexpr double kFrameStepS = 1.0 / 30.0;  // [s]
 
 ImageDetection box(double left, double top, double width, double height) {
-  ImageDetection d;
-  d.left_px = left;
-  d.top_px = top;
-  d.width_px = width;
-  d.height_px = height;
-  d.score = 1.0;
-  return d;
+  return test_support::detection_box(left, top, width, height, 1.0);
 }
 
 std::unique_ptr<ParticleImageTracker> make(std::uint64_t seed) {
