@@ -19,6 +19,7 @@
 #include <sys/resource.h>
 #include <vector>
 
+#include "surround/detect/combined_detector.hpp"
 #include "surround/detect/vehicle_detector.hpp"
 
 namespace fs = std::filesystem;
@@ -98,6 +99,8 @@ int main(int argc, char** argv) {
   int up_top = 0, up_bottom = 0;  // [px] rows of DetectOptions::upsample_region; empty = off
   double max_inside = 1.0;
   double gate_horizon = -1;  // [px] DetectOptions::ground_gate horizon row of the resized frame; < 0 = off
+  std::string small_model;  // a second, small-window model (combined_detector.hpp); empty = none
+  detect::CombinedDetectorParams combined;
   double min_detections = 0.5, max_detections = 10, scale_factor = 1.2, score_threshold = 0.0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -106,7 +109,8 @@ int main(int argc, char** argv) {
       std::cout << "usage: surround-bench-detect [--video FILE] [--model FILE] [--peer FILE|none] [--frames N]\n"
                    "         [--size WxH] [--repeat N] [--horizon ROW] [--max-width PX] [--scale-factor F] [--score-threshold S]\n"
                    "         [--min-width PX] [--upsample-rows A:B] [--max-inside F] [--ground-gate ROW]\n"
-                   "         [--min-detections F] [--max-detections F]\n"
+                   "         [--min-detections F] [--max-detections F] [--small-model FILE [--small-max-width PX]\n"
+                   "         [--small-rows A:B]]\n"
                    "  --video FILE        default $SURROUND_DATA/udacity-clips/project_video_shadow.mp4\n"
                    "  --model FILE        default models/hog_svm_vehicle.yml ($SURROUND_MODELS overrides)\n"
                    "  --peer FILE|none    the comparison cascade, default $SURROUND_DATA/peer-haar/cars.xml\n"
@@ -124,6 +128,10 @@ int main(int argc, char** argv) {
                    "  --max-inside F      DetectOptions::max_inside_fraction, default 1 = off\n"
                    "  --ground-gate ROW   DetectOptions::ground_gate with the horizon at row ROW [px] of the\n"
                    "                      resized frame (default physical bounds), default off\n"
+                   "  --small-model FILE  also run this small-window model for windows narrower than --model's\n"
+                   "                      (create_combined_detector), default none\n"
+                   "  --small-max-width PX its widest window [px], default 0 = the big window - 1\n"
+                   "  --small-rows A:B    [px] rows of the resized frame it searches, default all\n"
                    "  --min-detections F  least mean HOG-SVM detections (p >= 0.5) per frame, default 0.5\n"
                    "  --max-detections F  most, default 10\n";
       return 0;
@@ -146,6 +154,18 @@ int main(int argc, char** argv) {
       if (std::sscanf(v.c_str(), "%d:%d", &up_top, &up_bottom) != 2 || up_top < 0 || up_bottom <= up_top) {
         return fail("--upsample-rows needs A:B with 0 <= A < B (e.g. 210:290)");
       }
+    }
+    else if (a == "--small-model") small_model = v;
+    else if (a == "--small-max-width") {
+      combined.small_max_width_px = std::atoi(v.c_str());
+      if (combined.small_max_width_px < 0) return fail("--small-max-width needs a width >= 0 [px] (0 = the big window - 1)");
+    }
+    else if (a == "--small-rows") {
+      int top = 0, bottom = 0;
+      if (std::sscanf(v.c_str(), "%d:%d", &top, &bottom) != 2 || top < 0 || bottom <= top) {
+        return fail("--small-rows needs A:B with 0 <= A < B (e.g. 230:290)");
+      }
+      combined.small_region = cv::Rect(0, top, 1, bottom - top);
     }
     else if (a == "--min-detections") min_detections = std::atof(v.c_str());
     else if (a == "--max-detections") max_detections = std::atof(v.c_str());
@@ -202,6 +222,15 @@ int main(int argc, char** argv) {
   std::printf("load average before: %s\n", load_average().c_str());
   auto ours = detect::load_detector(model);
   if (!ours.ok()) return fail(ours.status().message());
+  if (!small_model.empty()) {
+    auto small = detect::load_detector(small_model);
+    if (!small.ok()) return fail("--small-model: " + small.status().message());
+    auto c = detect::create_combined_detector(std::move(*ours), std::move(*small), combined);
+    if (!c.ok()) return fail(c.status().message());
+    ours = std::move(c);
+    std::printf("small model %s for windows up to %d px (0 = big window - 1)\n", fs::path(small_model).filename().c_str(),
+                combined.small_max_width_px);
+  }
   auto t = run(**ours, frames, o, repeat);
   if (!t.ok()) return fail(t.status().message());
   const double per_frame = static_cast<double>(t->detections) / static_cast<double>(frames.size());
