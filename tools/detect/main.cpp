@@ -86,6 +86,8 @@ constexpr const char* kUsage =
     "                        width - 1 (95 px for the 96 px window)\n"
     "  --small-rows A:B      the small model searches only image rows [A, B) [px] (within --horizon);\n"
     "                        default: the whole search region\n"
+    "  --small-min-score S   the small model's detections need score >= max(S, --score-threshold),\n"
+    "                        in [0, 1], default 0\n"
     "  --help                this text\n";
 
 int fail(const std::string& m) {
@@ -146,6 +148,11 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
       if (!w || *w < 0 || *w > 1000000) return fail("--small-max-width: '" + v + "' must be a width >= 0 [px] (0 = the big window - 1)");
       o.combined.small_max_width_px = static_cast<int>(*w);
     }
+    else if (a == "--small-min-score") {
+      const auto s = parse_double(v);
+      if (!s || !(*s >= 0 && *s <= 1)) return fail("--small-min-score: '" + v + "' must be a score in [0, 1]");
+      o.combined.small_min_score = *s;
+    }
     else if (a == "--small-rows") {
       const auto colon = v.find(':');
       const auto top = colon == std::string::npos ? std::nullopt : parse_long(v.substr(0, colon));
@@ -181,8 +188,9 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
   if (o.video.empty() == o.images.empty()) return fail("give exactly one of --video FILE or --images DIR");
   if (o.mot_out.empty() && o.gt.empty()) return fail("nothing to do: give --mot-out OUT and/or --gt FILE");
   if (!o.curve_out.empty() && o.gt.empty()) return fail("--curve-out needs --gt FILE");
-  if (o.small_model.empty() && (o.combined.small_max_width_px != 0 || o.combined.small_region.height > 0)) {
-    return fail("--small-max-width and --small-rows need --small-model FILE");
+  if (o.small_model.empty() && (o.combined.small_max_width_px != 0 || o.combined.small_region.height > 0 ||
+                                 o.combined.small_min_score > 0)) {
+    return fail("--small-max-width, --small-rows and --small-min-score need --small-model FILE");
   }
   if (const Status st = detect::validate(o.detect); !st.ok()) return fail(st.message());
   return std::nullopt;

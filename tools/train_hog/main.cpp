@@ -79,6 +79,8 @@ constexpr const char* kUsage =
     "                         box by IoU < F, (0, 0.5], default 0.3 (0.5 = every window the IoU > 0.5\n"
     "                         evaluation would count as a false positive)\n"
     "  --no-box-calibration   keep the detection box = the window\n"
+    "  --box-fit-max-height PX  fit the box calibration only on vehicles less than PX [px] tall (e.g. 40\n"
+    "                         for a small-window model meant for distant vehicles), default 0 = all\n"
     "  --seed S               default 1\n"
     "Synthetic drives (instead of every real set above; --data is then not needed):\n"
     "  --synthetic-drives DIR[,DIR...]  drives written by surround-sim (a drive directory, or a folder of\n"
@@ -115,6 +117,7 @@ struct Options {
   double lowres_share = 0.0;   // share of positives also added shrunk and enlarged back
   int mining_up_top = 0, mining_up_bottom = 0;  // [px] rows of the upsampled mining band; empty = off
   int mining_min_width = 40;                    // [px]
+  int box_fit_max_height = 0;                   // [px] box calibration on vehicles shorter than this; 0 = all
   int small_parts_per_frame = 60;
   std::vector<std::string> synthetic_drives;  // empty = the real data sets
   int synthetic_frame_step = 5, synthetic_mining_step = 25;
@@ -200,6 +203,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
       o.mining_up_bottom = static_cast<int>(bottom);
     }
     else if (a == "--mining-min-width") r = integer(o.mining_min_width, 24, 10000);
+    else if (a == "--box-fit-max-height") r = integer(o.box_fit_max_height, 0, 100000);
     else if (a == "--small-parts-per-frame") r = integer(o.small_parts_per_frame, 0, 10000);
     else if (a == "--lowres-share") { if (!is_num || num < 0 || num > 1) return fail("--lowres-share must be in [0, 1]"); o.lowres_share = num; }
     else if (a == "--occlude-share") { if (!is_num || num < 0 || num > 1) return fail("--occlude-share must be in [0, 1]"); o.occlude_share = num; }
@@ -349,6 +353,7 @@ BoxCalibration fit_box_calibration(const HogSvmModel& model, const std::vector<M
     for (const auto& b : f.boxes) {
       // The window cannot fit smaller ones (40 px for the 72 px tall window).
       if (!b.must_detect || b.box_px.height < 40.0 * model.hog.window_px.height / 72.0) continue;
+      if (o.box_fit_max_height > 0 && b.box_px.height >= o.box_fit_max_height) continue;
       if (b.box_px.x <= 1 || b.box_px.x + b.box_px.width >= f.image.cols - 1) continue;  // cut by the edge
       double best = 0.3;
       const ScoredWindow* match = nullptr;

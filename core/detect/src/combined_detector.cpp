@@ -26,6 +26,7 @@ class CombinedDetector final : public VehicleDetector {
 
     DetectOptions small_options = options;
     small_options.max_inside_fraction = 1.0;
+    small_options.score_threshold = std::max(options.score_threshold, params_.small_min_score);
     small_options.upsample_region = cv::Rect();
     small_options.max_width_px = options.max_width_px > 0 ? std::min(options.max_width_px, params_.small_max_width_px)
                                                           : params_.small_max_width_px;
@@ -67,6 +68,11 @@ Status validate(const CombinedDetectorParams& p, cv::Size big_window_px, cv::Siz
     m << "CombinedDetectorParams.small_max_width_px = 0 means " << big_window_px.width - 1
       << " px, narrower than the small model's " << small_window_px.width
       << " px window: the small model's window must be narrower than the big one's";
+    return invalid_argument(m.str());
+  }
+  if (!(p.small_min_score >= 0.0 && p.small_min_score <= 1.0)) {
+    std::ostringstream m;
+    m << "CombinedDetectorParams.small_min_score = " << p.small_min_score << " is out of range; it must be in [0, 1]";
     return invalid_argument(m.str());
   }
   if (p.small_region.y < 0 || p.small_region.height < 0) {

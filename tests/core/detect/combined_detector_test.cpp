@@ -161,6 +161,20 @@ TEST(CombinedDetector, MergedListCommutesWithTheScoreThreshold) {
   }
 }
 
+TEST(CombinedDetector, SmallModelHasItsOwnScoreFloor) {
+  CombinedDetectorParams p;
+  p.small_min_score = 0.65;  // drops the small model's 0.6 (40 px) car, keeps its 0.7 (50 px) one
+  auto d = make(nullptr, nullptr, p);
+  auto found = d->detect(kImage, DetectOptions{});
+  ASSERT_TRUE(found.ok());
+  ASSERT_EQ(found->size(), 3u);
+  for (const auto& f : *found) EXPECT_GE(f.score, 0.65);
+  // The floor also commutes with the common threshold.
+  DetectOptions at;
+  at.score_threshold = 0.75;
+  EXPECT_EQ(d->detect(kImage, at)->size(), at_score_threshold(*found, 0.75, 1.0).size());
+}
+
 TEST(CombinedDetector, ContainmentRuleIsAppliedAfterTheMerge) {
   // A small-model part (40x20) inside a big-model car (200x150): only the merge can see both.
   auto big = std::make_unique<FakeWindowDetector>("big", cv::Size(96, 72), std::vector{box(600, 450, 200, 150, 0.9)}, nullptr);
@@ -186,6 +200,10 @@ TEST(CombinedDetector, BadParametersNameTheField) {
   p.small_max_width_px = 0;
   st = validate(p, cv::Size(32, 24), cv::Size(96, 72));  // "small" wider than "big"
   EXPECT_NE(st.message().find("small_max_width_px"), std::string::npos) << st.message();
+  p.small_min_score = 1.5;
+  st = validate(p, cv::Size(96, 72), cv::Size(32, 24));
+  EXPECT_NE(st.message().find("small_min_score"), std::string::npos) << st.message();
+  p.small_min_score = 0;
   p.small_region = cv::Rect(0, -5, 1, 10);
   st = validate(p, cv::Size(96, 72), cv::Size(32, 24));
   EXPECT_NE(st.message().find("small_region"), std::string::npos) << st.message();

@@ -23,6 +23,9 @@ struct CombinedDetectorParams {
   // [px] rows the small model searches (intersected with DetectOptions::search_region); an empty
   // rectangle = the whole search region. Only y and height are used (every column is searched).
   cv::Rect small_region;
+  // The small model's detections need score >= max(DetectOptions::score_threshold, this), in [0, 1]:
+  // a second threshold for a model whose scores are calibrated differently. 0 = the common one only.
+  double small_min_score = 0.0;
 };
 
 // Checks the params against the two window sizes; the message names the field.
