@@ -245,6 +245,71 @@ TEST(JudgeLanes, SeededDriveHasIndexSwitchedVehiclesTheOverlapRuleLeavesInTheirO
   EXPECT_GT(fresh, 0) << "no lane change started in the seeded drive";
 }
 
+TEST(JudgeLanes, TheOverlapJudgeIsNeverStricterThanTheIndexJudge) {
+  // Seeded drives; every 0.5 s both sides' change now, judged by index and by overlap. Away from
+  // an on-ramp taper the overlap set is a subset of the index set, so index safe => overlap safe
+  // with a margin at least as large, and collisions are the same.
+  SafetyParams index_judge, overlap_judge;
+  index_judge.lanes = JudgeLanes::kIndex;
+  overlap_judge.lanes = JudgeLanes::kOverlap;
+  int judged = 0, safe_by_index = 0;
+  for (const char* preset : {"free-flow", "dense", "urban"}) {
+    auto config = sim::preset(preset, 2).value();
+    config.traffic.density *= 0.35;
+    config.ego.autonomous_lane_changes = false;
+    config.ego.start_lane = 1;
+    sim::Simulator sim = sim::Simulator::create(config).value();
+    for (int k = 0; k < 3000; ++k) {
+      sim.step();
+      if (k % 5 != 0 || sim.world().ego().lane_change) continue;
+      for (const Side side : {Side::kLeft, Side::kRight}) {
+        sim::Simulator a = sim, b = sim;
+        const ManoeuvreOutcome by_index = execute_manoeuvre(a, {side, 0.0, 0.0}, index_judge);
+        const ManoeuvreOutcome by_overlap = execute_manoeuvre(b, {side, 0.0, 0.0}, overlap_judge);
+        if (!by_index.executed) continue;
+        ++judged;
+        EXPECT_EQ(by_index.collision, by_overlap.collision);
+        if (!by_index.rss_violation) {
+          ++safe_by_index;
+          EXPECT_FALSE(by_overlap.rss_violation) << preset << " t " << ns_to_seconds(sim.now());
+          EXPECT_GE(by_overlap.min_rss_margin, by_index.min_rss_margin);
+        }
+      }
+    }
+  }
+  EXPECT_GT(judged, 1000);
+  EXPECT_GT(safe_by_index, 0);
+}
+
+TEST(JudgeLanes, ACarAlreadyAcrossIntoTheLaneBeyondMakesAChangeUnsafeByIndexOnly) {
+  // The case measured on held-out merge seed 100 (t 13.9, change left now, docs/lcm_eval.md): the
+  // ego on the ramp; a car 12 m behind 3.4 s into its change out of the target lane, 3.5 m across.
+  auto config = sim::preset("merge", 100).value();
+  config.traffic.density *= 0.35;  // the evaluation's density_scale
+  sim::Simulator sim = sim::Simulator::create(config).value();
+  while (ns_to_seconds(sim.now()) < 13.9 - 1e-6) sim.step();
+  ASSERT_FALSE(sim.world().ego().lane_change);
+  const int target = sim.world().ego().lane - 1;
+  SafetyParams index_judge, overlap_judge;
+  index_judge.lanes = JudgeLanes::kIndex;
+  overlap_judge.lanes = JudgeLanes::kOverlap;
+  sim::Simulator a = sim, b = sim;
+  const ManoeuvreOutcome by_index = execute_manoeuvre(a, {Side::kLeft, 0.0, 0.0}, index_judge);
+  const ManoeuvreOutcome by_overlap = execute_manoeuvre(b, {Side::kLeft, 0.0, 0.0}, overlap_judge);
+  ASSERT_TRUE(by_index.executed);
+  EXPECT_TRUE(by_index.rss_violation);
+  const sim::Vehicle* worst = nullptr;
+  for (const sim::Vehicle& v : sim.world().vehicles) {
+    if (v.id == by_index.worst_vehicle) worst = &v;
+  }
+  ASSERT_NE(worst, nullptr);
+  ASSERT_TRUE(worst->lane_change.has_value());
+  EXPECT_EQ(worst->lane_change->from_lane, target);  // leaving the target lane
+  EXPECT_TRUE(in_lane(sim.world(), *worst, target, JudgeLanes::kIndex));
+  EXPECT_FALSE(in_lane(sim.world(), *worst, target, JudgeLanes::kOverlap));
+  EXPECT_FALSE(by_overlap.unsafe()) << "margin " << by_overlap.min_rss_margin << " worst " << by_overlap.worst_vehicle;
+}
+
 TEST(JudgeLanes, ParsesIndexAndOverlapAndRejectsAnythingElseNamingTheValue) {
   EXPECT_EQ(parse_judge_lanes("index").value(), JudgeLanes::kIndex);
   EXPECT_EQ(parse_judge_lanes("overlap").value(), JudgeLanes::kOverlap);
