@@ -79,6 +79,8 @@ constexpr const char* kUsage =
     "                         box by IoU < F, (0, 0.5], default 0.3 (0.5 = every window the IoU > 0.5\n"
     "                         evaluation would count as a false positive)\n"
     "  --no-box-calibration   keep the detection box = the window\n"
+    "  --mining-max-width PX  [px] hard negatives only from scanned windows at most PX wide (a small\n"
+    "                         model used only below the big model's width), default 0 = no limit\n"
     "  --box-fit-max-height PX  fit the box calibration only on vehicles less than PX [px] tall (e.g. 40\n"
     "                         for a small-window model meant for distant vehicles), default 0 = all\n"
     "  --seed S               default 1\n"
@@ -118,6 +120,7 @@ struct Options {
   int mining_up_top = 0, mining_up_bottom = 0;  // [px] rows of the upsampled mining band; empty = off
   int mining_min_width = 40;                    // [px]
   int box_fit_max_height = 0;                   // [px] box calibration on vehicles shorter than this; 0 = all
+  int mining_max_width = 0;                     // [px] widest window scanned for hard negatives; 0 = no limit
   int small_parts_per_frame = 60;
   std::vector<std::string> synthetic_drives;  // empty = the real data sets
   int synthetic_frame_step = 5, synthetic_mining_step = 25;
@@ -203,6 +206,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
       o.mining_up_bottom = static_cast<int>(bottom);
     }
     else if (a == "--mining-min-width") r = integer(o.mining_min_width, 24, 10000);
+    else if (a == "--mining-max-width") r = integer(o.mining_max_width, 0, 100000);
     else if (a == "--box-fit-max-height") r = integer(o.box_fit_max_height, 0, 100000);
     else if (a == "--small-parts-per-frame") r = integer(o.small_parts_per_frame, 0, 10000);
     else if (a == "--lowres-share") { if (!is_num || num < 0 || num > 1) return fail("--lowres-share must be in [0, 1]"); o.lowres_share = num; }
@@ -213,6 +217,10 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
   }
   if (o.out.empty()) return fail("--out MODEL.yml is required (see --help)");
   if (const Status st = validate(o.hog); !st.ok()) return fail("--window/--cell-size/--orientation-bins: " + st.message());
+  if (o.mining_max_width > 0 && o.mining_max_width < o.hog.window_px.width) {
+    return fail("--mining-max-width " + std::to_string(o.mining_max_width) + " is narrower than the " +
+                std::to_string(o.hog.window_px.width) + " px window: it must be 0 (no limit) or >= the window width");
+  }
   if (!o.synthetic_drives.empty()) {
     if (!o.mining_horizon_given) o.mining_horizon = 0;  // rendered vehicles reach above the horizon: whole image
     return std::nullopt;
@@ -293,6 +301,7 @@ std::vector<ScoredWindow> false_positives(const HogSvmModel& m, const MiningFram
   DetectOptions opt;
   opt.search_region = below_horizon(o.mining_horizon, f.image.size());
   opt.scale_factor = 1.15;
+  opt.max_width_px = o.mining_max_width;
   if (o.mining_up_bottom > o.mining_up_top) {
     opt.upsample_region = cv::Rect(0, o.mining_up_top, f.image.cols, o.mining_up_bottom - o.mining_up_top);
     opt.min_width_px = o.mining_min_width;
