@@ -11,18 +11,14 @@
 #include <string>
 #include <vector>
 
+#include "support/detections.hpp"
 #include "surround/detect/vehicle_detector.hpp"
 
 namespace surround::detect {
 namespace {
 
-ImageDetection box(double l, double t, double w, double h, double score, const std::string& who = "") {
-  ImageDetection d;
-  d.left_px = l;
-  d.top_px = t;
-  d.width_px = w;
-  d.height_px = h;
-  d.score = score;
+ImageDetection box(double left, double top, double width, double height, double score, const std::string& who = "") {
+  ImageDetection d = test_support::detection_box(left, top, width, height, score);
   d.detector = who;
   return d;
 }

@@ -3,17 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include "support/detections.hpp"
+
 namespace surround::detect {
 namespace {
 
-ImageDetection det(double l, double t, double w, double h, double score) {
-  ImageDetection d;
-  d.left_px = l;
-  d.top_px = t;
-  d.width_px = w;
-  d.height_px = h;
-  d.score = score;
-  return d;
+ImageDetection det(double left, double top, double width, double height, double score) {
+  return test_support::detection_box(left, top, width, height, score);
 }
 
 TruthBox truth(double l, double t, double w, double h, bool must_detect = true) { return {l, t, w, h, must_detect}; }

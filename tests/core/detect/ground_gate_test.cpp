@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "surround/detect/hog_svm_detector.hpp"
+#include "support/detections.hpp"
 #include "surround/detect/vehicle_detector.hpp"
 
 namespace surround::detect {
@@ -17,14 +18,8 @@ namespace {
 
 constexpr int kImageWidth = 1280;  // [px]
 
-ImageDetection box(double l, double t, double w, double h, double score = 0.9) {
-  ImageDetection d;
-  d.left_px = l;
-  d.top_px = t;
-  d.width_px = w;
-  d.height_px = h;
-  d.score = score;
-  return d;
+ImageDetection box(double left, double top, double width, double height, double score = 0.9) {
+  return test_support::detection_box(left, top, width, height, score);
 }
 
 GroundGateParams gate_at(double horizon_row_px) {

@@ -12,6 +12,7 @@
 #include <opencv2/videoio.hpp>
 #include <unistd.h>
 
+#include "support/detections.hpp"
 #include "support/real_data.hpp"
 
 namespace surround::detect {
@@ -21,14 +22,8 @@ namespace fs = std::filesystem;
 
 fs::path data_dir() { return test_support::real_data_dir(); }
 
-ImageDetection box(double l, double t, double w, double h, double score = 1.0) {
-  ImageDetection d;
-  d.left_px = l;
-  d.top_px = t;
-  d.width_px = w;
-  d.height_px = h;
-  d.score = score;
-  return d;
+ImageDetection box(double left, double top, double width, double height, double score = 1.0) {
+  return test_support::detection_box(left, top, width, height, score);
 }
 
 fs::path temp_file(const std::string& name, const std::string& text) {
