@@ -20,28 +20,8 @@ using testing::box_over_ground;
 using testing::find;
 using testing::road_camera;
 
-// What the ground shows at (x, z) [m]: 220 paint, 100 road, or another grey (a flat "vehicle" patch).
-using Ground = std::function<int(double x, double z)>;
-
-// As testing::render_road, with any ground: 2x2 supersampled, sky 170, seeded noise (sigma 4).
-cv::Mat render(const camera::PinholeCamera& cam, const Ground& ground, std::uint32_t seed) {
-  const auto& in = cam.intrinsics();
-  cv::Mat img(in.height_px, in.width_px, CV_8UC3);
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> noise(0.0, 4.0);
-  for (int v = 0; v < in.height_px; ++v) {
-    for (int u = 0; u < in.width_px; ++u) {
-      double sum = 0;
-      for (int s = 0; s < 4; ++s) {
-        auto g = cam.ground_point(u + (s % 2) * 0.5 - 0.25, v + (s / 2) * 0.5 - 0.25);
-        sum += (!g || g->y() > 300.0) ? 170 : ground(g->x(), g->y());
-      }
-      const auto c = static_cast<std::uint8_t>(std::clamp<long>(std::lround(sum / 4 + noise(rng)), 0, 255));
-      img.at<cv::Vec3b>(v, u) = cv::Vec3b(c, c, c);
-    }
-  }
-  return img;
-}
+using testing::Ground;
+using testing::render_ground;
 
 bool on_line(double x, double line_x) { return std::abs(x - line_x) < 0.075; }  // 15 cm paint
 bool dash(double s, double length, double gap) { return s - (length + gap) * std::floor(s / (length + gap)) < length; }
@@ -77,7 +57,7 @@ TypeCounts outer_types(bool outer_dashed, bool give_boxes) {
                          (on_line(x, 5.4) && (!outer_dashed || dash(s, 3.0, 9.0)));
       return paint ? 220 : 100;
     };
-    auto out = (*tracker)->process(render(cam, ground, 100 + k), seconds_to_ns(k * kDt), kSpeed, 0.0,
+    auto out = (*tracker)->process(render_ground(cam, ground, 100 + k), seconds_to_ns(k * kDt), kSpeed, 0.0,
                                    give_boxes ? boxes : std::vector<VehicleBox>{});
     EXPECT_TRUE(out.ok());
     if (!out.ok() || k < 10) continue;
@@ -130,7 +110,7 @@ TaperCounts run_taper(const LaneParams& params) {
       const bool paint = on_line(x, -1.8) || (on_line(x, 1.8) && dash(s, 3.0, 9.0)) || (w > 0 && on_line(x, 1.8 + w));
       return paint ? 220 : 100;
     };
-    auto out = (*tracker)->process(render(cam, ground, 300 + k), seconds_to_ns(k * kDt), kSpeed, 0.0);
+    auto out = (*tracker)->process(render_ground(cam, ground, 300 + k), seconds_to_ns(k * kDt), kSpeed, 0.0);
     EXPECT_TRUE(out.ok());
     if (!out.ok()) return c;
     const LaneEstimate* rr = find(*out, BoundaryPosition::kRightOfRightLane);
@@ -182,7 +162,7 @@ TEST(LaneTaper, NoNarrowLaneIsStartedFromScratch) {
       const bool paint = on_line(x, -1.8) || (on_line(x, 1.8) && dash(s, 3.0, 9.0)) || on_line(x, 3.3);
       return paint ? 220 : 100;
     };
-    auto out = (*tracker)->process(render(cam, ground, 500 + k), seconds_to_ns(k * kDt), kSpeed, 0.0);
+    auto out = (*tracker)->process(render_ground(cam, ground, 500 + k), seconds_to_ns(k * kDt), kSpeed, 0.0);
     ASSERT_TRUE(out.ok());
     reported += find(*out, BoundaryPosition::kRightOfRightLane) != nullptr;
   }
@@ -209,7 +189,7 @@ TEST(LaneOcclusion, BoundaryHiddenForAFewFramesKeepsItsTrackWhileABareRoadOneDoe
       };
       std::vector<VehicleBox> boxes;
       if (hidden && mode == 0) boxes.push_back(box);
-      auto out = (*tracker)->process(render(cam, ground, 700 + k), seconds_to_ns(k * kDt), kSpeed, 0.0, boxes);
+      auto out = (*tracker)->process(render_ground(cam, ground, 700 + k), seconds_to_ns(k * kDt), kSpeed, 0.0, boxes);
       ASSERT_TRUE(out.ok());
       if (k >= 10 && !find(*out, BoundaryPosition::kLeftOfLeftLane)) ++dropped[mode];
     }

@@ -41,10 +41,13 @@ inline bool painted(const PaintedBoundary& b, double x, double z, double travell
   }
 }
 
-// Grey road (100) with white paint (220), sky (170) above the horizon, seeded noise (sigma 4).
-// Each pixel is supersampled 2x2 so thin marks far away keep their average brightness.
-inline cv::Mat render_road(const camera::PinholeCamera& cam, const std::vector<PaintedBoundary>& boundaries,
-                           double travelled, std::uint32_t seed) {
+// What the ground shows at (x, z) [m], a grey level: 220 paint, 100 road, or another grey (e.g. a
+// flat "vehicle" patch).
+using Ground = std::function<int(double x, double z)>;
+
+// Any ground through the camera, sky (170) above the horizon (and beyond 300 m), seeded noise
+// (sigma 4). Each pixel is supersampled 2x2 so thin marks far away keep their average brightness.
+inline cv::Mat render_ground(const camera::PinholeCamera& cam, const Ground& ground, std::uint32_t seed) {
   const auto& in = cam.intrinsics();
   cv::Mat img(in.height_px, in.width_px, CV_8UC3);
   std::mt19937 rng(seed);
@@ -55,13 +58,7 @@ inline cv::Mat render_road(const camera::PinholeCamera& cam, const std::vector<P
       for (int s = 0; s < 4; ++s) {
         const double du = (s % 2) * 0.5 - 0.25, dv = (s / 2) * 0.5 - 0.25;
         auto g = cam.ground_point(u + du, v + dv);
-        if (!g || g->y() > 300.0) {
-          sum += 170;
-          continue;
-        }
-        bool paint = false;
-        for (const auto& b : boundaries) paint = paint || painted(b, g->x(), g->y(), travelled);
-        sum += paint ? 220 : 100;
+        sum += (!g || g->y() > 300.0) ? 170 : ground(g->x(), g->y());
       }
       const int value = static_cast<int>(std::lround(sum / 4 + noise(rng)));
       const auto c = static_cast<std::uint8_t>(std::clamp(value, 0, 255));
@@ -69,6 +66,21 @@ inline cv::Mat render_road(const camera::PinholeCamera& cam, const std::vector<P
     }
   }
   return img;
+}
+
+// Grey road (100) with white paint (220) on the given boundaries, the pattern fixed to the road
+// (`travelled` [m] shifts it).
+inline cv::Mat render_road(const camera::PinholeCamera& cam, const std::vector<PaintedBoundary>& boundaries,
+                           double travelled, std::uint32_t seed) {
+  return render_ground(
+      cam,
+      [&](double x, double z) {
+        for (const auto& b : boundaries) {
+          if (painted(b, x, z, travelled)) return 220;
+        }
+        return 100;
+      },
+      seed);
 }
 
 // The camera of the rendered-road tests: default intrinsics, 1.3 m high, pitched 0.03 rad down.
