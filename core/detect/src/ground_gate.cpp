@@ -5,60 +5,42 @@
 #include <sstream>
 #include <string>
 
+#include "surround/common/param_check.hpp"
+
 namespace surround::detect {
 namespace {
 
-Status out_of_range(const std::string& key, const std::string& range, double value) {
-  std::ostringstream m;
-  m << "ground_gate." << key << " = " << value << " is out of range; it must be " << range;
-  return invalid_argument(m.str());
+// The keys and ranges once, for both validate() and the loader (surround/common/param_check.hpp).
+void visit(GroundGateParams& p, ParamCheck& c) {
+  c.flag("enabled", p.enabled);
+  c.real("horizon_row_px", p.horizon_row_px, -100000.0, 100000.0);
+  c.real("horizon_tolerance_px", p.horizon_tolerance_px, 0.0, 1000.0);
+  c.real("min_width_per_row", p.min_width_per_row, 0.0, 100.0);
+  if (!(p.min_width_per_row > 0.0)) c.fail("min_width_per_row", "must be > 0");
+  c.real("max_width_per_row", p.max_width_per_row, 0.0, 100.0);
+  if (!(p.max_width_per_row > p.min_width_per_row)) {
+    std::ostringstream m;
+    m << "= " << p.max_width_per_row << " must be greater than min_width_per_row = " << p.min_width_per_row;
+    c.fail("max_width_per_row", m.str());
+  }
+  c.real("min_height_per_row", p.min_height_per_row, 0.0, 100.0);
+  c.real("border_margin_px", p.border_margin_px, 0.0, 1000.0);
 }
 
 }  // namespace
 
-Status validate(const GroundGateParams& p) {
-  if (!(std::isfinite(p.horizon_row_px) && std::fabs(p.horizon_row_px) <= 100000.0)) {
-    return out_of_range("horizon_row_px", "a finite row in [-100000, 100000] px", p.horizon_row_px);
-  }
-  if (!(p.horizon_tolerance_px >= 0.0 && p.horizon_tolerance_px <= 1000.0)) {
-    return out_of_range("horizon_tolerance_px", "in [0, 1000] px", p.horizon_tolerance_px);
-  }
-  if (!(p.min_width_per_row > 0.0 && p.min_width_per_row <= 100.0)) {
-    return out_of_range("min_width_per_row", "in (0, 100]", p.min_width_per_row);
-  }
-  if (!(p.max_width_per_row > p.min_width_per_row && p.max_width_per_row <= 100.0)) {
-    std::ostringstream r;
-    r << "in (min_width_per_row = " << p.min_width_per_row << ", 100]";
-    return out_of_range("max_width_per_row", r.str(), p.max_width_per_row);
-  }
-  if (!(p.min_height_per_row >= 0.0 && p.min_height_per_row <= 100.0)) {
-    return out_of_range("min_height_per_row", "in [0, 100]", p.min_height_per_row);
-  }
-  if (!(p.border_margin_px >= 0.0 && p.border_margin_px <= 1000.0)) {
-    return out_of_range("border_margin_px", "in [0, 1000] px", p.border_margin_px);
-  }
-  return {};
+Status validate(const GroundGateParams& params) {
+  GroundGateParams copy = params;
+  ParamCheck c = ParamCheck::validating("ground_gate");
+  visit(copy, c);
+  return c.status();
 }
 
 Result<GroundGateParams> load_ground_gate_params(ConfigReader section) {
   GroundGateParams p;
-  // Wide read ranges (types and finiteness); validate() holds the exact ranges and the cross-key one.
-  constexpr double kAny = 1e12;
-  section.read("enabled", p.enabled);
-  section.read("horizon_row_px", p.horizon_row_px, -kAny, kAny);
-  section.read("horizon_tolerance_px", p.horizon_tolerance_px, -kAny, kAny);
-  section.read("min_width_per_row", p.min_width_per_row, -kAny, kAny);
-  section.read("max_width_per_row", p.max_width_per_row, -kAny, kAny);
-  section.read("min_height_per_row", p.min_height_per_row, -kAny, kAny);
-  section.read("border_margin_px", p.border_margin_px, -kAny, kAny);
+  ParamCheck c = ParamCheck::reading(section);
+  visit(p, c);
   SURROUND_RETURN_IF_ERROR(section.status());
-  if (const Status s = validate(p); !s.ok()) {
-    // validate() names "ground_gate.<key>"; put the section's own prefix in front of the key.
-    std::string message = s.message();
-    const std::string own = "ground_gate.";
-    if (message.rfind(own, 0) == 0) message = message.substr(own.size());
-    return invalid_argument(section.full_key("") + message);
-  }
   return p;
 }
 
