@@ -186,9 +186,8 @@ class VehicleFusionImpl final : public VehicleFusion {
         if (duplicate) break;
         const double iou =
             track::box_iou(t.left_px, t.top_px, t.width_px, t.height_px, k->left_px, k->top_px, k->width_px, k->height_px);
-        const double overlap_w = std::min(t.left_px + t.width_px, k->left_px + k->width_px) - std::max(t.left_px, k->left_px);
-        const double overlap_h = std::min(t.top_px + t.height_px, k->top_px + k->height_px) - std::max(t.top_px, k->top_px);
-        const double inside = overlap_w > 0 && overlap_h > 0 ? overlap_w * overlap_h / (t.width_px * t.height_px) : 0.0;
+        const double inside = track::box_inside_fraction(t.left_px, t.top_px, t.width_px, t.height_px, k->left_px,
+                                                         k->top_px, k->width_px, k->height_px);
         if ((by_iou && iou > params_.duplicate_max_iou) || (by_inside && inside > params_.duplicate_max_inside_fraction)) {
           duplicate = true;
           break;
@@ -303,8 +302,8 @@ class VehicleFusionImpl final : public VehicleFusion {
   FusionParams params_;
   std::optional<TimestampNs> last_ns_;
   std::unordered_map<std::int32_t, TrackState> states_;
-  std::unordered_map<std::int32_t, std::optional<double>> widths_;
-  std::unordered_set<std::int32_t> sticky_suppressed_;  // ids suppressed once (duplicate_sticky)  // [m] this frame's ground width per vehicle
+  std::unordered_map<std::int32_t, std::optional<double>> widths_;  // [m] this frame's ground width per vehicle
+  std::unordered_set<std::int32_t> sticky_suppressed_;               // ids suppressed once (duplicate_sticky)
 };
 
 }  // namespace

@@ -6,14 +6,30 @@
 
 namespace surround::track {
 
-double box_iou(double left_a, double top_a, double width_a, double height_a, double left_b, double top_b,
-               double width_b, double height_b) {
+namespace {
+
+// [px^2] the area two boxes share; 0 if disjoint.
+double intersection_area(double left_a, double top_a, double width_a, double height_a, double left_b, double top_b,
+                         double width_b, double height_b) {
   const double overlap_w = std::min(left_a + width_a, left_b + width_b) - std::max(left_a, left_b);
   const double overlap_h = std::min(top_a + height_a, top_b + height_b) - std::max(top_a, top_b);
-  if (overlap_w <= 0 || overlap_h <= 0) return 0.0;
-  const double intersection = overlap_w * overlap_h;
+  return overlap_w > 0 && overlap_h > 0 ? overlap_w * overlap_h : 0.0;
+}
+
+}  // namespace
+
+double box_iou(double left_a, double top_a, double width_a, double height_a, double left_b, double top_b,
+               double width_b, double height_b) {
+  const double intersection = intersection_area(left_a, top_a, width_a, height_a, left_b, top_b, width_b, height_b);
+  if (intersection <= 0) return 0.0;
   const double union_area = width_a * height_a + width_b * height_b - intersection;
   return union_area > 0 ? intersection / union_area : 0.0;
+}
+
+double box_inside_fraction(double left_a, double top_a, double width_a, double height_a, double left_b, double top_b,
+                           double width_b, double height_b) {
+  const double intersection = intersection_area(left_a, top_a, width_a, height_a, left_b, top_b, width_b, height_b);
+  return intersection > 0 ? intersection / (width_a * height_a) : 0.0;
 }
 
 namespace internal {

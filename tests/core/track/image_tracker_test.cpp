@@ -428,5 +428,12 @@ TEST(BoxIou, KnownOverlaps) {
   EXPECT_DOUBLE_EQ(box_iou(0, 0, 10, 10, 20, 20, 10, 10), 0.0);
 }
 
+TEST(BoxInsideFraction, IsTheShareOfTheFirstBoxCoveredByTheSecond) {
+  EXPECT_DOUBLE_EQ(box_inside_fraction(2, 2, 4, 4, 0, 0, 10, 10), 1.0);  // wholly inside
+  EXPECT_DOUBLE_EQ(box_inside_fraction(0, 0, 10, 10, 2, 2, 4, 4), 0.16);  // the larger box, 16 of 100 px^2
+  EXPECT_DOUBLE_EQ(box_inside_fraction(0, 0, 10, 10, 5, 0, 10, 10), 0.5);
+  EXPECT_DOUBLE_EQ(box_inside_fraction(0, 0, 10, 10, 10, 0, 10, 10), 0.0);  // touching edges share nothing
+}
+
 }  // namespace
 }  // namespace surround::track

@@ -96,4 +96,8 @@ Result<std::unique_ptr<ImageTracker>> create_image_tracker(const ImageTrackerPar
 double box_iou(double left_a, double top_a, double width_a, double height_a, double left_b, double top_b,
                double width_b, double height_b);
 
+// The share of box a's area that lies inside box b (intersection / area of a); 0 if disjoint.
+double box_inside_fraction(double left_a, double top_a, double width_a, double height_a, double left_b, double top_b,
+                           double width_b, double height_b);
+
 }  // namespace surround::track
