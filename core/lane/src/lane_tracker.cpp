@@ -42,6 +42,32 @@ constexpr int kMinWidthVotes = 5;          // agreeing widths needed before they
 constexpr double kInferMinDistance = 0.9;  // [m] half a car's width: a seen boundary nearer the camera is under the
                                            // vehicle (it straddles the line), so which lane it drives in is open
 
+// The largest group of recent estimates within `radius` of one of them (by `distance`), averaged: the
+// robust mean the vanishing point and the lane-width prior are taken as. The first largest group wins
+// ties; `values` must not be empty.
+template <typename T>
+struct Consensus {
+  T mean;
+  int count = 0;
+};
+
+template <typename T, typename Distance>
+Consensus<T> consensus(const std::deque<T>& values, double radius, const T& zero, Distance distance) {
+  Consensus<T> best{values.front(), 0};
+  for (const T& c : values) {
+    int count = 0;
+    T sum = zero;
+    for (const T& q : values) {
+      if (distance(q, c) <= radius) {
+        ++count;
+        sum += q;
+      }
+    }
+    if (count > best.count) best = {sum / count, count};
+  }
+  return best;
+}
+
 // An outer boundary relative to its ego neighbour: X_outer(z) = X_ego(z) -+ (d + e z).
 struct OuterBoundary {
   bool active = false;
@@ -716,23 +742,9 @@ void LaneTrackerImpl::add_vanishing_point(const Eigen::Vector2d& vp) {
   const std::size_t keep = static_cast<std::size_t>(std::max(1.0, 2.0 / p_.calibration.horizon_smoothing)) | 1u;
   while (vp_history_.size() > keep) vp_history_.pop_front();
   const double radius = kVpConsensus * camera_->intrinsics().width_px;  // [px]
-  int best_count = -1;
-  Eigen::Vector2d best = vp;
-  for (const auto& c : vp_history_) {
-    int count = 0;
-    Eigen::Vector2d sum(0, 0);
-    for (const auto& q : vp_history_) {
-      if ((q - c).norm() <= radius) {
-        ++count;
-        sum += q;
-      }
-    }
-    if (count > best_count) {
-      best_count = count;
-      best = sum / count;
-    }
-  }
-  vp_ = best;
+  vp_ = consensus(vp_history_, radius, Eigen::Vector2d(0, 0),
+                  [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return (a - b).norm(); })
+            .mean;
 }
 
 // The width prior of Eq. 5.5's road model: the consensus (largest group within kWidthConsensus, averaged) of
@@ -746,24 +758,11 @@ void LaneTrackerImpl::add_lane_width() {
 }
 
 std::optional<double> LaneTrackerImpl::measured_lane_width() const {
-  int best_count = 0;
-  double best = 0;
-  for (double c : width_history_) {
-    int count = 0;
-    double sum = 0;
-    for (double q : width_history_) {
-      if (std::abs(q - c) <= kWidthConsensus) {
-        ++count;
-        sum += q;
-      }
-    }
-    if (count > best_count) {
-      best_count = count;
-      best = sum / count;
-    }
-  }
-  if (best_count < kMinWidthVotes) return std::nullopt;
-  return best;
+  if (width_history_.empty()) return std::nullopt;
+  const Consensus<double> c =
+      consensus(width_history_, kWidthConsensus, 0.0, [](double a, double b) { return std::abs(a - b); });
+  if (c.count < kMinWidthVotes) return std::nullopt;
+  return c.mean;
 }
 
 void LaneTrackerImpl::output(LaneFrameOutput& out) const {
