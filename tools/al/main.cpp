@@ -51,7 +51,10 @@ constexpr const char* kUsage =
     "  labelled corpus     vehicles-64 vehicles/GTI_* and uiuc-cars pos-* (positives),\n"
     "                      vehicles-64 non-vehicles/GTI and uiuc-cars neg-* (negatives)\n"
     "  independent data    vehicles-64 vehicles/KITTI_extracted crops, uiuc-cars TestImages_Scale and\n"
-    "                      kitti-object frames (labels known only to the oracle)\n"
+    "                      kitti-object frames (labels known only to the oracle), and (--clip-frames on)\n"
+    "                      the unannotated udacity-clips frames >= --clip-gap frames from every annotated\n"
+    "                      frame, answered from interpolated boxes by the conservative rules of\n"
+    "                      core/learn/interpolated_truth.hpp\n"
     "  evaluation          udacity-clips/gt shadow + small1 annotated frames (never used for training)\n"
     "  not used            vehicles-64 non-vehicles/Extras (cut from the evaluation video)\n"
     "Options:\n"
@@ -75,6 +78,8 @@ constexpr const char* kUsage =
     "  --haar-max-weak N     stumps per stage at most, default 50\n"
     "  --threads N           trainer threads, default 2\n"
     "  --seed N              default 1\n"
+    "  --clip-frames on|off  unannotated udacity-clips frames as independent frames, default on\n"
+    "  --clip-gap N          those frames are >= N frames from every annotated frame, >= 1, default 3\n"
     "  --quick               smoke test: size 60, initial 40, small corpora, 4 stages, 3 frames per\n"
     "                        clip, --min-width 96 --scale-factor 1.3\n"
     "  --help                this text\n";
@@ -100,6 +105,8 @@ struct Options {
   double hog_c = 0.01;
   int haar_stages = 10, haar_features = 4000, haar_max_weak = 50, threads = 2;
   std::uint64_t seed = 1;
+  bool clip_frames = true;   // unannotated udacity-clips frames as independent frames
+  int clip_gap = 3;          // [frames] their distance to every annotated (evaluation) frame
   bool quick = false;
 };
 
@@ -111,7 +118,8 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
       argc, argv,
       {{"out"}, {"data"}, {"families"}, {"methods"}, {"sizes"}, {"initial"}, {"rounds"}, {"epsilon"}, {"tau"},
        {"frame-windows"}, {"horizon"}, {"min-width"}, {"scale-factor"}, {"hog-c"}, {"haar-stages"},
-       {"haar-features"}, {"haar-max-weak"}, {"threads"}, {"seed"}, {"quick", false}, {"help", false}});
+       {"haar-features"}, {"haar-max-weak"}, {"threads"}, {"seed"}, {"clip-frames"}, {"clip-gap"}, {"quick", false},
+       {"help", false}});
   if (!args.ok()) return fail(args.status().message());
   if (args->has("help")) {
     std::cout << kUsage;
@@ -134,6 +142,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
   auto haar_max_weak = args->integer_or("haar-max-weak", quick_or(o.haar_max_weak, 10), 1, 10000);
   auto threads = args->integer_or("threads", o.threads, 1, 64);
   auto seed = args->integer_or("seed", static_cast<long long>(o.seed), 0, 2147483647LL);
+  auto clip_gap = args->integer_or("clip-gap", o.clip_gap, 1, 1000);
   auto scale_factor = args->number_or("scale-factor", o.quick ? 1.3 : o.scale_factor, 1.0, 4.0);
   auto epsilon = args->number_or("epsilon", o.epsilon, 0.0, 0.5);
   auto tau = args->number_or("tau", o.tau, 0.0, 1.0);
@@ -141,7 +150,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
   for (const Status& st :
        {out.status(), families.status(), methods.status(), sizes.status(), initial.status(), rounds.status(),
         frame_windows.status(), horizon.status(), min_width.status(), haar_stages.status(), haar_features.status(),
-        haar_max_weak.status(), threads.status(), seed.status(), scale_factor.status(), epsilon.status(),
+        haar_max_weak.status(), threads.status(), seed.status(), clip_gap.status(), scale_factor.status(), epsilon.status(),
         tau.status(), hog_c.status()}) {
     if (!st.ok()) return fail(st.message());
   }
@@ -150,6 +159,10 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
   if (*epsilon <= 0.0) return fail("--epsilon must be in (0, 0.5], got " + args->get_or("epsilon", ""));
   if (*tau >= 1.0) return fail("--tau must be in [0, 1), got " + args->get_or("tau", ""));
   if (*hog_c <= 0.0) return fail("--hog-c must be > 0, got " + args->get_or("hog-c", ""));
+  const std::string clip_frames = args->get_or("clip-frames", "on");
+  if (clip_frames != "on" && clip_frames != "off") return fail("--clip-frames must be on or off, got '" + clip_frames + "'");
+  o.clip_frames = clip_frames == "on";
+  o.clip_gap = static_cast<int>(*clip_gap);
   for (const auto& f : *families) {
     if (std::count(kFamilies.begin(), kFamilies.end(), f) == 0) {
       return fail("--families: unknown family '" + f + "' (use hog, haar)");
@@ -318,18 +331,28 @@ Status load_data(const Options& o, Data& d) {
     d.oracle.add_frame_truth(f.file, -1, *truth);
     d.corpus.independent_frames.push_back(std::move(f));
   }
-  d.counts["independent_frames"] = d.corpus.independent_frames.size();
 
-  // Evaluation frames: only the hand-annotated frames of the two clips.
+  // Evaluation frames: only the hand-annotated frames of the two clips. Independent frames (with
+  // --clip-frames on): the unannotated frames of the same clips, >= clip_gap frames from every
+  // annotated one, answered by the oracle from interpolated boxes (interpolated_truth.hpp).
   const fs::path clips = o.data / "udacity-clips";
+  InterpolationRules rules;
+  rules.min_gap_frames = o.clip_gap;
   for (const auto& [name, video] : std::vector<std::pair<std::string, std::string>>{
            {"shadow", "project_video_shadow.mp4"}, {"small1", "test_small1.mp4"}}) {
     auto ann = detect::load_mot_annotations((clips / "gt" / name / "gt.txt").string());
     if (!ann.ok()) return ann.status();
     std::vector<int> frames;
     for (const auto& [f, boxes] : ann->frames) frames.push_back(f);
+    const std::string path = (clips / video).string();
+    std::vector<int> independent;
+    if (o.clip_frames && !frames.empty()) {
+      independent = answerable_frames(*ann, frames.back(), rules);
+      if (o.quick && independent.size() > 3) independent.resize(3);
+      SURROUND_RETURN_IF_ERROR(d.oracle.add_interpolated_clip(path, *ann, rules));
+    }
     if (o.quick && frames.size() > 3) frames.resize(3);
-    SURROUND_RETURN_IF_ERROR(detect::for_each_video_frame((clips / video).string(), frames, [&](int f, const cv::Mat& img) {
+    SURROUND_RETURN_IF_ERROR(detect::for_each_video_frame(path, frames, [&](int f, const cv::Mat& img) {
       detect::EvalFrame e;
       for (const auto& b : ann->frames.at(f)) {
         e.truth.push_back({b.box_px.x, b.box_px.y, b.box_px.width, b.box_px.height, b.must_detect});
@@ -339,7 +362,20 @@ Status load_data(const Options& o, Data& d) {
       d.eval_clip.push_back(name);
       return Status{};
     }));
+    if (!independent.empty()) {
+      SURROUND_RETURN_IF_ERROR(detect::for_each_video_frame(path, independent, [&](int f, const cv::Mat& img) {
+        FrameQuery q;
+        q.image = img.clone();
+        q.file = path;
+        q.frame = f;
+        q.search_region = detect::below_horizon(o.horizon, img.size());  // as the evaluation
+        d.corpus.independent_frames.push_back(std::move(q));
+        return Status{};
+      }));
+    }
+    d.counts["independent_clip_frames_" + name] = independent.size();
   }
+  d.counts["independent_frames"] = d.corpus.independent_frames.size();
   d.counts["evaluation_frames"] = d.eval_images.size();
   return {};
 }
@@ -375,6 +411,23 @@ Result<Evaluation> evaluate(detect::VehicleDetector& detector, const Data& d, co
   ev.small1 = detect::count_frames(small1);
   ev.curve = detect::detection_curve(frames);
   return ev;
+}
+
+// Where the training samples came from: source -> decision -> count. Sources: the labelled corpus,
+// udacity-clips frames (interpolated oracle), uiuc-cars scenes, kitti-object frames, KITTI crops.
+json training_sources(const std::vector<Sample>& set) {
+  std::map<std::string, std::map<std::string, int>> n;
+  for (const auto& s : set) {
+    const std::string& f = s.provenance.file;
+    std::string source = "other";
+    if (s.decision == Decision::kCorpusLabel) source = "labelled corpus";
+    else if (f.find("udacity-clips") != std::string::npos) source = "udacity-clips frames";
+    else if (f.find("TestImages_Scale") != std::string::npos) source = "uiuc-cars scenes";
+    else if (f.find("kitti-object") != std::string::npos) source = "kitti-object frames";
+    else if (f.find("KITTI_extracted") != std::string::npos) source = "KITTI crops";
+    ++n[source][decision_name(s.decision)];
+  }
+  return n;
 }
 
 json counts_json(const detect::DetectionCounts& c) {
@@ -465,6 +518,9 @@ int main(int argc, char** argv) {
       return c;
     }();
     out["data_counts"] = d.counts;
+    out["seed"] = o.seed;
+    out["clip_frames"] = o.clip_frames;
+    out["clip_gap"] = o.clip_gap;
     out["time_model"] = {{"corpus_label_s", d.oracle.time_model().corpus_label}, {"click_s", d.oracle.time_model().click},
                          {"draw_box_s", d.oracle.time_model().draw_box},     {"frame_look_s", d.oracle.time_model().frame_look},
                          {"crop_decision_s", d.oracle.time_model().crop_decision}, {"mark_crop_s", d.oracle.time_model().mark_crop}};
@@ -480,6 +536,7 @@ int main(int argc, char** argv) {
       j["corpus_labelling_time_s"] = r.result.corpus_labelling_time;
       j["query_labelling_time_s"] = r.result.query_labelling_time;
       j["train_seconds"] = r.train_seconds;
+      j["training_sources"] = training_sources(r.result.training_set);
       for (const auto& rr : r.result.rounds) {
         j["rounds"].push_back({{"round", rr.round}, {"candidates", rr.candidates}, {"positives", rr.positives},
                                {"negatives", rr.negatives}, {"topped_up", rr.topped_up}, {"tp", rr.true_positives},

@@ -198,6 +198,13 @@ class Runner {
 
   void shuffle(std::vector<std::size_t>& v) { std::shuffle(v.begin(), v.end(), rng_); }
 
+  // The detect options on an independent frame: its own search region when it has one.
+  detect::DetectOptions options_for(const FrameQuery& f) const {
+    detect::DetectOptions o = p_.detect;
+    if (f.search_region.area() > 0) o.search_region = f.search_region;
+    return o;
+  }
+
   Sample corpus_sample(std::size_t i, int round) const {
     Sample s = corpus_.labelled[i];
     s.method = QueryMethod::kPassive;
@@ -312,8 +319,8 @@ class Runner {
   Status query_unlabelled(int round, std::size_t need_pos, std::size_t need_neg, RoundReport& report, std::vector<Sample>& out) {
     if (frame_windows_.empty()) {
       for (std::size_t f = 0; f < corpus_.independent_frames.size(); ++f) {
-        for (const auto& b : random_windows(corpus_.independent_frames[f].image, detector_->window_size(), p_.detect,
-                                            p_.windows_per_frame, rng_)) {
+        for (const auto& b : random_windows(corpus_.independent_frames[f].image, detector_->window_size(),
+                                            options_for(corpus_.independent_frames[f]), p_.windows_per_frame, rng_)) {
           frame_windows_.push_back({f, b});
         }
       }
@@ -408,7 +415,7 @@ class Runner {
     while (next_frame_ < frame_order_.size() && (got_pos < need_pos || got_neg < need_neg)) {
       const FrameQuery& f = corpus_.independent_frames[frame_order_[next_frame_++]];
       FrameQuery q = f;
-      auto dets = detector_->detect(f.image, p_.detect);
+      auto dets = detector_->detect(f.image, options_for(f));
       if (!dets.ok()) return dets.status().with_context(f.file + ": ");
       q.detections = *dets;
       auto review = oracle_.review_frame(q);

@@ -55,8 +55,35 @@ Status GroundTruthOracle::add_motchallenge(const std::string& file, const std::s
   return {};
 }
 
+Status GroundTruthOracle::add_interpolated_clip(const std::string& file, detect::Annotations annotations,
+                                                InterpolationRules rules) {
+  SURROUND_RETURN_IF_ERROR(rules.validate());
+  if (annotations.frames.empty()) return invalid_argument("add_interpolated_clip: '" + file + "' has no annotated frame");
+  clips_[file] = Clip{std::move(annotations), rules};
+  return {};
+}
+
 bool GroundTruthOracle::has_truth(const std::string& file, int frame) const {
+  if (const auto clip = clip_truth(file, frame)) return clip->ok();
   return truth_.count({file, frame}) > 0;
+}
+
+std::optional<Result<InterpolatedFrame>> GroundTruthOracle::clip_truth(const std::string& file, int frame) const {
+  const auto it = clips_.find(file);
+  if (it == clips_.end()) return std::nullopt;
+  auto truth = interpolate_frame(it->second.annotations, frame, it->second.rules);
+  if (!truth.ok()) return Result<InterpolatedFrame>(truth.status().with_context("'" + file + "' "));
+  return truth;
+}
+
+std::optional<Label> GroundTruthOracle::label_clip_window(const InterpolatedFrame& truth, const InterpolationRules& rules,
+                                                          const cv::Rect2d& box) const {
+  switch (label_interpolated_window(box, truth, rules)) {
+    case Verdict::kTruePositive: return Label::kPositive;
+    case Verdict::kFalsePositive: return Label::kNegative;
+    case Verdict::kIgnored: return std::nullopt;
+  }
+  return std::nullopt;
 }
 
 Result<const std::vector<detect::TruthBox>*> GroundTruthOracle::truth_for(const std::string& file, int frame) const {
@@ -86,6 +113,14 @@ std::optional<Label> GroundTruthOracle::label_box(const std::vector<detect::Trut
 }
 
 Result<CropAnswer> GroundTruthOracle::label_crop(const CropQuery& query) {
+  if (auto clip = clip_truth(query.provenance.file, query.provenance.frame)) {
+    if (!clip->ok()) return clip->status();
+    CropAnswer a;
+    a.label = label_clip_window(**clip, clips_.at(query.provenance.file).rules, query.provenance.box);
+    a.seconds = model_.crop_decision;
+    charged_ += a.seconds;
+    return a;
+  }
   auto truth = truth_for(query.provenance.file, query.provenance.frame);
   if (!truth.ok()) return truth.status();
   CropAnswer a;
@@ -96,6 +131,18 @@ Result<CropAnswer> GroundTruthOracle::label_crop(const CropQuery& query) {
 }
 
 Result<FrameReview> GroundTruthOracle::review_frame(const FrameQuery& query) {
+  if (auto clip = clip_truth(query.file, query.frame)) {
+    if (!clip->ok()) return clip->status();
+    const auto review = review_interpolated(query.detections, **clip, clips_.at(query.file).rules, query.image.size(),
+                                            query.search_region);
+    FrameReview r;
+    r.verdicts = review.verdicts;
+    r.missed = review.missed;
+    r.seconds = model_.frame_look + model_.click * double(query.detections.size()) +
+                model_.draw_box * double(review.missed.size() + review.skipped_missed);
+    charged_ += r.seconds;
+    return r;
+  }
   auto truth = truth_for(query.file, query.frame);
   if (!truth.ok()) return truth.status();
   const auto review = review_detections(query.detections, **truth, iou_threshold_);
@@ -115,9 +162,16 @@ Result<CropPageReview> GroundTruthOracle::review_crop_page(const std::vector<Cro
   CropPageReview r;
   r.seconds = page.empty() ? 0.0 : model_.frame_look;
   for (const auto& item : page) {
-    auto truth = truth_for(item.query.provenance.file, item.query.provenance.frame);
-    if (!truth.ok()) return truth.status();
-    const std::optional<Label> label = label_box(**truth, item.query.provenance.box);
+    std::optional<Label> label;
+    const Provenance& p = item.query.provenance;
+    if (auto clip = clip_truth(p.file, p.frame)) {
+      if (!clip->ok()) return clip->status();
+      label = label_clip_window(**clip, clips_.at(p.file).rules, p.box);
+    } else {
+      auto truth = truth_for(p.file, p.frame);
+      if (!truth.ok()) return truth.status();
+      label = label_box(**truth, p.box);
+    }
     if (item.detected) {
       r.seconds += model_.click;
       r.verdicts.push_back(!label ? Verdict::kIgnored

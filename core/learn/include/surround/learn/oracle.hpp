@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "surround/common/status.hpp"
+#include "surround/detect/training_samples.hpp"
+#include "surround/learn/interpolated_truth.hpp"
 #include "surround/learn/query.hpp"
 #include "surround/learn/sample_archive.hpp"
 
@@ -53,6 +55,7 @@ struct FrameQuery {
   std::string file;                         // video or image file
   int frame = -1;                           // 1-based video frame, -1 for a still image
   std::vector<ImageDetection> detections;   // what the detector found
+  cv::Rect search_region;                   // [px] where the detector looks (and a missed box must lie); empty = whole frame
 };
 
 struct FrameReview {
@@ -92,6 +95,14 @@ class Oracle {
 //   review_crop_page: frame_look + click per detected crop + mark_crop per missed vehicle.
 // A query on a frame or crop it has no annotation for fails with kNotFound (it is unlabelled: ask a
 // person).
+//
+// Unannotated frames of an annotated clip (add_interpolated_clip): answered by the conservative
+// rules of interpolated_truth.hpp (only frames >= min_gap_frames from every annotated frame; FP far
+// from every grown interpolated box, TP on a box must-detect in both neighbours, everything else
+// uncertain = kIgnored / no label, not archived; defensible missed boxes only). The clip's annotated
+// frames and their neighbours are refused with kFailedPrecondition. Time is charged from the same
+// model: an uncertain detection costs a click like any other (the person looks at it), and every
+// unmatched firm box costs draw_box, the skipped (not defensible) ones too (a person would draw them).
 class GroundTruthOracle : public Oracle {
  public:
   explicit GroundTruthOracle(AnnotationTimeModel model = {}, double iou_threshold = 0.5);
@@ -104,6 +115,10 @@ class GroundTruthOracle : public Oracle {
   // The frames listed in `frames` of a MOTChallenge-17 ground-truth file for `file` (flag 0 =
   // don't care); frames without lines are annotated as empty.
   Status add_motchallenge(const std::string& file, const std::string& gt_path, const std::vector<int>& frames);
+
+  // The unannotated frames of the clip `file` (video path as in FrameQuery::file / Provenance::file),
+  // from its MOTChallenge annotations (load_mot_annotations). Bad rules: kInvalidArgument.
+  Status add_interpolated_clip(const std::string& file, detect::Annotations annotations, InterpolationRules rules = {});
 
   bool has_truth(const std::string& file, int frame) const;
 
@@ -123,6 +138,16 @@ class GroundTruthOracle : public Oracle {
   AnnotationTimeModel model_;
   double iou_threshold_;
   std::map<std::pair<std::string, int>, std::vector<detect::TruthBox>> truth_;
+  struct Clip {
+    detect::Annotations annotations;
+    InterpolationRules rules;
+  };
+  std::map<std::string, Clip> clips_;  // by file
+  // The interpolated truth of a clip frame; nullopt when `file` is no interpolated clip.
+  std::optional<Result<InterpolatedFrame>> clip_truth(const std::string& file, int frame) const;
+  // The label of a window of a clip frame by the interpolation rules; empty = uncertain.
+  std::optional<Label> label_clip_window(const InterpolatedFrame& truth, const InterpolationRules& rules,
+                                         const cv::Rect2d& box) const;
   double charged_ = 0.0;  // [s]
 };
 
