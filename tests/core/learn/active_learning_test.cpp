@@ -144,7 +144,9 @@ TEST(ActiveLearning, ConfidenceOnLabelledDataQueriesNearTheBoundaryAtNoOracleTim
   EXPECT_GT(round.positives + round.negatives, 0u);
   EXPECT_LT(round.effective_epsilon, 0.3);  // Eq. 4.5 held for every kept sample
   for (const auto& s : r->training_set) {
-    if (s.method == QueryMethod::kConfidenceLabelled) EXPECT_DOUBLE_EQ(s.annotation_time, 0.0);
+    if (s.method == QueryMethod::kConfidenceLabelled) {
+      EXPECT_DOUBLE_EQ(s.annotation_time, 0.0);
+    }
   }
 }
 

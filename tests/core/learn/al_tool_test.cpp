@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
@@ -54,6 +55,10 @@ TEST(SurroundAl, BadFlagsAreOneLineErrorsNamingTheFlag) {
   EXPECT_NE(err.find("--epsilon"), std::string::npos) << err;
   EXPECT_EQ(run_al("--out " + (dir / "o").string() + " --families svm", dir, &err), 2);
   EXPECT_NE(err.find("--families"), std::string::npos) << err;
+  EXPECT_EQ(run_al("--out " + (dir / "o").string() + " --clip-frames maybe", dir, &err), 2);
+  EXPECT_NE(err.find("--clip-frames must be on or off"), std::string::npos) << err;
+  EXPECT_EQ(run_al("--out " + (dir / "o").string() + " --clip-gap 0", dir, &err), 2);
+  EXPECT_NE(err.find("--clip-gap"), std::string::npos) << err;
   EXPECT_EQ(run_al("--sizes 10", dir, &err), 2);
   EXPECT_NE(err.find("--out"), std::string::npos) << err;
   fs::remove_all(dir);
@@ -81,6 +86,36 @@ TEST(SurroundAl, QuickRunWritesEveryRowTablesAndPlots) {
       EXPECT_GT(row["query_labelling_time_s"].get<double>(), 0.0);
     }
   }
+  // The unannotated clip frames are independent frames (3 per clip in --quick), and every archived
+  // sample cut from a clip is >= 3 frames from every annotated (evaluation) frame.
+  EXPECT_EQ(results["data_counts"]["independent_clip_frames_shadow"].get<int>(), 3);
+  EXPECT_EQ(results["data_counts"]["independent_clip_frames_small1"].get<int>(), 3);
+  for (const auto& row : results["rows"]) {
+    int n = 0;
+    for (const auto& [source, decisions] : row["training_sources"].items()) {
+      for (const auto& [decision, count] : decisions.items()) n += count.get<int>();
+    }
+    EXPECT_EQ(n, row["samples"].get<int>()) << row["training_sources"].dump();
+  }
+  std::map<std::string, std::vector<int>> annotated;
+  for (const auto& [clip, video] : {std::pair<std::string, std::string>{"shadow", "project_video_shadow.mp4"},
+                                    {"small1", "test_small1.mp4"}}) {
+    std::ifstream frames(data / "udacity-clips" / "gt" / clip / "frames.txt");
+    for (int f; frames >> f;) annotated[video].push_back(f);
+    ASSERT_FALSE(annotated[video].empty()) << clip;
+  }
+  int clip_samples = 0;
+  std::ifstream index(dir / "out" / "archive" / "hog-misclassification-60" / "index.jsonl");
+  for (std::string line; std::getline(index, line);) {
+    const auto e = nlohmann::json::parse(line);
+    const std::string file = e["file"];
+    const std::string video = fs::path(file).filename().string();
+    if (!annotated.count(video)) continue;
+    ++clip_samples;
+    const int frame = e["frame"];
+    for (const int a : annotated[video]) EXPECT_GE(std::abs(frame - a), 3) << file << " frame " << frame;
+  }
+  EXPECT_GT(clip_samples, 0);
   const std::string tables = read(dir / "out" / "tables.md");
   EXPECT_NE(tables.find("Query by misclassification"), std::string::npos);
   EXPECT_NE(tables.find("Labelling time"), std::string::npos);
