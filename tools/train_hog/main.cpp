@@ -14,6 +14,7 @@
 #include <map>
 #include <numeric>
 #include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <random>
@@ -26,6 +27,7 @@
 #include "surround/drive/drive.hpp"
 #include "surround/detect/platt.hpp"
 #include "surround/detect/training_samples.hpp"
+#include "surround/detect/view_clusters.hpp"
 
 namespace fs = std::filesystem;
 using namespace surround;
@@ -83,6 +85,14 @@ constexpr const char* kUsage =
     "                         model used only below the big model's width), default 0 = no limit\n"
     "  --box-fit-max-height PX  fit the box calibration only on vehicles less than PX [px] tall (e.g. 40\n"
     "                         for a small-window model meant for distant vehicles), default 0 = all\n"
+    "  --components K         view mixture: k-means (seeded) on the HOG of the training positives\n"
+    "                         (crops and their mirrored copies) into K clusters, every positive to\n"
+    "                         its nearest centre; one linear SVM per cluster against all negatives,\n"
+    "                         hard negatives mined with the mixture (a window's score = max of the\n"
+    "                         components' probabilities), one Platt sigmoid per component on its\n"
+    "                         cluster's held-out positives and all held-out negatives; writes a\n"
+    "                         format_version 2 file. Default 1 = one linear model (version 1)\n"
+    "  --contact-sheet PNG    with --components > 1: a PNG of 12 training crops per cluster\n"
     "  --seed S               default 1\n"
     "Synthetic drives (instead of every real set above; --data is then not needed):\n"
     "  --synthetic-drives DIR[,DIR...]  drives written by surround-sim (a drive directory, or a folder of\n"
@@ -122,6 +132,8 @@ struct Options {
   int box_fit_max_height = 0;                   // [px] box calibration on vehicles shorter than this; 0 = all
   int mining_max_width = 0;                     // [px] widest window scanned for hard negatives; 0 = no limit
   int small_parts_per_frame = 60;
+  int components = 1;         // view mixture components (1 = one linear model)
+  std::string contact_sheet;  // PNG of crops per cluster (components > 1); empty = none
   std::vector<std::string> synthetic_drives;  // empty = the real data sets
   int synthetic_frame_step = 5, synthetic_mining_step = 25;
   double min_visible = 0.7, min_height_px = 24.0, context = 0.0;
@@ -209,6 +221,8 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     else if (a == "--mining-max-width") r = integer(o.mining_max_width, 0, 100000);
     else if (a == "--box-fit-max-height") r = integer(o.box_fit_max_height, 0, 100000);
     else if (a == "--small-parts-per-frame") r = integer(o.small_parts_per_frame, 0, 10000);
+    else if (a == "--components") r = integer(o.components, 1, 8);
+    else if (a == "--contact-sheet") o.contact_sheet = v;
     else if (a == "--lowres-share") { if (!is_num || num < 0 || num > 1) return fail("--lowres-share must be in [0, 1]"); o.lowres_share = num; }
     else if (a == "--occlude-share") { if (!is_num || num < 0 || num > 1) return fail("--occlude-share must be in [0, 1]"); o.occlude_share = num; }
     else if (a == "--mining-margin") { if (!is_num || num < 0) return fail("--mining-margin must be >= 0"); o.mining_margin = num; }
@@ -216,6 +230,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     if (r >= 0) return r;
   }
   if (o.out.empty()) return fail("--out MODEL.yml is required (see --help)");
+  if (!o.contact_sheet.empty() && o.components < 2) return fail("--contact-sheet needs --components >= 2");
   if (const Status st = validate(o.hog); !st.ok()) return fail("--window/--cell-size/--orientation-bins: " + st.message());
   if (o.mining_max_width > 0 && o.mining_max_width < o.hog.window_px.width) {
     return fail("--mining-max-width " + std::to_string(o.mining_max_width) + " is narrower than the " +
@@ -271,12 +286,14 @@ struct Dataset {
   std::vector<cv::Mat> crops;
   std::vector<int> labels;
   std::vector<std::string> kinds;  // "crop", "flip", "random", "mined" (for the summary)
+  std::vector<std::string> groups; // source folder of a labelled crop ("" otherwise; view-cluster summary)
 };
 
-void add(Dataset& d, cv::Mat crop, int label, const std::string& kind) {
+void add(Dataset& d, cv::Mat crop, int label, const std::string& kind, const std::string& group = "") {
   d.crops.push_back(std::move(crop));
   d.labels.push_back(label);
   d.kinds.push_back(kind);
+  d.groups.push_back(group);
 }
 
 // The window's pixels; parts outside the image are filled with the edge pixels, as the scan does.
@@ -572,6 +589,114 @@ Status load_synthetic(const Options& o, const HogParams& hog, Dataset& train, Da
   return {};
 }
 
+// View clusters of the training positives (--components K > 1): k-means on the descriptors of the
+// crops and their mirrored copies, then every positive row (edge-cut, bottom-hidden, low-resolution
+// and later ones too) to its nearest centre; negatives are -1 (they train every component).
+struct ViewClusters {
+  cv::Mat centres;          // K rows of descriptors
+  std::vector<int> of_row;  // cluster of every training row, -1 for negatives
+};
+
+Result<ViewClusters> cluster_positives(const cv::Mat& x, const Dataset& train, const Options& o) {
+  std::vector<int> rows;
+  for (std::size_t i = 0; i < train.labels.size(); ++i) {
+    if (train.labels[i] == 1 && (train.kinds[i] == "crop" || train.kinds[i] == "flip")) rows.push_back(static_cast<int>(i));
+  }
+  cv::Mat xs(static_cast<int>(rows.size()), x.cols, CV_32F);
+  for (std::size_t r = 0; r < rows.size(); ++r) x.row(rows[r]).copyTo(xs.row(static_cast<int>(r)));
+  KMeansOptions ko;
+  ko.k = o.components;
+  ko.seed = o.seed;
+  auto km = kmeans_cluster(xs, ko);
+  if (!km.ok()) return km.status();
+  ViewClusters v;
+  v.centres = km->centres;
+  v.of_row.assign(train.labels.size(), -1);
+  std::vector<long> size(static_cast<std::size_t>(o.components), 0);
+  std::vector<std::map<std::string, long>> groups(static_cast<std::size_t>(o.components));
+  for (std::size_t i = 0; i < train.labels.size(); ++i) {
+    if (train.labels[i] != 1) continue;
+    const int c = nearest_centre(v.centres, x.ptr<float>(static_cast<int>(i)));
+    v.of_row[i] = c;
+    ++size[static_cast<std::size_t>(c)];
+    if (train.kinds[i] == "crop" || train.kinds[i] == "flip") ++groups[static_cast<std::size_t>(c)][train.groups[i] + " " + train.kinds[i]];
+  }
+  std::cerr << "view clusters (k-means on " << rows.size() << " crops + mirrored copies, " << km->iterations
+            << " iterations, inertia " << km->inertia << "):\n";
+  for (int c = 0; c < o.components; ++c) {
+    std::cerr << "  cluster " << c << ": " << size[static_cast<std::size_t>(c)] << " positives;";
+    for (const auto& [g, n] : groups[static_cast<std::size_t>(c)]) std::cerr << " " << g << " " << n << ",";
+    std::cerr << "\n";
+  }
+  return v;
+}
+
+// Extends the cluster list of the training rows with negatives (rows added after clustering).
+void extend_as_negatives(ViewClusters& v, const Dataset& train) {
+  v.of_row.resize(train.labels.size(), -1);
+}
+
+// 12 training crops per cluster (unmirrored crops, evenly spread over the list), one row per
+// cluster, each crop at the window size.
+Status write_contact_sheet(const Dataset& train, const ViewClusters& v, int k, cv::Size window, const std::string& path) {
+  const int per_row = 12, gap = 4;
+  cv::Mat sheet(k * (window.height + gap) + gap, per_row * (window.width + gap) + gap, CV_8UC3, cv::Scalar(255, 255, 255));
+  for (int c = 0; c < k; ++c) {
+    std::vector<std::size_t> rows;
+    for (std::size_t i = 0; i < train.labels.size(); ++i) {
+      if (v.of_row[i] == c && train.kinds[i] == "crop") rows.push_back(i);
+    }
+    for (int j = 0; j < per_row && !rows.empty(); ++j) {
+      const cv::Mat& img = train.crops[rows[static_cast<std::size_t>(j) * rows.size() / per_row]];
+      cv::Mat bgr, tile;
+      if (img.channels() == 1) cv::cvtColor(img, bgr, cv::COLOR_GRAY2BGR);
+      else bgr = img;
+      cv::resize(bgr, tile, window, 0, 0, cv::INTER_AREA);
+      tile.copyTo(sheet(cv::Rect(gap + j * (window.width + gap), gap + c * (window.height + gap), window.width, window.height)));
+    }
+  }
+  try {
+    if (!cv::imwrite(path, sheet)) return data_loss("--contact-sheet: cannot write '" + path + "'");
+  } catch (const cv::Exception& e) {
+    return data_loss("--contact-sheet: cannot write '" + path + "': " + e.what());
+  }
+  std::cerr << "contact sheet: " << path << " (one row per cluster)\n";
+  return {};
+}
+
+// One linear SVM per cluster: the cluster's positives against every negative.
+Result<std::vector<LinearSvm>> train_components(const cv::Mat& x, const std::vector<int>& labels, const ViewClusters& v,
+                                                int k, const LinearSvmOptions& svm_options) {
+  std::vector<LinearSvm> out;
+  for (int c = 0; c < k; ++c) {
+    std::vector<int> rows;
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      if (labels[i] == -1 || v.of_row[i] == c) rows.push_back(static_cast<int>(i));
+    }
+    cv::Mat xc(static_cast<int>(rows.size()), x.cols, CV_32F);
+    std::vector<int> yc(rows.size());
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      x.row(rows[r]).copyTo(xc.row(static_cast<int>(r)));
+      yc[r] = labels[static_cast<std::size_t>(rows[r])];
+    }
+    auto svm = train_linear_svm(xc, yc, svm_options);
+    if (!svm.ok()) return Status(svm.status().code(), "component " + std::to_string(c) + ": " + svm.status().message());
+    long errors = 0;
+    for (int i = 0; i < xc.rows; ++i) errors += (svm->decision_value(xc.ptr<float>(i)) >= 0 ? 1 : -1) != yc[static_cast<std::size_t>(i)];
+    std::cerr << "[component " << c << ": " << xc.rows << " samples, training error " << static_cast<double>(errors) / xc.rows
+              << "] ";
+    out.push_back(std::move(*svm));
+  }
+  return out;
+}
+
+void set_components(HogSvmModel& model, const std::vector<LinearSvm>& svms, const std::vector<PlattSigmoid>& platts) {
+  model.svm = svms[0];
+  model.platt = platts[0];
+  model.extra_components.clear();
+  for (std::size_t c = 1; c < svms.size(); ++c) model.extra_components.push_back({svms[c], platts[c]});
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -612,11 +737,12 @@ int main(int argc, char** argv) {
             << o.validation_every << "th block held out)\n";
 
   for (int i : split->train) {
-    add(train, crops[static_cast<std::size_t>(i)].image, crops[static_cast<std::size_t>(i)].label, "crop");
-    if (o.flip && crops[static_cast<std::size_t>(i)].label == 1) {
+    const LabelledCrop& lc = crops[static_cast<std::size_t>(i)];
+    add(train, lc.image, lc.label, "crop", lc.group);
+    if (o.flip && lc.label == 1) {
       cv::Mat f;
-      cv::flip(crops[static_cast<std::size_t>(i)].image, f, 1);
-      add(train, f, 1, "flip");
+      cv::flip(lc.image, f, 1);
+      add(train, f, 1, "flip", lc.group);
     }
   }
   add_truncated_positives(train, o);
@@ -694,10 +820,30 @@ int main(int argc, char** argv) {
     return v;
   };
   cv::Mat x_train = descriptors(pointers(train), hog);
+  const bool mixture = o.components > 1;
+  ViewClusters views;
+  if (mixture) {
+    auto v = cluster_positives(x_train, train, o);
+    if (!v.ok()) return fail(v.status().message());
+    views = std::move(*v);
+    if (!o.contact_sheet.empty()) {
+      if (const Status st = write_contact_sheet(train, views, o.components, hog.window_px, o.contact_sheet); !st.ok()) {
+        return fail(st.message());
+      }
+    }
+  }
   for (int round = 0;; ++round) {
     const auto t0 = std::chrono::steady_clock::now();
     long pos = std::count(train.labels.begin(), train.labels.end(), 1);
     std::cerr << "round " << round << ": training on " << train.labels.size() << " samples (" << pos << " positive) ... ";
+    if (mixture) {
+      extend_as_negatives(views, train);
+      auto svms = train_components(x_train, train.labels, views, o.components, svm_options);
+      if (!svms.ok()) return fail(svms.status().message());
+      // Platt from the margin for now, as below, for every component (so their scores compare).
+      set_components(model, *svms, std::vector<PlattSigmoid>(svms->size(), PlattSigmoid{-2.0, 0.0}));
+      std::cerr << "done in " << seconds_since(t0) << " s\n";
+    } else {
     auto svm = train_linear_svm(x_train, train.labels, svm_options);
     if (!svm.ok()) return fail(svm.status().message());
     model.svm = *svm;
@@ -706,6 +852,7 @@ int main(int argc, char** argv) {
       errors += (model.svm.decision_value(x_train.ptr<float>(i)) >= 0 ? 1 : -1) != train.labels[static_cast<std::size_t>(i)];
     }
     std::cerr << "done in " << seconds_since(t0) << " s, training error " << static_cast<double>(errors) / x_train.rows << "\n";
+    }
     if (round >= o.mining_rounds || frames.empty()) break;
     // Platt from the margin for now (A = -2, B = 0 keeps f = -1 at p ~ 0.12); the real fit comes last.
     model.platt = {-2.0, 0.0};
@@ -739,6 +886,41 @@ int main(int argc, char** argv) {
 
   // 4. Platt's sigmoid on the held-out split.
   cv::Mat x_val = descriptors(pointers(validation), hog);
+  if (mixture) {
+    // One sigmoid per component: its cluster's held-out positives (nearest centre) and every
+    // held-out negative; then the mixture's held-out rates at p >= 0.5.
+    std::vector<int> val_cluster(validation.labels.size(), -1);
+    for (std::size_t i = 0; i < validation.labels.size(); ++i) {
+      if (validation.labels[i] == 1) val_cluster[i] = nearest_centre(views.centres, x_val.ptr<float>(static_cast<int>(i)));
+    }
+    std::vector<LinearSvm> svms{model.svm};
+    for (const auto& c : model.extra_components) svms.push_back(c.svm);
+    std::vector<PlattSigmoid> platts;
+    for (int c = 0; c < o.components; ++c) {
+      std::vector<double> f;
+      std::vector<int> y;
+      for (std::size_t i = 0; i < validation.labels.size(); ++i) {
+        if (validation.labels[i] == -1 || val_cluster[i] == c) {
+          f.push_back(svms[static_cast<std::size_t>(c)].decision_value(x_val.ptr<float>(static_cast<int>(i))));
+          y.push_back(validation.labels[i]);
+        }
+      }
+      auto pc = fit_platt(f, y);
+      if (!pc.ok()) return fail("component " + std::to_string(c) + ": " + pc.status().message());
+      const long n_pos = std::count(y.begin(), y.end(), 1);
+      std::cerr << "component " << c << ": Platt on " << f.size() << " held-out samples (" << n_pos << " positive): A = " << pc->a
+                << ", B = " << pc->b << "\n";
+      platts.push_back(*pc);
+    }
+    set_components(model, svms, platts);
+    long tp = 0, fp = 0, pos = 0, neg = 0;
+    for (int i = 0; i < x_val.rows; ++i) {
+      const bool p = descriptor_probability(model, x_val.ptr<float>(i)) >= 0.5;
+      if (validation.labels[static_cast<std::size_t>(i)] == 1) { ++pos; tp += p; } else { ++neg; fp += p; }
+    }
+    std::cerr << "mixture of " << o.components << " on " << x_val.rows << " held-out samples: at p >= 0.5 TPR "
+              << static_cast<double>(tp) / std::max(1L, pos) << ", FPR " << static_cast<double>(fp) / std::max(1L, neg) << "\n";
+  } else {
   std::vector<double> f_val(static_cast<std::size_t>(x_val.rows));
   for (int i = 0; i < x_val.rows; ++i) f_val[static_cast<std::size_t>(i)] = model.svm.decision_value(x_val.ptr<float>(i));
   auto platt = fit_platt(f_val, validation.labels);
@@ -752,6 +934,7 @@ int main(int argc, char** argv) {
   std::cerr << "Platt on " << f_val.size() << " held-out samples: A = " << model.platt.a << ", B = " << model.platt.b
             << "; at p >= 0.5 held-out TPR " << static_cast<double>(tp) / std::max(1L, pos) << ", FPR "
             << static_cast<double>(fp) / std::max(1L, neg) << "\n";
+  }
 
   if (o.box_calibration && !frames.empty()) model.box = fit_box_calibration(model, frames, o, true);
 
@@ -772,6 +955,11 @@ int main(int argc, char** argv) {
        << "; " << train.labels.size() << " training samples, " << validation.labels.size() << " held out";
   if (o.occlude_share > 0) prov << "; bottom-hidden positives share " << o.occlude_share;
   if (o.lowres_share > 0) prov << "; low-resolution positives share " << o.lowres_share;
+  if (mixture) {
+    prov << "; view mixture of " << o.components << " components (k-means seed " << o.seed
+         << " on the HOG of the training crops and mirrored copies, one SVM per cluster against all negatives, "
+            "one Platt per component on its cluster's held-out positives and all held-out negatives)";
+  }
   if (o.mining_up_bottom > o.mining_up_top) {
     prov << "; upsampled part-of-vehicle mining in rows " << o.mining_up_top << "-" << o.mining_up_bottom << " down to "
          << o.mining_min_width << " px windows, " << o.small_parts_per_frame << " per frame";

@@ -15,7 +15,8 @@ namespace surround::detect {
 namespace {
 
 constexpr const char* kFormat = "surround-hog-svm";
-constexpr int kFormatVersion = 1;
+constexpr int kFormatVersion = 1;         // one linear model
+constexpr int kMixtureFormatVersion = 2;  // a view mixture: a sequence of components
 constexpr double kMinReportedProbability = 0.01;  // windows below this are never reported
 // Where the search region touches the left or right image edge, every level is padded (edge pixels
 // repeated) by this share of the window width, so a vehicle cut by the image edge still fits a
@@ -200,6 +201,20 @@ Status check_model(const HogSvmModel& m) {
   for (float w : m.svm.weights) {
     if (!std::isfinite(w)) return invalid_argument("HogSvmModel: a weight is not finite");
   }
+  for (std::size_t k = 0; k < m.extra_components.size(); ++k) {
+    const HogSvmComponent& c = m.extra_components[k];
+    const std::string which = "HogSvmModel: component " + std::to_string(k + 1) + ": ";
+    if (static_cast<int>(c.svm.weights.size()) != n) {
+      return invalid_argument(which + std::to_string(c.svm.weights.size()) + " weights, the HOG parameters need " +
+                              std::to_string(n));
+    }
+    if (!std::isfinite(c.svm.bias) || !std::isfinite(c.platt.a) || !std::isfinite(c.platt.b) || c.platt.a == 0) {
+      return invalid_argument(which + "bias and Platt A, B must be finite and A non-zero");
+    }
+    for (float w : c.svm.weights) {
+      if (!std::isfinite(w)) return invalid_argument(which + "a weight is not finite");
+    }
+  }
   const BoxCalibration& b = m.box;
   if (!(b.width > 0 && b.height > 0 && std::isfinite(b.left) && std::isfinite(b.top))) {
     return invalid_argument("HogSvmModel: box calibration needs width > 0, height > 0 and finite left/top");
@@ -257,6 +272,23 @@ Result<std::vector<float>> hog_descriptor(const cv::Mat& crop, const HogParams& 
 
 double LinearSvm::decision_value(const float* x) const {
   return bias + dot(weights.data(), x, static_cast<int>(weights.size()));
+}
+
+int component_count(const HogSvmModel& model) { return 1 + static_cast<int>(model.extra_components.size()); }
+
+double descriptor_probability(const HogSvmModel& model, const float* x, int* best_component) {
+  double best = model.platt.probability(model.svm.decision_value(x));
+  int which = 0;
+  for (std::size_t k = 0; k < model.extra_components.size(); ++k) {
+    const HogSvmComponent& c = model.extra_components[k];
+    const double p = c.platt.probability(c.svm.decision_value(x));
+    if (p > best) {
+      best = p;
+      which = static_cast<int>(k) + 1;
+    }
+  }
+  if (best_component) *best_component = which;
+  return best;
 }
 
 Status validate(const LinearSvmOptions& o) {
@@ -337,13 +369,25 @@ Status save_hog_svm_model(const HogSvmModel& m, const std::string& path) {
     cv::FileStorage fs(path, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
     if (!fs.isOpened()) return data_loss("save_hog_svm_model: cannot write '" + path + "'");
     fs << "format" << kFormat;
-    fs << "format_version" << kFormatVersion;
+    const bool mixture = !m.extra_components.empty();
+    fs << "format_version" << (mixture ? kMixtureFormatVersion : kFormatVersion);
     fs << "window_width_px" << m.hog.window_px.width << "window_height_px" << m.hog.window_px.height;
     fs << "cell_size_px" << m.hog.cell_size_px << "block_cells" << m.hog.block_cells;
     fs << "orientation_bins" << m.hog.orientation_bins << "block_clip" << m.hog.block_clip;
-    fs << "bias" << m.svm.bias;
-    fs << "weights" << cv::Mat(m.svm.weights, false).reshape(1, 1);
-    fs << "platt_a" << m.platt.a << "platt_b" << m.platt.b;
+    if (!mixture) {
+      fs << "bias" << m.svm.bias;
+      fs << "weights" << cv::Mat(m.svm.weights, false).reshape(1, 1);
+      fs << "platt_a" << m.platt.a << "platt_b" << m.platt.b;
+    } else {
+      fs << "components" << "[";
+      auto write = [&](const LinearSvm& svm, const PlattSigmoid& platt) {
+        fs << "{" << "bias" << svm.bias << "weights" << cv::Mat(svm.weights, false).reshape(1, 1);
+        fs << "platt_a" << platt.a << "platt_b" << platt.b << "}";
+      };
+      write(m.svm, m.platt);
+      for (const auto& c : m.extra_components) write(c.svm, c.platt);
+      fs << "]";
+    }
     fs << "box_left" << m.box.left << "box_top" << m.box.top << "box_width" << m.box.width << "box_height" << m.box.height;
     fs << "provenance" << m.provenance;
     fs.release();
@@ -383,9 +427,10 @@ Result<HogSvmModel> load_hog_svm_model(const std::string& path) {
     };
     double version = 0;
     SURROUND_RETURN_IF_ERROR(number("format_version", version));
-    if (version != kFormatVersion) {
+    if (version != kFormatVersion && version != kMixtureFormatVersion) {
       return data_loss(where + "format_version " + std::to_string(static_cast<int>(version)) +
-                       " is not supported (this build reads version " + std::to_string(kFormatVersion) + ")");
+                       " is not supported (this build reads versions " + std::to_string(kFormatVersion) + " and " +
+                       std::to_string(kMixtureFormatVersion) + ")");
     }
     HogSvmModel m;
     double ww = 0, wh = 0, cell = 0, bc = 0, bins = 0;
@@ -400,19 +445,58 @@ Result<HogSvmModel> load_hog_svm_model(const std::string& path) {
     m.hog.block_cells = static_cast<int>(bc);
     m.hog.orientation_bins = static_cast<int>(bins);
     if (const Status st = validate(m.hog); !st.ok()) return data_loss(where + st.message());
-    SURROUND_RETURN_IF_ERROR(number("bias", m.svm.bias));
-    cv::Mat w;
-    fs["weights"] >> w;
     const int n = hog_descriptor_size(m.hog);
-    if (w.empty() || w.total() != static_cast<std::size_t>(n) || w.channels() != 1) {
-      return data_loss(where + "key 'weights' must be a matrix of " + std::to_string(n) + " numbers for these HOG parameters (got " +
-                       std::to_string(w.total()) + ")");
+    // One linear model's keys, at the top level (version 1) or in a map of "components" (version 2,
+    // prefix "components[k]."): errors name the full key.
+    auto read_linear = [&](const cv::FileNode& node, const std::string& prefix, LinearSvm& svm,
+                           PlattSigmoid& platt) -> Status {
+      auto num = [&](const char* key, double& out) -> Status {
+        const cv::FileNode v = node[key];
+        if (v.empty() || !(v.isReal() || v.isInt())) {
+          return data_loss(where + "key '" + prefix + key + "' is missing or not a number");
+        }
+        out = static_cast<double>(v);
+        return {};
+      };
+      SURROUND_RETURN_IF_ERROR(num("bias", svm.bias));
+      cv::Mat w;
+      node["weights"] >> w;
+      if (w.empty() || w.total() != static_cast<std::size_t>(n) || w.channels() != 1) {
+        return data_loss(where + "key '" + prefix + "weights' must be a matrix of " + std::to_string(n) +
+                         " numbers for these HOG parameters (got " + std::to_string(w.total()) + ")");
+      }
+      w.convertTo(w, CV_32F);
+      w = w.reshape(1, 1);
+      svm.weights.assign(w.ptr<float>(0), w.ptr<float>(0) + n);
+      SURROUND_RETURN_IF_ERROR(num("platt_a", platt.a));
+      SURROUND_RETURN_IF_ERROR(num("platt_b", platt.b));
+      // (Version 1 leaves this to check_model below, whose message it has always given.)
+      if (!prefix.empty() && (!std::isfinite(svm.bias) || !std::isfinite(platt.a) || !std::isfinite(platt.b) || platt.a == 0)) {
+        return data_loss(where + "keys '" + prefix + "bias', '" + prefix + "platt_a', '" + prefix +
+                         "platt_b' must be finite and platt_a non-zero");
+      }
+      return {};
+    };
+    if (version == kFormatVersion) {
+      SURROUND_RETURN_IF_ERROR(read_linear(fs.root(), "", m.svm, m.platt));
+    } else {
+      const cv::FileNode list = fs["components"];
+      if (!list.isSeq() || list.size() < 2) {
+        return data_loss(where + "key 'components' must be a sequence of at least 2 maps (format_version 2)");
+      }
+      for (int k = 0; k < static_cast<int>(list.size()); ++k) {
+        const cv::FileNode c = list[k];
+        const std::string prefix = "components[" + std::to_string(k) + "].";
+        if (!c.isMap()) return data_loss(where + "key 'components[" + std::to_string(k) + "]' must be a map");
+        if (k == 0) {
+          SURROUND_RETURN_IF_ERROR(read_linear(c, prefix, m.svm, m.platt));
+        } else {
+          HogSvmComponent extra;
+          SURROUND_RETURN_IF_ERROR(read_linear(c, prefix, extra.svm, extra.platt));
+          m.extra_components.push_back(std::move(extra));
+        }
+      }
     }
-    w.convertTo(w, CV_32F);
-    w = w.reshape(1, 1);
-    m.svm.weights.assign(w.ptr<float>(0), w.ptr<float>(0) + n);
-    SURROUND_RETURN_IF_ERROR(number("platt_a", m.platt.a));
-    SURROUND_RETURN_IF_ERROR(number("platt_b", m.platt.b));
     SURROUND_RETURN_IF_ERROR(number("box_left", m.box.left));
     SURROUND_RETURN_IF_ERROR(number("box_top", m.box.top));
     SURROUND_RETURN_IF_ERROR(number("box_width", m.box.width));
@@ -487,6 +571,14 @@ Result<std::vector<ScoredWindow>> scan(const HogSvmModel& model, const cv::Mat& 
   const double p_min = std::clamp(min_probability, 1e-9, 1.0 - 1e-9);
   const double f_min = model.platt.decision_value_at(p_min);
   const bool larger_is_better = model.platt.a < 0;
+  // The other components of a view mixture, each with its own threshold on its own f.
+  struct Extra {
+    const HogSvmComponent* c;
+    double f_min;
+    bool larger_is_better;
+  };
+  std::vector<Extra> extras;
+  for (const auto& c : model.extra_components) extras.push_back({&c, c.platt.decision_value_at(p_min), c.platt.a < 0});
 
   std::vector<std::vector<ScoredWindow>> per_level(levels.size());
   if (scratch.size() < levels.size()) scratch.resize(levels.size());
@@ -522,12 +614,23 @@ Result<std::vector<ScoredWindow>> scan(const HogSvmModel& model, const cv::Mat& 
       for (int by = 0; by + wby <= m.blocks_y; ++by) {
         for (int bx = 0; bx + wbx <= m.blocks_x; ++bx) {
           const double f = window_score(m, bx, by, p, model.svm);
-          if (larger_is_better ? f < f_min : f > f_min) continue;
+          double best_f = f, best_p = -1;
+          if (!(larger_is_better ? f < f_min : f > f_min)) best_p = model.platt.probability(f);
+          for (const Extra& e : extras) {
+            const double fk = window_score(m, bx, by, p, e.c->svm);
+            if (e.larger_is_better ? fk < e.f_min : fk > e.f_min) continue;
+            const double pk = e.c->platt.probability(fk);
+            if (pk > best_p) {
+              best_p = pk;
+              best_f = fk;
+            }
+          }
+          if (best_p < 0) continue;
           ScoredWindow w;
           w.window_px = cv::Rect2d(src_rect.x + (bx * p.cell_size_px - pad_left) * sx, src_rect.y + by * p.cell_size_px * sy,
                                    p.window_px.width * sx, p.window_px.height * sy);
-          w.decision_value = f;
-          w.probability = model.platt.probability(f);
+          w.decision_value = best_f;
+          w.probability = best_p;
           found.push_back(w);
         }
       }

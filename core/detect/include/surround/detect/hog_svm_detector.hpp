@@ -70,20 +70,41 @@ struct BoxCalibration {
 // The detection box of a window: the calibration applied, clipped to the image (empty if outside).
 cv::Rect2d calibrated_box(const cv::Rect2d& window_px, const BoxCalibration& calibration, cv::Size image_size);
 
+// One linear template of a view mixture (deformable-parts-model style "components": one linear
+// model per viewpoint on the same HOG): its SVM and the Platt sigmoid fitted on its own scores.
+struct HogSvmComponent {
+  LinearSvm svm;
+  PlattSigmoid platt;  // Eq. 4.4 on svm.decision_value
+};
+
 struct HogSvmModel {
   HogParams hog;
   LinearSvm svm;
   PlattSigmoid platt;     // Eq. 4.4 on svm.decision_value
   BoxCalibration box;
   std::string provenance; // free text: data and command that produced the model
+  // Components 2..K of a view mixture, on the same HOG and box calibration; empty (the default) =
+  // one linear model, as every version-1 file. With components, a window's probability is the max
+  // over (svm, platt) and these of platt_k(svm_k(x)); its decision value is the best component's.
+  std::vector<HogSvmComponent> extra_components;
 };
 
-// Writes the model as YAML (format "surround-hog-svm", version 1). Errors: kInvalidArgument for an
+// The number of linear templates: 1 + extra_components.size().
+int component_count(const HogSvmModel& model);
+
+// The probability of one descriptor (hog_descriptor_size floats): the max over the model's
+// components of Platt(SVM(x)); for a one-component model platt.probability(svm.decision_value(x)).
+// best_component, when given, receives the index of the component that gave it (0 = svm/platt).
+double descriptor_probability(const HogSvmModel& model, const float* descriptor, int* best_component = nullptr);
+
+// Writes the model as YAML (format "surround-hog-svm"): version 1 (unchanged layout) for a
+// one-component model, version 2 for a view mixture (header keys as version 1, then a sequence
+// "components" of maps with bias, weights, platt_a, platt_b). Errors: kInvalidArgument for an
 // inconsistent model, kDataLoss when the file cannot be written.
 Status save_hog_svm_model(const HogSvmModel& model, const std::string& path);
 
-// Reads a model written by save_hog_svm_model. Errors name the missing or bad key (kDataLoss) or
-// the missing file (kNotFound).
+// Reads a model written by save_hog_svm_model (version 1 or 2). Errors name the missing or bad key
+// (kDataLoss; in version 2, e.g. "components[1].weights") or the missing file (kNotFound).
 Result<HogSvmModel> load_hog_svm_model(const std::string& path);
 
 // True when the file is a FileStorage document whose "format" is "surround-hog-svm".
