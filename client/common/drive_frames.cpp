@@ -5,7 +5,6 @@
 #include <iterator>
 
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "convert.hpp"
 
@@ -50,25 +49,12 @@ Result<v1::SensorFrame> DriveFrames::frame(std::size_t i) const {
     v1::CameraImage* cam = frame.mutable_camera();
     cam->set_camera_id(cf.camera_id);
     if (cf.video_frame_index >= 0) {
-      // A video-backed drive: decode the frame and send it re-encoded as JPEG.
-      thread_local std::string open_path;
-      thread_local cv::VideoCapture capture;
-      thread_local int next_index = 0;
-      if (open_path != cf.image_path || next_index != cf.video_frame_index) {
-        capture.open(cf.image_path);
-        open_path = cf.image_path;
-        next_index = 0;
-        if (!capture.isOpened()) return not_found("cannot open video '" + cf.image_path + "'");
-        capture.set(cv::CAP_PROP_POS_FRAMES, cf.video_frame_index);
-        next_index = cf.video_frame_index;
-      }
-      cv::Mat image;
-      if (!capture.read(image) || image.empty()) {
-        return data_loss("cannot read frame " + std::to_string(cf.video_frame_index) + " of video '" + cf.image_path + "'");
-      }
-      ++next_index;
+      // A video-backed drive: decode the frame (forward, one decode per frame in order) and send it
+      // re-encoded as JPEG.
+      auto image = images_.read(cf);
+      if (!image.ok()) return image.status();
       std::vector<std::uint8_t> jpeg;
-      cv::imencode(".jpg", image, jpeg, {cv::IMWRITE_JPEG_QUALITY, 90});
+      cv::imencode(".jpg", *image, jpeg, {cv::IMWRITE_JPEG_QUALITY, 90});
       cam->set_encoded(jpeg.data(), jpeg.size());
     } else {
       std::ifstream in(cf.image_path, std::ios::binary);

@@ -19,6 +19,7 @@ class DriveFrames {
   std::size_t size() const { return times_.size(); }
   TimestampNs timestamp(std::size_t i) const { return times_[i]; }
   // Builds frame i, reading its image from disk; an unreadable image is an error naming the file.
+  // Reading the frames in order decodes a video-backed drive once per frame. Not thread-safe.
   Result<v1::SensorFrame> frame(std::size_t i) const;
   const drive::Drive& drive() const { return drive_; }
   // The SessionStart for this drive (calibration included when the drive has one).
@@ -26,6 +27,7 @@ class DriveFrames {
 
  private:
   drive::Drive drive_;
+  mutable drive::CameraImageReader images_;  // keeps a video open between frame() calls
   std::vector<TimestampNs> times_;
   std::vector<int> camera_index_;                       // per frame, -1 if none
   std::vector<std::pair<std::size_t, std::size_t>> can_range_, scan_range_;  // [begin, end)

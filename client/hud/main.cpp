@@ -109,13 +109,16 @@ int main(int argc, char** argv) {
     if (!results.ok()) return fail(results.status().message());
     if (results->empty()) return fail(*results_path + " holds no results");
     hud::HudRenderer renderer(hud::HudParams{}, drive->camera);
+    drive::CameraImageReader images;
     std::size_t gt = 0;
     for (const v1::PerceptionResult& r : *results) {
       if (*max_frames && written >= static_cast<std::size_t>(*max_frames)) break;
       cv::Mat image;
       if (r.frame_index() < drive->camera_frames.size()) {
         const auto& cf = drive->camera_frames[r.frame_index()];
-        if (cf.video_frame_index < 0) image = cv::imread(cf.image_path, cv::IMREAD_COLOR);
+        auto read = images.read(cf);
+        if (!read.ok()) return fail("frame " + std::to_string(r.frame_index()) + ": " + read.status().message());
+        image = std::move(read).value();
       }
       const std::vector<drive::VehicleTruth>* truth = nullptr;
       if (args->has("truth") && !drive->ground_truth.empty()) {

@@ -261,7 +261,7 @@ Result<cv::Mat> load_camera_image(const CameraFrame& frame) {
   cv::VideoCapture capture(frame.image_path);
   if (!capture.isOpened()) return data_loss("cannot open video '" + frame.image_path + "'");
   // Decoding from the start is frame-exact for every codec (seeking is not), but costs O(index):
-  // this is for spot reads; a replay reads the video sequentially with its own cv::VideoCapture.
+  // this is for spot reads; CameraImageReader reads a sequence with one decode per frame.
   cv::Mat image;
   for (int i = 0; i <= frame.video_frame_index; ++i) {
     if (!capture.read(image)) {
@@ -269,6 +269,61 @@ Result<cv::Mat> load_camera_image(const CameraFrame& frame) {
                           std::to_string(frame.video_frame_index));
     }
   }
+  return image;
+}
+
+struct CameraImageReader::Video {
+  std::string path;
+  cv::VideoCapture capture;
+  int next_index = 0;  // the frame the next capture.read() returns
+};
+
+CameraImageReader::CameraImageReader() = default;
+CameraImageReader::~CameraImageReader() = default;
+CameraImageReader::CameraImageReader(CameraImageReader&&) noexcept = default;
+CameraImageReader& CameraImageReader::operator=(CameraImageReader&&) noexcept = default;
+
+Result<cv::Mat> CameraImageReader::read(const CameraFrame& frame) {
+  if (frame.video_frame_index < 0) {
+    cv::Mat image = cv::imread(frame.image_path, cv::IMREAD_COLOR);
+    if (image.empty()) {
+      std::error_code ec;
+      if (!std::filesystem::exists(frame.image_path, ec)) return not_found("camera image '" + frame.image_path + "' does not exist");
+      return data_loss("cannot decode camera image '" + frame.image_path + "'");
+    }
+    return image;
+  }
+  if (!video_ || video_->path != frame.image_path || frame.video_frame_index < video_->next_index) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(frame.image_path, ec)) {
+      video_.reset();
+      return not_found("video '" + frame.image_path + "' does not exist or is not a file");
+    }
+    auto video = std::make_unique<Video>();
+    video->path = frame.image_path;
+    if (!video->capture.open(frame.image_path) || !video->capture.isOpened()) {
+      video_.reset();
+      return not_found("cannot open video '" + frame.image_path + "'");
+    }
+    video_ = std::move(video);
+  }
+  // Forward only: grab (no decode) the frames in between.
+  while (video_->next_index < frame.video_frame_index) {
+    if (!video_->capture.grab()) {
+      const int ended_at = video_->next_index;
+      video_.reset();
+      return out_of_range("video '" + frame.image_path + "' ends after " + std::to_string(ended_at) +
+                          " frames, before frame " + std::to_string(frame.video_frame_index));
+    }
+    ++video_->next_index;
+  }
+  cv::Mat image;
+  if (!video_->capture.read(image) || image.empty()) {
+    video_.reset();
+    return out_of_range("cannot read frame " + std::to_string(frame.video_frame_index) + " of video '" +
+                        frame.image_path + "' (the video ends or the frame does not decode)");
+  }
+  ++video_->next_index;
   return image;
 }
 

@@ -1,4 +1,5 @@
 // DriveWriter: streams each record to its open file as it arrives (docs/drive_format.md).
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -94,6 +95,10 @@ class DirectoryDriveWriter final : public DriveWriter {
 
   Status add_camera_frame(TimestampNs timestamp_ns, const cv::Mat& bgr) override {
     SURROUND_RETURN_IF_ERROR(check_open());
+    if (video_set_) {
+      return failed_precondition("add_camera_frame: this drive's camera is a video (set_video); a drive holds "
+                                 "still images or one video, not both");
+    }
     if (bgr.empty()) return invalid_argument("add_camera_frame: the image is empty");
     char file[32];
     std::snprintf(file, sizeof file, "%06d.jpg", frame_count_);
@@ -121,6 +126,48 @@ class DirectoryDriveWriter final : public DriveWriter {
       return s;
     }
     ++frame_count_;
+    return Status::ok_status();
+  }
+
+  Status set_video(const std::string& source_path, bool link) override {
+    SURROUND_RETURN_IF_ERROR(check_open());
+    if (video_set_) return failed_precondition("set_video: the drive already has its video");
+    if (frame_count_ > 0) {
+      return failed_precondition("set_video: the drive already holds still images; a drive holds still images "
+                                 "or one video, not both");
+    }
+    const fs::path source(source_path);
+    std::string extension = source.extension().string();
+    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (extension != ".mp4" && extension != ".avi") {
+      return invalid_argument("set_video: '" + source_path + "' must end in .mp4 or .avi (the drive format's two "
+                              "video names); re-encode or rename it");
+    }
+    std::error_code ec;
+    if (!fs::is_regular_file(source, ec)) return not_found("set_video: '" + source_path + "' is not a readable file");
+    const fs::path target = dir_ / "camera" / ("video" + extension);
+    if (link) {
+      const fs::path absolute = fs::absolute(source, ec);
+      if (!ec) fs::create_symlink(absolute, target, ec);
+      if (ec) return data_loss("set_video: linking " + target.string() + " to " + source_path + ": " + ec.message());
+    } else {
+      fs::copy_file(source, target, fs::copy_options::overwrite_existing, ec);
+      if (ec) return data_loss("set_video: copying " + source_path + " to " + target.string() + ": " + ec.message());
+    }
+    video_set_ = true;
+    return Status::ok_status();
+  }
+
+  Status add_video_frame(TimestampNs timestamp_ns, int frame_index) override {
+    SURROUND_RETURN_IF_ERROR(check_open());
+    if (!video_set_) return failed_precondition("add_video_frame: call set_video first");
+    if (frame_index <= last_video_frame_) {
+      return invalid_argument("add_video_frame: frame_index = " + std::to_string(frame_index) +
+                              " must be above the previous one (" + std::to_string(last_video_frame_) + ")");
+    }
+    nlohmann::json record = {{"t_ns", timestamp_ns}, {"frame", frame_index}, {"camera_id", "front"}};
+    SURROUND_RETURN_IF_ERROR(frames_.append(record, timestamp_ns));
+    last_video_frame_ = frame_index;
     return Status::ok_status();
   }
 
@@ -178,6 +225,8 @@ class DirectoryDriveWriter final : public DriveWriter {
   DriveInfo info_;
   JsonLinesFile frames_, can_, scans_, ground_truth_;
   int frame_count_ = 0;
+  bool video_set_ = false;      // set_video was called: frames are video frames
+  int last_video_frame_ = -1;   // the last frame index add_video_frame listed
   bool closed_ = false;
 };
 

@@ -92,8 +92,29 @@ struct Drive {
 //   "drive '/data/d1': can.jsonl line 12: 'speed' is NaN".
 Result<Drive> read_drive(const std::string& directory);
 
-// Reads one camera frame as BGR: decodes the still image, or seeks the video to video_frame_index.
+// Reads one camera frame as BGR: decodes the still image, or decodes the video from its start up to
+// video_frame_index (frame-exact, O(index)): for spot reads. Use CameraImageReader for a sequence.
 Result<cv::Mat> load_camera_image(const CameraFrame& frame);
+
+// Reads a drive's camera frames one after another (replay, HUD): a still image is decoded per call;
+// a video stays open between calls and is decoded forward only, so reading frames in order costs
+// one decode each. A frame behind the last one read (or in another video) reopens the video and
+// decodes from its start: frame-exact for every codec, which seeking is not.
+class CameraImageReader {
+ public:
+  CameraImageReader();
+  ~CameraImageReader();
+  CameraImageReader(CameraImageReader&&) noexcept;
+  CameraImageReader& operator=(CameraImageReader&&) noexcept;
+
+  // BGR image of `frame`. NOT_FOUND: the file or video cannot be opened; DATA_LOSS: it cannot be
+  // decoded; OUT_OF_RANGE: the video ends before the frame.
+  Result<cv::Mat> read(const CameraFrame& frame);
+
+ private:
+  struct Video;
+  std::unique_ptr<Video> video_;
+};
 
 // Writes a drive incrementally (a long drive never sits in memory whole): each add_* appends one
 // line to its open file, images are encoded at once. Refuses a directory that already holds a
@@ -106,6 +127,13 @@ class DriveWriter {
   virtual ~DriveWriter() = default;
   // Encodes the BGR image as JPEG (quality 90) under camera/.
   virtual Status add_camera_frame(TimestampNs timestamp_ns, const cv::Mat& bgr) = 0;
+  // A video-backed camera instead of still images: set_video copies the video file (or, with
+  // link = true, makes a symbolic link to its absolute path) to camera/video.mp4 or .avi (the
+  // source's extension, case-insensitive; other extensions are INVALID_ARGUMENT), once, before any
+  // frame; add_video_frame then lists the video's frame `frame_index` (from 0, increasing). A drive
+  // holds still images or one video, never both: mixing them is FAILED_PRECONDITION.
+  virtual Status set_video(const std::string& source_path, bool link) = 0;
+  virtual Status add_video_frame(TimestampNs timestamp_ns, int frame_index) = 0;
   virtual Status add_can(const CanSample& sample) = 0;
   virtual Status add_scan(const ObjectScan& scan) = 0;
   virtual Status add_ground_truth(const GroundTruthFrame& frame) = 0;
