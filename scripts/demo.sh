@@ -6,6 +6,8 @@
 #   out/hud.mp4         the HUD video
 #   out/tracking.json   tracking accuracy against the drive's ground truth
 # Options (environment): PRESET (free-flow), SEED (1), DURATION [s] (20), OUT (out).
+# VIDEO=clip.mp4 runs your own dashcam video (.mp4/.avi) instead of the synthetic drive (no ground
+# truth, so no tracking.json); SPEED [m/s] gives its ego speed if known, CAMERA a calibration file.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset=${PRESET:-free-flow}
@@ -33,18 +35,30 @@ done
 [[ -n "$address" ]] || { echo "demo: the server did not report its address" >&2; exit 1; }
 echo "demo: server listening on $address"
 
-echo "demo: generating the synthetic drive ($preset, seed $seed, $duration s)"
 rm -rf "$out/drive"
-"$bin/surround-sim" --preset "$preset" --seed "$seed" --duration "$duration" --out "$out/drive"
+if [[ -n "${VIDEO:-}" ]]; then
+  echo "demo: importing $VIDEO as a drive"
+  import=(--video "$VIDEO" --out "$out/drive")
+  [[ -n "${SPEED:-}" ]] && import+=(--speed "$SPEED")
+  [[ -n "${CAMERA:-}" ]] && import+=(--camera "$CAMERA")
+  "$bin/surround-import-video" "${import[@]}"
+else
+  echo "demo: generating the synthetic drive ($preset, seed $seed, $duration s)"
+  "$bin/surround-sim" --preset "$preset" --seed "$seed" --duration "$duration" --out "$out/drive"
+fi
 
 echo "demo: replaying it through the server"
 "$bin/surround-replay" --server "$address" --drive "$out/drive" --out "$out/results.jsonl" \
   --mot-out "$out/tracks.mot.txt" --session-id demo
 
 echo "demo: rendering the HUD"
-"$bin/surround-hud" --results "$out/results.jsonl" --drive "$out/drive" --out "$out/hud.mp4" --truth
-
-"$bin/surround-eval-tracking" --results "$out/results.jsonl" --drive "$out/drive" --out "$out/tracking.json"
+if [[ -n "${VIDEO:-}" ]]; then
+  rm -f "$out/tracking.json"
+  "$bin/surround-hud" --results "$out/results.jsonl" --drive "$out/drive" --out "$out/hud.mp4"
+else
+  "$bin/surround-hud" --results "$out/results.jsonl" --drive "$out/drive" --out "$out/hud.mp4" --truth
+  "$bin/surround-eval-tracking" --results "$out/results.jsonl" --drive "$out/drive" --out "$out/tracking.json"
+fi
 
 kill -TERM "$server_pid"
 wait "$server_pid" || true
@@ -54,4 +68,5 @@ echo "demo: done. Results:"
 echo "  $out/results.jsonl   per-frame results (JSON lines)"
 echo "  $out/tracks.mot.txt  tracks (MOTChallenge)"
 echo "  $out/hud.mp4         HUD video"
-echo "  $out/tracking.json   tracking accuracy vs ground truth"
+[[ -z "${VIDEO:-}" ]] && echo "  $out/tracking.json   tracking accuracy vs ground truth"
+true
