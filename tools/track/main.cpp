@@ -27,6 +27,7 @@ constexpr const char* kUsage =
     "usage: surround-track --video FILE --mot-out OUT [--frames LIST] [--no-lanes] [--model FILE]\n"
     "                      [--config FILE] [--image-tracker-config FILE] [--score-threshold P]\n"
     "                      [--tracker kalman|particle] [--integration pipeline|tool] [--backfill-out OUT]\n"
+    "                      [--tracks-out OUT]\n"
     "\n"
     "Runs the server's camera path (core/pipeline) on every frame of the video: vehicle detection,\n"
     "image tracking and, unless --no-lanes, the lane tracker whose vanishing point sets the horizon\n"
@@ -56,6 +57,12 @@ constexpr const char* kUsage =
     "                        track's score on its first reported frame. A track never confirmed (a\n"
     "                        one-frame false positive) never appears. For evaluation only: the server\n"
     "                        and --mot-out stay causal.\n"
+    "  --tracks-out OUT      also write, for every frame, each detection and each live image track of a\n"
+    "                        copy of the pipeline's tracker (tentative too) as CSV lines\n"
+    "                        'frame,kind,id,left,top,width,height,score,confirmed,missed_frames,part_frames'\n"
+    "                        (kind det or track, id -1 for detections); for inspection\n"
+    "The image tracker's image_width_px / image_height_px (core/track, used by its part observations)\n"
+    "are set to the video's frame size unless the config gives them.\n"
     "  --help                this text\n";
 
 int fail(const std::string& m, int code = 2) {
@@ -79,7 +86,7 @@ Result<pipeline::PipelineParams> load_config(const std::string& path) {
 int main(int argc, char** argv) {
   auto args = cli::Args::parse(argc, argv,
                                {{"video"}, {"mot-out"}, {"frames"}, {"no-lanes", false}, {"model"}, {"config"},
-                                {"image-tracker-config"}, {"score-threshold"}, {"tracker"}, {"integration"}, {"backfill-out"}, {"help", false}});
+                                {"image-tracker-config"}, {"score-threshold"}, {"tracker"}, {"integration"}, {"backfill-out"}, {"tracks-out"}, {"help", false}});
   if (!args.ok()) return fail(args.status().message());
   if (args->has("help")) {
     std::cout << kUsage;
@@ -142,9 +149,19 @@ int main(int argc, char** argv) {
   if (integration != "pipeline" && integration != "tool") {
     return fail("--integration: '" + integration + "' is not pipeline or tool");
   }
+  if (params.image_tracker.image_width_px == 0 && params.image_tracker.image_height_px == 0) {
+    params.image_tracker.image_width_px = capture.get(cv::CAP_PROP_FRAME_WIDTH);
+    params.image_tracker.image_height_px = capture.get(cv::CAP_PROP_FRAME_HEIGHT);
+  }
   const std::optional<std::string> backfill_out = args->get("backfill-out");
+  const std::optional<std::string> tracks_out = args->get("tracks-out");
+  std::FILE* tracks_file = nullptr;
+  if (tracks_out) {
+    tracks_file = std::fopen(tracks_out->c_str(), "w");
+    if (!tracks_file) return fail("cannot write '" + *tracks_out + "'", 1);
+  }
   tools::CameraPathParams path_params{params, integration == "pipeline"};
-  path_params.report_image_tracks = backfill_out.has_value();
+  path_params.report_image_tracks = backfill_out.has_value() || tracks_out.has_value();
   auto path = tools::CameraPath::create(path_params);
   if (!path.ok()) return fail(path.status().message());
 
@@ -162,6 +179,16 @@ int main(int argc, char** argv) {
     auto out = (*path)->process(image, static_cast<std::uint64_t>(frame - 1), t);
     if (!out.ok()) return fail("frame " + std::to_string(frame) + ": " + out.status().message(), 1);
     from_pipeline += out->from_pipeline;
+    if (tracks_file) {
+      for (const ImageDetection& d : out->detections) {
+        std::fprintf(tracks_file, "%d,det,-1,%.2f,%.2f,%.2f,%.2f,%.4f,0,0,0\n", frame, d.left_px, d.top_px, d.width_px,
+                     d.height_px, d.score);
+      }
+      for (const track::ImageTrack& t : out->image_tracks) {
+        std::fprintf(tracks_file, "%d,track,%d,%.2f,%.2f,%.2f,%.2f,%.4f,%d,%d,%d\n", frame, t.id, t.left_px, t.top_px,
+                     t.width_px, t.height_px, t.score, t.confirmed ? 1 : 0, t.missed_frames, t.part_frames);
+      }
+    }
     if (backfill_out) {
       std::vector<std::int32_t> reported;
       for (const ImageVehicle& v : out->vehicles) {
@@ -201,6 +228,7 @@ int main(int argc, char** argv) {
       records.push_back(r);
     }
   }
+  if (tracks_file) std::fclose(tracks_file);
   if (frame == 0) return fail("cannot decode any frame of '" + *video + "'", 1);
   if (wanted && written_frames < static_cast<long>(wanted->size())) {
     std::cerr << "surround-track: " << wanted->size() - written_frames << " listed frame(s) are beyond the video's "

@@ -43,6 +43,13 @@ Status validate_image_tracker_params(const ImageTrackerParams& p) {
   SURROUND_RETURN_IF_ERROR(
       check_range("track_score_miss_evidence", p.track_score_miss_evidence, 0, true, 1, true));
   SURROUND_RETURN_IF_ERROR(
+      check_range("part_min_inside_fraction", p.part_min_inside_fraction, 0, false, 1, true));
+  SURROUND_RETURN_IF_ERROR(check_range("part_max_area_ratio", p.part_max_area_ratio, 0, false, 1, false));
+  SURROUND_RETURN_IF_ERROR(check_range("part_max_frames", p.part_max_frames, 0, true, 1000, true));
+  SURROUND_RETURN_IF_ERROR(check_range("part_border_margin_px", p.part_border_margin_px, 0, true, 1000, true));
+  SURROUND_RETURN_IF_ERROR(check_range("image_width_px", p.image_width_px, 0, true, 100000, true));
+  SURROUND_RETURN_IF_ERROR(check_range("image_height_px", p.image_height_px, 0, true, 100000, true));
+  SURROUND_RETURN_IF_ERROR(
       check_range("kalman_process_noise_px_per_s2", p.kalman_process_noise_px_per_s2, 0, false, 1e6, true));
   SURROUND_RETURN_IF_ERROR(
       check_range("kalman_measurement_noise_px", p.kalman_measurement_noise_px, 0, false, 1000, true));
@@ -73,6 +80,13 @@ Result<ImageTrackerParams> load_image_tracker_params(ConfigReader section) {
   section.read("gate_max_center_distance_px", p.gate_max_center_distance_px, 0.0, 10000.0);
   section.read("track_score_gain", p.track_score_gain, -kAny, kAny);
   section.read("track_score_miss_evidence", p.track_score_miss_evidence, 0.0, 1.0);
+  section.read("part_observations", p.part_observations);
+  section.read("part_min_inside_fraction", p.part_min_inside_fraction, -kAny, kAny);
+  section.read("part_max_area_ratio", p.part_max_area_ratio, -kAny, kAny);
+  section.read("part_max_frames", p.part_max_frames, -1000000, 1000000);
+  section.read("part_border_margin_px", p.part_border_margin_px, -kAny, kAny);
+  section.read("image_width_px", p.image_width_px, -kAny, kAny);
+  section.read("image_height_px", p.image_height_px, -kAny, kAny);
   section.read("kalman_process_noise_px_per_s2", p.kalman_process_noise_px_per_s2, -kAny, kAny);
   section.read("kalman_measurement_noise_px", p.kalman_measurement_noise_px, -kAny, kAny);
   section.read("kalman_initial_velocity_sigma_px_per_s", p.kalman_initial_velocity_sigma_px_per_s, -kAny, kAny);

@@ -57,6 +57,8 @@ TrackLifecycle start_lifecycle(std::int32_t id, double score, const ImageTracker
 }
 
 void record_hit(TrackLifecycle& track, double score, const ImageTrackerParams& params) {
+  track.part_frames = 0;
+  track.part_frames_off_border = 0;
   ++track.age_frames;
   ++track.consecutive_hits;
   ++track.total_hits;
@@ -66,7 +68,22 @@ void record_hit(TrackLifecycle& track, double score, const ImageTrackerParams& p
   if (track.consecutive_hits >= params.confirm_frames) track.confirmed = true;
 }
 
+bool accepts_part(const TrackLifecycle& track, bool at_border, const ImageTrackerParams& params) {
+  if (!track.confirmed || track.total_hits < params.confirm_frames) return false;
+  return at_border || track.part_frames_off_border < params.part_max_frames;
+}
+
+void record_part(TrackLifecycle& track, double score, bool at_border, const ImageTrackerParams& params) {
+  ++track.age_frames;
+  ++track.part_frames;
+  track.part_frames_off_border = at_border ? 0 : track.part_frames_off_border + 1;
+  track.consecutive_hits = 0;
+  track.missed_frames = 0;
+  accumulate(track, score, params);
+}
+
 bool record_miss(TrackLifecycle& track, const ImageTrackerParams& params) {
+  // The part counters run on through misses (a track alternating parts and misses is still limited).
   ++track.age_frames;
   track.consecutive_hits = 0;
   ++track.missed_frames;
@@ -77,7 +94,8 @@ bool record_miss(TrackLifecycle& track, const ImageTrackerParams& params) {
 }
 
 std::vector<Match> associate(const std::vector<Box>& predicted_tracks, const std::vector<Box>& detections,
-                             double gate_min_iou, double gate_max_center_distance_px) {
+                             double gate_min_iou, double gate_max_center_distance_px,
+                             const std::vector<int>& excluded_track) {
   struct Candidate {
     int track_index;
     int detection_index;
@@ -88,6 +106,7 @@ std::vector<Match> associate(const std::vector<Box>& predicted_tracks, const std
   for (int t = 0; t < static_cast<int>(predicted_tracks.size()); ++t) {
     const Box& a = predicted_tracks[t];
     for (int d = 0; d < static_cast<int>(detections.size()); ++d) {
+      if (!excluded_track.empty() && excluded_track[d] == t) continue;
       const Box& b = detections[d];
       const double iou = box_iou(a.left_px, a.top_px, a.width_px, a.height_px, b.left_px, b.top_px, b.width_px,
                                  b.height_px);

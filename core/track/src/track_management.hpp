@@ -31,12 +31,20 @@ struct TrackLifecycle {
   bool confirmed = false;
   double track_score = 0;      // [-] ImageTrack::score
   double detection_score = 0;  // [-] of the last matched detection
+  int part_frames = 0;             // [frames] kept alive by part observations since the last whole-box match
+  int part_frames_off_border = 0;  // [frames] of those, the ones with the box off the image border since it last touched it
 };
 
 // Starts a track on the frame of its first detection (of detector score `score`).
 TrackLifecycle start_lifecycle(std::int32_t id, double score, const ImageTrackerParams& params);
 // A frame in which the track was matched. Confirms on the confirm_frames-th consecutive hit.
 void record_hit(TrackLifecycle& track, double score, const ImageTrackerParams& params);
+// A frame in which a confirmed track had no whole-box match but a part observation (of detector
+// score `score`, the frame's evidence for the track score): seen, not a hit (ImageTrackerParams::part_observations).
+void record_part(TrackLifecycle& track, double score, bool at_border, const ImageTrackerParams& params);
+// Whether the track may take a part observation this frame: confirmed by confirm_frames hits, and
+// not already part_max_frames frames in a row on parts off the border (unless at_border).
+bool accepts_part(const TrackLifecycle& track, bool at_border, const ImageTrackerParams& params);
 // A frame without a match. Returns false when the track must be dropped: a tentative track on
 // its first miss (its hits are no longer consecutive), a confirmed one after max_missed_frames.
 bool record_miss(TrackLifecycle& track, const ImageTrackerParams& params);
@@ -47,8 +55,10 @@ struct Match {
   int track_index = -1;
   int detection_index = -1;
 };
+// excluded_track[d] (if given): a track index detection d may not be paired with (-1: none).
 std::vector<Match> associate(const std::vector<Box>& predicted_tracks, const std::vector<Box>& detections,
-                             double gate_min_iou, double gate_max_center_distance_px);
+                             double gate_min_iou, double gate_max_center_distance_px,
+                             const std::vector<int>& excluded_track = {});
 
 // INVALID_ARGUMENT for a non-finite timestamp / box or a non-positive size; OUT_OF_RANGE for
 // a timestamp that does not increase.

@@ -43,6 +43,28 @@ struct ImageTrackerParams {
   double track_score_gain = 0.3;           // [-] g, weight of the newest frame; (0, 1] (1 = last detection's score)
   double track_score_miss_evidence = 0.0;  // [-] e_k of a frame without a matched detection; [0, 1]
 
+  // Part observations (Kalman only; seed chapter 6: a part of a vehicle is evidence of the vehicle).
+  // A detection is a part of a confirmed track (one seen confirm_frames times) when at least
+  // part_min_inside_fraction of its area lies inside the track's predicted box, its area is at most
+  // part_max_area_ratio of that box's, and it is such a part of no other confirmed track. A part is
+  // never a whole-box match for that track and never starts a track. When no whole-box detection
+  // matches the track, its part keeps it alive: the track counts as seen (missed_frames 0), its
+  // box moves by the part's displacement since the previous frame (the part moves with the
+  // vehicle; the size is held at the track's, not taken from the part) and is clipped to the image
+  // when the image size is known. Limit: a track whose box does not touch the image border (within part_border_margin_px)
+  // lives at most part_max_frames frames on parts since its last whole-box match (or since it last
+  // touched the border); at the border (a vehicle cut off
+  // by the image edge, which the whole-vehicle detector cannot find) it has no limit. The particle
+  // tracker ignores these keys.
+  bool part_observations = false;
+  double part_min_inside_fraction = 0.8;  // [-] in (0, 1]; = fusion.duplicate_max_inside_fraction
+  double part_max_area_ratio = 0.5;       // [-] part area / predicted track box area, in (0, 1)
+  int part_max_frames = 10;               // [frames] on parts alone away from the border; [0, 1000]
+  double part_border_margin_px = 8.0;     // [px] a box this close to an image edge touches it; [0, 1000]
+  // The image the detections come from; 0 = unknown (no clipping, every track is off the border).
+  double image_width_px = 0;   // [px] in [0, 100000]
+  double image_height_px = 0;  // [px] in [0, 100000]
+
   // Kalman (Eq. 6.7): eta_k ~ N(0, Q), xi_k ~ N(0, R).
   double kalman_process_noise_px_per_s2 = 300.0;          // [px/s^2] white-acceleration std; (0, 1e6]
   double kalman_measurement_noise_px = 4.0;               // [px] std of each measured box value; (0, 1000]
@@ -77,6 +99,7 @@ struct ImageTrack {
   int missed_frames = 0;         // [frames] consecutive frames without a detection (0 = seen now)
   double score = 0;              // [-] track score in [0, 1] (ImageTrackerParams::track_score_gain)
   double detection_score = 0;    // [-] detector score of the last matched detection
+  int part_frames = 0;           // [frames] kept alive by part observations since the last whole-box match (0 = none)
 };
 
 class ImageTracker {
