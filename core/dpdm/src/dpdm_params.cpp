@@ -58,19 +58,8 @@ void visit(DpdmParams& p, ParamCheck& c) {
 
 }  // namespace
 
-Status validate(const DpdmParams& params) {
-  DpdmParams copy = params;
-  ParamCheck c = ParamCheck::validating("dpdm");
-  visit(copy, c);
-  return c.status();
-}
+Status validate(const DpdmParams& params) { return validate_with_visit(params, "dpdm", visit); }
 
-Result<DpdmParams> load_dpdm_params(ConfigReader section) {
-  DpdmParams p;
-  ParamCheck c = ParamCheck::reading(section);
-  visit(p, c);
-  SURROUND_RETURN_IF_ERROR(section.status());
-  return p;
-}
+Result<DpdmParams> load_dpdm_params(ConfigReader section) { return load_with_visit<DpdmParams>(section, visit); }
 
 }  // namespace surround::dpdm

@@ -74,19 +74,8 @@ void visit(LcmParams& p, ParamCheck& c) {
 
 }  // namespace
 
-Status validate(const LcmParams& params) {
-  LcmParams copy = params;
-  ParamCheck c = ParamCheck::validating("lcm");
-  visit(copy, c);
-  return c.status();
-}
+Status validate(const LcmParams& params) { return validate_with_visit(params, "lcm", visit); }
 
-Result<LcmParams> load_lcm_params(ConfigReader section) {
-  LcmParams p;
-  ParamCheck c = ParamCheck::reading(section);
-  visit(p, c);
-  SURROUND_RETURN_IF_ERROR(section.status());
-  return p;
-}
+Result<LcmParams> load_lcm_params(ConfigReader section) { return load_with_visit<LcmParams>(section, visit); }
 
 }  // namespace surround::lcm

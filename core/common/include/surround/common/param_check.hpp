@@ -3,8 +3,8 @@
 // two can never disagree:
 //
 //   void visit(MyParams& p, ParamCheck& c) { c.real("gain", p.gain, 0.0, 100.0); ... }
-//   Status validate(MyParams p) { auto c = ParamCheck::validating("my"); visit(p, c); return c.status(); }
-//   Result<MyParams> load(ConfigReader s) { MyParams p; auto c = ParamCheck::reading(s); visit(p, c); ... }
+//   Status validate(const MyParams& p) { return validate_with_visit(p, "my", visit); }
+//   Result<MyParams> load(ConfigReader s) { return load_with_visit<MyParams>(s, visit); }
 #pragma once
 
 #include <string>
@@ -32,5 +32,24 @@ class ParamCheck {
   std::string prefix_;
   Status first_;
 };
+
+// validate() from a visit function: checks a copy (visit takes the struct by reference); errors name
+// "<prefix>.<key>".
+template <class Params, class Visit>
+Status validate_with_visit(Params params, const std::string& prefix, Visit&& visit) {
+  ParamCheck check = ParamCheck::validating(prefix);
+  visit(params, check);
+  return check.status();
+}
+
+// The loader from a visit function: the defaults of Params, overridden by the keys of `section`.
+template <class Params, class Visit>
+Result<Params> load_with_visit(ConfigReader& section, Visit&& visit) {
+  Params params;
+  ParamCheck check = ParamCheck::reading(section);
+  visit(params, check);
+  SURROUND_RETURN_IF_ERROR(section.status());
+  return params;
+}
 
 }  // namespace surround
