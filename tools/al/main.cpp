@@ -80,6 +80,12 @@ constexpr const char* kUsage =
     "  --seed N              default 1\n"
     "  --clip-frames on|off  unannotated udacity-clips frames as independent frames, default on\n"
     "  --clip-gap N          those frames are >= N frames from every annotated frame, >= 1, default 3\n"
+    "  --review-score P      query by misclassification shows the oracle detections with p >= P,\n"
+    "                        [0, 1], default 0 (every reported window)\n"
+    "  --surplus RULE        query by misclassification, when the reviewed samples of a class outnumber\n"
+    "                        the training set's share: first (in review order), random (a seeded\n"
+    "                        subset of all reviewed) or hardest (false positives by score, highest\n"
+    "                        first; positives lowest first); default first\n"
     "  --quick               smoke test: size 60, initial 40, small corpora, 4 stages, 3 frames per\n"
     "                        clip, --min-width 96 --scale-factor 1.3\n"
     "  --help                this text\n";
@@ -107,6 +113,8 @@ struct Options {
   std::uint64_t seed = 1;
   bool clip_frames = true;   // unannotated udacity-clips frames as independent frames
   int clip_gap = 3;          // [frames] their distance to every annotated (evaluation) frame
+  double review_score = 0.0; // [-] query by misclassification reviews detections with p >= this
+  SurplusRule surplus = SurplusRule::kFirst;
   bool quick = false;
 };
 
@@ -118,7 +126,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
       argc, argv,
       {{"out"}, {"data"}, {"families"}, {"methods"}, {"sizes"}, {"initial"}, {"rounds"}, {"epsilon"}, {"tau"},
        {"frame-windows"}, {"horizon"}, {"min-width"}, {"scale-factor"}, {"hog-c"}, {"haar-stages"},
-       {"haar-features"}, {"haar-max-weak"}, {"threads"}, {"seed"}, {"clip-frames"}, {"clip-gap"}, {"quick", false},
+       {"haar-features"}, {"haar-max-weak"}, {"threads"}, {"seed"}, {"clip-frames"}, {"clip-gap"}, {"review-score"}, {"surplus"}, {"quick", false},
        {"help", false}});
   if (!args.ok()) return fail(args.status().message());
   if (args->has("help")) {
@@ -143,6 +151,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
   auto threads = args->integer_or("threads", o.threads, 1, 64);
   auto seed = args->integer_or("seed", static_cast<long long>(o.seed), 0, 2147483647LL);
   auto clip_gap = args->integer_or("clip-gap", o.clip_gap, 1, 1000);
+  auto review_score = args->number_or("review-score", o.review_score, 0.0, 1.0);
   auto scale_factor = args->number_or("scale-factor", o.quick ? 1.3 : o.scale_factor, 1.0, 4.0);
   auto epsilon = args->number_or("epsilon", o.epsilon, 0.0, 0.5);
   auto tau = args->number_or("tau", o.tau, 0.0, 1.0);
@@ -150,7 +159,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
   for (const Status& st :
        {out.status(), families.status(), methods.status(), sizes.status(), initial.status(), rounds.status(),
         frame_windows.status(), horizon.status(), min_width.status(), haar_stages.status(), haar_features.status(),
-        haar_max_weak.status(), threads.status(), seed.status(), clip_gap.status(), scale_factor.status(), epsilon.status(),
+        haar_max_weak.status(), threads.status(), seed.status(), clip_gap.status(), review_score.status(), scale_factor.status(), epsilon.status(),
         tau.status(), hog_c.status()}) {
     if (!st.ok()) return fail(st.message());
   }
@@ -163,6 +172,10 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
   if (clip_frames != "on" && clip_frames != "off") return fail("--clip-frames must be on or off, got '" + clip_frames + "'");
   o.clip_frames = clip_frames == "on";
   o.clip_gap = static_cast<int>(*clip_gap);
+  o.review_score = *review_score;
+  auto surplus = parse_surplus_rule(args->get_or("surplus", "first"));
+  if (!surplus.ok()) return fail("--surplus: " + surplus.status().message());
+  o.surplus = *surplus;
   for (const auto& f : *families) {
     if (std::count(kFamilies.begin(), kFamilies.end(), f) == 0) {
       return fail("--families: unknown family '" + f + "' (use hog, haar)");
@@ -521,6 +534,8 @@ int main(int argc, char** argv) {
     out["seed"] = o.seed;
     out["clip_frames"] = o.clip_frames;
     out["clip_gap"] = o.clip_gap;
+    out["review_score"] = o.review_score;
+    out["surplus"] = surplus_rule_name(o.surplus);
     out["time_model"] = {{"corpus_label_s", d.oracle.time_model().corpus_label}, {"click_s", d.oracle.time_model().click},
                          {"draw_box_s", d.oracle.time_model().draw_box},     {"frame_look_s", d.oracle.time_model().frame_look},
                          {"crop_decision_s", d.oracle.time_model().crop_decision}, {"mark_crop_s", d.oracle.time_model().mark_crop}};
@@ -670,6 +685,8 @@ int main(int argc, char** argv) {
         p.confidence.tau = o.tau;
         p.windows_per_frame = o.frame_windows;
         p.seed = o.seed;
+        p.review_min_score = o.review_score;
+        p.surplus = o.surplus;
         p.detect.min_width_px = o.min_width;
         p.detect.scale_factor = o.scale_factor;
         std::cerr << "surround-al: " << family << " " << query_method_name(method) << " " << size << "\n";

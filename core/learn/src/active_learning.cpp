@@ -30,6 +30,22 @@ Result<double> window_confidence(detect::VehicleDetector& detector, const cv::Ma
   return best;
 }
 
+const char* surplus_rule_name(SurplusRule rule) {
+  switch (rule) {
+    case SurplusRule::kFirst: return "first";
+    case SurplusRule::kRandom: return "random";
+    case SurplusRule::kHardest: return "hardest";
+  }
+  return "?";
+}
+
+Result<SurplusRule> parse_surplus_rule(const std::string& name) {
+  for (const SurplusRule r : {SurplusRule::kFirst, SurplusRule::kRandom, SurplusRule::kHardest}) {
+    if (name == surplus_rule_name(r)) return r;
+  }
+  return invalid_argument("unknown surplus rule '" + name + "' (use first, random, hardest)");
+}
+
 Status ActiveLearningParams::validate() const {
   auto bad = [](const std::string& key, const std::string& range, double v) {
     std::ostringstream m;
@@ -43,6 +59,7 @@ Status ActiveLearningParams::validate() const {
   if (windows_per_crop < 1 || windows_per_crop > 1000) return bad("windows_per_crop", "in [1, 1000]", windows_per_crop);
   if (windows_per_frame < 0 || windows_per_frame > 100000) return bad("windows_per_frame", "in [0, 100000]", windows_per_frame);
   if (page_size < 1) return bad("page_size", ">= 1", double(page_size));
+  if (!(review_min_score >= 0.0 && review_min_score <= 1.0)) return bad("review_min_score", "in [0, 1]", review_min_score);
   if (!(std::isfinite(corpus_label_time) && corpus_label_time >= 0)) return bad("corpus_label_time", ">= 0 [s]", corpus_label_time);
   return detect::validate(detect);
 }
@@ -155,6 +172,24 @@ class Runner {
       SURROUND_RETURN_IF_ERROR(query_round(r, want_pos - std::min(want_pos, queried_pos_.size()),
                                            want_neg - std::min(want_neg, queried_neg_.size()), report, queried));
       if (archive_) SURROUND_RETURN_IF_ERROR(archive_->append(queried));
+      if (p_.method == QueryMethod::kMisclassification && p_.surplus != SurplusRule::kFirst &&
+          query_scores_.size() == queried.size()) {
+        std::vector<std::size_t> order(queried.size());
+        std::iota(order.begin(), order.end(), std::size_t{0});
+        if (p_.surplus == SurplusRule::kRandom) {
+          std::shuffle(order.begin(), order.end(), rng_);  // every reviewed sample equally likely kept
+        } else {
+          // Hardness: a negative's score, a positive's 1 - score; hardest first (ties: review order).
+          const auto hardness = [&](std::size_t i) {
+            return queried[i].label == Label::kNegative ? query_scores_[i] : 1.0 - query_scores_[i];
+          };
+          std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return hardness(a) > hardness(b); });
+        }
+        std::vector<Sample> reordered;
+        reordered.reserve(queried.size());
+        for (const std::size_t i : order) reordered.push_back(std::move(queried[i]));
+        queried = std::move(reordered);
+      }
       for (auto& s : queried) {
         auto& bucket = s.label == Label::kPositive ? queried_pos_ : queried_neg_;
         const std::size_t want = s.label == Label::kPositive ? want_pos : want_neg;
@@ -402,20 +437,26 @@ class Runner {
       shuffle(crop_order_);
     }
     std::size_t got_pos = 0, got_neg = 0;
-    auto keep = [&](std::vector<Sample> batch, double seconds) {
+    query_scores_.clear();
+    // batch_scores: the detector's p(y = 1 | x) of each sample of the batch (0 for a missed vehicle).
+    auto keep = [&](std::vector<Sample> batch, const std::vector<double>& batch_scores, double seconds) {
       if (batch.empty()) return;
       const double share = seconds / double(batch.size());  // the page's time, spread over its samples
-      for (auto& s : batch) {
+      for (std::size_t k = 0; k < batch.size(); ++k) {
+        Sample& s = batch[k];
         if (s.crop.empty()) continue;
         s.annotation_time = share;
         (s.label == Label::kPositive ? got_pos : got_neg)++;
         out.push_back(std::move(s));
+        query_scores_.push_back(k < batch_scores.size() ? batch_scores[k] : 0.0);
       }
     };
     while (next_frame_ < frame_order_.size() && (got_pos < need_pos || got_neg < need_neg)) {
       const FrameQuery& f = corpus_.independent_frames[frame_order_[next_frame_++]];
       FrameQuery q = f;
-      auto dets = detector_->detect(f.image, options_for(f));
+      detect::DetectOptions opt = options_for(f);
+      opt.score_threshold = std::max(opt.score_threshold, p_.review_min_score);
+      auto dets = detector_->detect(f.image, opt);
       if (!dets.ok()) return dets.status().with_context(f.file + ": ");
       q.detections = *dets;
       auto review = oracle_.review_frame(q);
@@ -423,22 +464,26 @@ class Runner {
       report.labelling_time += review->seconds;
       report.candidates += q.detections.size() + review->missed.size();
       std::vector<Sample> batch;
+      std::vector<double> scores;
       for (std::size_t d = 0; d < q.detections.size() && d < review->verdicts.size(); ++d) {
         const auto& det = q.detections[d];
         const cv::Rect2d box(det.left_px, det.top_px, det.width_px, det.height_px);
         if (review->verdicts[d] == Verdict::kTruePositive) {
           ++report.true_positives;
           batch.push_back(reviewed(f.image, f.file, f.frame, box, Label::kPositive, Decision::kTruePositive, round));
+          scores.push_back(det.score);
         } else if (review->verdicts[d] == Verdict::kFalsePositive) {
           ++report.false_positives;
           batch.push_back(reviewed(f.image, f.file, f.frame, box, Label::kNegative, Decision::kFalsePositive, round));
+          scores.push_back(det.score);
         }
       }
       for (const auto& box : review->missed) {
         ++report.missed;
         batch.push_back(reviewed(f.image, f.file, f.frame, box, Label::kPositive, Decision::kMissed, round));
+        scores.push_back(0.0);
       }
-      keep(std::move(batch), review->seconds);
+      keep(std::move(batch), scores, review->seconds);
     }
     while (next_crop_ < crop_order_.size() && (got_pos < need_pos || got_neg < need_neg)) {
       std::vector<CropPageItem> page;
@@ -455,6 +500,7 @@ class Runner {
       if (!review.ok()) return review.status();
       report.labelling_time += review->seconds;
       std::vector<Sample> batch;
+      std::vector<double> scores;
       for (std::size_t k = 0; k < page.size() && k < review->verdicts.size(); ++k) {
         const CropQuery& q = page[k].query;
         const cv::Rect2d box = q.provenance.box.area() > 0 ? q.provenance.box : cv::Rect2d(0, 0, q.crop.cols, q.crop.rows);
@@ -477,8 +523,9 @@ class Runner {
         }
         ++report.candidates;
         batch.push_back(std::move(s));
+        scores.push_back(q.confidence);
       }
-      keep(std::move(batch), review->seconds);
+      keep(std::move(batch), scores, review->seconds);
     }
     return {};
   }
@@ -514,6 +561,7 @@ class Runner {
   std::vector<std::vector<cv::Rect2d>> crop_windows_;           // jittered windows per corpus crop
   std::vector<std::pair<std::size_t, cv::Rect2d>> frame_windows_;  // (frame, box) for the unlabelled query
   std::set<std::size_t> used_unlabelled_;
+  std::vector<double> query_scores_;  // query by misclassification: detector score per queried sample
   std::vector<std::size_t> frame_order_, crop_order_;
   std::size_t next_frame_ = 0, next_crop_ = 0;
 };

@@ -47,6 +47,17 @@ struct Corpus {
   std::vector<FrameQuery> independent_frames;   // independent frames (detections empty); same
 };
 
+// Which reviewed samples of query by misclassification enter the training set when there are more
+// of a class than it takes:
+enum class SurplusRule {
+  kFirst,    // the first in review order (shuffled frames, then crop pages): the behaviour before session 6
+  kRandom,   // a seeded random subset of all reviewed ones (negatives from every reviewed frame)
+  kHardest,  // the most confident mistakes: false positives by the detector's score, highest first;
+             // positives by score, lowest first (missed vehicles, score 0, before weak detections)
+};
+const char* surplus_rule_name(SurplusRule rule);            // "first", "random", "hardest"
+Result<SurplusRule> parse_surplus_rule(const std::string& name);  // kInvalidArgument naming the choices
+
 struct ActiveLearningParams {
   QueryMethod method = QueryMethod::kMisclassification;
   std::size_t samples = 1000;       // [samples] training-set size of the final detector ("Data Samples")
@@ -60,6 +71,13 @@ struct ActiveLearningParams {
   int windows_per_frame = 100;      // random windows scored per independent frame (unlabelled query), >= 0
   std::size_t page_size = 48;       // crops per page in query by misclassification on crops, >= 1
   detect::DetectOptions detect;     // detector options on independent frames
+  // Query by misclassification: only detections with p(y = 1 | x) >= this are shown to the oracle
+  // on a frame, in [0, 1] (0.5 = the classifier's decision: a misclassification is a window the
+  // detector calls a vehicle; 0 = every reported window, the behaviour before session 6).
+  double review_min_score = 0.0;
+  // Query by misclassification: when the reviewed frames and pages give more samples of a class than
+  // the training set takes, which are kept (see SurplusRule).
+  SurplusRule surplus = SurplusRule::kFirst;
   double corpus_label_time = 10.0;  // [s] projected labelling time of one corpus sample (Table 4.7)
   std::uint64_t seed = 1;
   Status validate() const;          // names the bad field and its range
