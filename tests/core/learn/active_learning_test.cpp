@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "core/learn/test_double.hpp"
+#include "support/detections.hpp"
 
 namespace surround::learn {
 namespace {
@@ -193,6 +194,81 @@ TEST(ActiveLearning, ParamsValidationNamesTheField) {
   w.corpus.labelled.resize(1);
   EXPECT_EQ(run_active_learning(trainer, w.corpus, w.oracle, params(QueryMethod::kPassive)).status().code(),
             StatusCode::kInvalidArgument);
+}
+
+// A detector that reports ten boxes on every frame, scores 0.05, 0.15, ..., 0.95 (in that order),
+// for the surplus and review-threshold tests.
+class LadderDetector : public detect::VehicleDetector {
+ public:
+  Result<std::vector<ImageDetection>> detect(const cv::Mat&, const detect::DetectOptions& o) override {
+    std::vector<ImageDetection> out;
+    for (int k = 0; k < 10; ++k) {
+      const double score = 0.05 + 0.1 * k;
+      if (score >= o.score_threshold) out.push_back(test_support::detection_box(20.0 * k, 0, 16, 16, score));
+    }
+    return out;
+  }
+  std::string name() const override { return "ladder"; }
+  cv::Size window_size() const override { return {16, 16}; }
+};
+
+class LadderTrainer : public DetectorTrainer {
+ public:
+  Result<std::unique_ptr<detect::VehicleDetector>> train(const std::vector<Sample>&) override {
+    return std::unique_ptr<detect::VehicleDetector>(new LadderDetector);
+  }
+  std::string family() const override { return "ladder"; }
+};
+
+// The left edges [px] of the false positives query by misclassification trained on.
+std::vector<double> kept_false_positives(SurplusRule rule, double review_min_score, std::size_t* reviewed = nullptr) {
+  std::mt19937_64 rng(5);
+  Corpus corpus;
+  corpus.labelled = testing::synthetic_samples(10, 10, rng, "labelled");
+  GroundTruthOracle oracle;
+  FrameQuery f;
+  f.image = cv::Mat(32, 220, CV_8UC3, cv::Scalar(100, 100, 100));
+  f.file = "empty.png";  // no vehicle: every detection is a false positive
+  oracle.add_frame_truth(f.file, -1, {});
+  corpus.independent_frames.push_back(f);
+  ActiveLearningParams p = params(QueryMethod::kMisclassification);
+  p.samples = 6;  // 3 negatives
+  p.initial_size = 4;
+  p.surplus = rule;
+  p.review_min_score = review_min_score;
+  LadderTrainer trainer;
+  auto r = run_active_learning(trainer, corpus, oracle, p);
+  EXPECT_TRUE(r.ok()) << r.status().to_string();
+  if (!r.ok()) return {};
+  if (reviewed) *reviewed = r->rounds.at(0).false_positives;
+  std::vector<double> left;
+  for (const auto& s : r->training_set) {
+    if (s.decision == Decision::kFalsePositive) left.push_back(s.provenance.box.x);
+  }
+  std::sort(left.begin(), left.end());
+  return left;
+}
+
+TEST(ActiveLearning, HardestSurplusKeepsTheMostConfidentFalsePositives) {
+  std::size_t reviewed = 0;
+  EXPECT_EQ(kept_false_positives(SurplusRule::kFirst, 0.0, &reviewed), (std::vector<double>{0, 20, 40}));
+  EXPECT_EQ(reviewed, 10u);
+  EXPECT_EQ(kept_false_positives(SurplusRule::kHardest, 0.0), (std::vector<double>{140, 160, 180}));  // scores 0.75-0.95
+  const auto random = kept_false_positives(SurplusRule::kRandom, 0.0);
+  EXPECT_EQ(random.size(), 3u);
+  EXPECT_EQ(random, kept_false_positives(SurplusRule::kRandom, 0.0));  // seeded
+}
+
+TEST(ActiveLearning, ReviewThresholdShowsTheOracleOnlyTheDetectorsDecisions) {
+  std::size_t reviewed = 0;
+  const auto kept = kept_false_positives(SurplusRule::kFirst, 0.5, &reviewed);
+  EXPECT_EQ(reviewed, 5u);  // scores 0.55 ... 0.95
+  EXPECT_EQ(kept, (std::vector<double>{100, 120, 140}));
+  ActiveLearningParams p;
+  p.review_min_score = 1.5;
+  EXPECT_NE(p.validate().message().find("review_min_score"), std::string::npos);
+  EXPECT_EQ(parse_surplus_rule("hardest").value(), SurplusRule::kHardest);
+  EXPECT_NE(parse_surplus_rule("best").status().message().find("first, random, hardest"), std::string::npos);
 }
 
 TEST(WindowConfidence, UsesTheScorerWhenTheDetectorHasOne) {
