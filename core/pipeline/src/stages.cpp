@@ -264,6 +264,10 @@ class RecommenderStage final : public Stage {
   const char* name() const override { return "recommender"; }
   Status process(FrameContext& context) override {
     if (!shared_->map || !context.result.map_valid) return Status::ok_status();
+    // Without ego motion (no CAN yet, or a camera-only drive) the ego speed is unknown, not zero: the
+    // accelerations, timings and RSS gaps would be those of a stopped car on a moving road. No advice
+    // then; valid.recommendations stays false.
+    if (!context.result.ego_motion_valid) return Status::ok_status();
     context.result.recommendations =
         lcm::recommend(*shared_->map, context.result.ego_speed, shared_->params.recommender);
     context.result.recommendations_valid = true;

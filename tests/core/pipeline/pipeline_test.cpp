@@ -81,6 +81,25 @@ TEST(Pipeline, RunsEveryStageAndReportsItsTiming) {
   EXPECT_DOUBLE_EQ(r->ego_speed, 20.0);
 }
 
+TEST(Pipeline, WithoutEgoMotionTheMapIsBuiltButNoRecommendationIsGiven) {
+  auto p = Pipeline::create(PipelineParams{}, std::nullopt);
+  ASSERT_TRUE(p.ok()) << p.status().to_string();
+  auto no_can = frame_at(0, 1.0);
+  no_can.can.clear();
+  auto r = (*p)->process(no_can);
+  ASSERT_TRUE(r.ok()) << r.status().to_string();
+  EXPECT_FALSE(r->ego_motion_valid);
+  EXPECT_TRUE(r->map_valid);
+  EXPECT_FALSE(r->recommendations_valid);
+  EXPECT_TRUE(r->recommendations.empty());
+  // Once the CAN speed arrives, the recommender advises again, for both sides.
+  r = (*p)->process(frame_at(1, 1.1));
+  ASSERT_TRUE(r.ok()) << r.status().to_string();
+  EXPECT_TRUE(r->ego_motion_valid);
+  EXPECT_TRUE(r->recommendations_valid);
+  EXPECT_EQ(r->recommendations.size(), 2u);
+}
+
 TEST(Pipeline, ConfirmedTrackGetsTheLaneOfItsLateralPosition) {
   auto p = Pipeline::create(PipelineParams{}, std::nullopt);
   ASSERT_TRUE(p.ok()) << p.status().to_string();
