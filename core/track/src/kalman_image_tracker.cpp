@@ -93,11 +93,13 @@ class KalmanImageTracker final : public ImageTracker {
       detection_matched[m.detection_index] = true;
     }
 
-    // Each track's part this frame (the detection most like its previous part, else the best scoring).
+    // Each track's part this frame (the detection most like its previous part, else the best
+    // scoring). A part may also be the whole-box match of a smaller track inside the vehicle's (a
+    // track born on the part before the vehicle's box covered it): it is evidence of both.
     std::vector<int> part_of_track(tracks_.size(), -1);
     for (std::size_t d = 0; d < part_of.size(); ++d) {
       const int t = part_of[d];
-      if (t < 0 || detection_matched[d]) continue;
+      if (t < 0) continue;
       const int current = part_of_track[t];
       if (current < 0 || better_part(tracks_[t], detections[d], detections[current])) part_of_track[t] = static_cast<int>(d);
     }

@@ -170,6 +170,40 @@ TEST(PartObservations, APartOnlyTrackEndsAfterTheLimitButNotAtTheImageBorder) {
   EXPECT_EQ(at_border.back().size(), 1u);
 }
 
+TEST(PartObservations, ATrackBornOnThePartFeedsTheVehiclesTrackInsteadOfReplacingIt) {
+  // Car and part detected from the first frame: both get confirmed tracks. Then only the part is
+  // detected: it is the part track's whole-box match and also the car's part, so the car's track
+  // lives on with the car's size.
+  ImageTrackerParams p = part_params();
+  p.part_max_frames = 100;
+  auto tracker = make(p);
+  double left = 300;
+  std::int32_t car_id = -1;
+  for (int k = 0; k < 30; ++k) {
+    left += 30 * kFrameStepS;
+    std::vector<ImageDetection> d = {part_at(left)};
+    if (k < 5) d.insert(d.begin(), whole_at(left));
+    auto tracks = tracker->update(d, k * kFrameStepS);
+    ASSERT_TRUE(tracks.ok());
+    if (k == 4) {
+      ASSERT_EQ(tracks->size(), 2u);
+      for (const ImageTrack& t : *tracks) {
+        ASSERT_TRUE(t.confirmed);
+        if (t.width_px > 150) car_id = t.id;
+      }
+      ASSERT_GE(car_id, 0);
+    }
+    if (k > 4) {
+      const std::optional<ImageTrack> car = find(*tracks, car_id);
+      ASSERT_TRUE(car.has_value()) << "frame " << k;
+      EXPECT_EQ(car->missed_frames, 0) << "frame " << k;
+      EXPECT_EQ(car->part_frames, k - 4) << "frame " << k;
+      EXPECT_NEAR(car->width_px, kCarWidthPx, 1e-6) << "frame " << k;
+      EXPECT_NEAR(car->left_px, left, 3.0) << "frame " << k;
+    }
+  }
+}
+
 TEST(PartObservations, ADetectionInsideTwoTracksIsAPartOfNeither) {
   // Two confirmed, overlapping cars; then only a small box in their overlap, too far from either
   // centre and too small for the association gates: neither track is kept by it, and it starts a

@@ -47,7 +47,8 @@ struct ImageTrackerParams {
   // A detection is a part of a confirmed track (one seen confirm_frames times) when at least
   // part_min_inside_fraction of its area lies inside the track's predicted box, its area is at most
   // part_max_area_ratio of that box's, and it is such a part of no other confirmed track. A part is
-  // never a whole-box match for that track and never starts a track. When no whole-box detection
+  // never a whole-box match for that track and never starts a track (it may still be the whole-box
+  // match of another, smaller track, e.g. one born on the part before the vehicle's box covered it). When no whole-box detection
   // matches the track, its part keeps it alive: the track counts as seen (missed_frames 0), its
   // box moves by the part's displacement since the previous frame (the part moves with the
   // vehicle; the size is held at the track's, not taken from the part) and is clipped to the image
