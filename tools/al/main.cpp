@@ -51,7 +51,7 @@ constexpr const char* kUsage =
     "  labelled corpus     vehicles-64 vehicles/GTI_* and uiuc-cars pos-* (positives),\n"
     "                      vehicles-64 non-vehicles/GTI and uiuc-cars neg-* (negatives)\n"
     "  independent data    vehicles-64 vehicles/KITTI_extracted crops, uiuc-cars TestImages_Scale and\n"
-    "                      kitti-object frames (labels known only to the oracle), and (--clip-frames on)\n"
+    "                      kitti-object frames (labels known only to the oracle); with --clip-frames on also\n"
     "                      the unannotated udacity-clips frames >= --clip-gap frames from every annotated\n"
     "                      frame, answered from interpolated boxes by the conservative rules of\n"
     "                      core/learn/interpolated_truth.hpp\n"
@@ -78,7 +78,9 @@ constexpr const char* kUsage =
     "  --haar-max-weak N     stumps per stage at most, default 50\n"
     "  --threads N           trainer threads, default 2\n"
     "  --seed N              default 1\n"
-    "  --clip-frames on|off  unannotated udacity-clips frames as independent frames, default on\n"
+    "  --clip-frames on|off  unannotated udacity-clips frames as independent frames, default off (they\n"
+    "                        did not raise the passive / misclassification ratio, cost 3-9x the\n"
+    "                        labelling time and come from the evaluation videos)\n"
     "  --clip-gap N          those frames are >= N frames from every annotated frame, >= 1, default 3\n"
     "  --review-score P      query by misclassification shows the oracle detections with p >= P,\n"
     "                        [0, 1], default 0 (every reported window)\n"
@@ -111,7 +113,7 @@ struct Options {
   double hog_c = 0.01;
   int haar_stages = 10, haar_features = 4000, haar_max_weak = 50, threads = 2;
   std::uint64_t seed = 1;
-  bool clip_frames = true;   // unannotated udacity-clips frames as independent frames
+  bool clip_frames = false;  // unannotated udacity-clips frames as independent frames (opt-in: docs/active_learning.md, session 6)
   int clip_gap = 3;          // [frames] their distance to every annotated (evaluation) frame
   double review_score = 0.0; // [-] query by misclassification reviews detections with p >= this
   SurplusRule surplus = SurplusRule::kFirst;
@@ -168,7 +170,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
   if (*epsilon <= 0.0) return fail("--epsilon must be in (0, 0.5], got " + args->get_or("epsilon", ""));
   if (*tau >= 1.0) return fail("--tau must be in [0, 1), got " + args->get_or("tau", ""));
   if (*hog_c <= 0.0) return fail("--hog-c must be > 0, got " + args->get_or("hog-c", ""));
-  const std::string clip_frames = args->get_or("clip-frames", "on");
+  const std::string clip_frames = args->get_or("clip-frames", "off");
   if (clip_frames != "on" && clip_frames != "off") return fail("--clip-frames must be on or off, got '" + clip_frames + "'");
   o.clip_frames = clip_frames == "on";
   o.clip_gap = static_cast<int>(*clip_gap);

@@ -75,7 +75,8 @@ TEST(SurroundAl, QuickRunWritesEveryRowTablesAndPlots) {
   }
   const fs::path dir = fresh_dir("quick");
   std::string err;
-  ASSERT_EQ(run_al("--quick --data " + data.string() + " --out " + (dir / "out").string(), dir, &err), 0) << err;
+  ASSERT_EQ(run_al("--quick --clip-frames on --data " + data.string() + " --out " + (dir / "out").string(), dir, &err), 0)
+      << err;
   const auto results = nlohmann::json::parse(read(dir / "out" / "results.json"));
   ASSERT_EQ(results["rows"].size(), 8u);  // {hog, haar} x 4 methods x size 60
   for (const auto& row : results["rows"]) {
