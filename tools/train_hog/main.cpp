@@ -93,6 +93,8 @@ constexpr const char* kUsage =
     "                         cluster's held-out positives and all held-out negatives; writes a\n"
     "                         format_version 2 file. Default 1 = one linear model (version 1)\n"
     "  --contact-sheet PNG    with --components > 1: a PNG of 12 training crops per cluster\n"
+    "  --component-platt-on-all  with --components > 1: fit every component's Platt sigmoid on all\n"
+    "                         held-out positives (not only its cluster's) and all held-out negatives\n"
     "  --seed S               default 1\n"
     "Synthetic drives (instead of every real set above; --data is then not needed):\n"
     "  --synthetic-drives DIR[,DIR...]  drives written by surround-sim (a drive directory, or a folder of\n"
@@ -134,6 +136,7 @@ struct Options {
   int small_parts_per_frame = 60;
   int components = 1;         // view mixture components (1 = one linear model)
   std::string contact_sheet;  // PNG of crops per cluster (components > 1); empty = none
+  bool component_platt_on_all = false;  // components' Platt on every held-out positive, not their cluster's
   std::vector<std::string> synthetic_drives;  // empty = the real data sets
   int synthetic_frame_step = 5, synthetic_mining_step = 25;
   double min_visible = 0.7, min_height_px = 24.0, context = 0.0;
@@ -159,6 +162,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     if (a == "--no-mining-clips") { o.mining_clips = false; continue; }
     if (a == "--no-flip") { o.flip = false; continue; }
     if (a == "--no-box-calibration") { o.box_calibration = false; continue; }
+    if (a == "--component-platt-on-all") { o.component_platt_on_all = true; continue; }
     if (i + 1 >= argc) return fail("unknown flag or missing value for '" + a + "' (see --help)");
     const std::string v = argv[++i];
     char* end = nullptr;
@@ -231,6 +235,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
   }
   if (o.out.empty()) return fail("--out MODEL.yml is required (see --help)");
   if (!o.contact_sheet.empty() && o.components < 2) return fail("--contact-sheet needs --components >= 2");
+  if (o.component_platt_on_all && o.components < 2) return fail("--component-platt-on-all needs --components >= 2");
   if (const Status st = validate(o.hog); !st.ok()) return fail("--window/--cell-size/--orientation-bins: " + st.message());
   if (o.mining_max_width > 0 && o.mining_max_width < o.hog.window_px.width) {
     return fail("--mining-max-width " + std::to_string(o.mining_max_width) + " is narrower than the " +
@@ -900,7 +905,7 @@ int main(int argc, char** argv) {
       std::vector<double> f;
       std::vector<int> y;
       for (std::size_t i = 0; i < validation.labels.size(); ++i) {
-        if (validation.labels[i] == -1 || val_cluster[i] == c) {
+        if (validation.labels[i] == -1 || val_cluster[i] == c || o.component_platt_on_all) {
           f.push_back(svms[static_cast<std::size_t>(c)].decision_value(x_val.ptr<float>(static_cast<int>(i))));
           y.push_back(validation.labels[i]);
         }
@@ -958,7 +963,8 @@ int main(int argc, char** argv) {
   if (mixture) {
     prov << "; view mixture of " << o.components << " components (k-means seed " << o.seed
          << " on the HOG of the training crops and mirrored copies, one SVM per cluster against all negatives, "
-            "one Platt per component on its cluster's held-out positives and all held-out negatives)";
+         << (o.component_platt_on_all ? "one Platt per component on all held-out samples)"
+                                      : "one Platt per component on its cluster's held-out positives and all held-out negatives)");
   }
   if (o.mining_up_bottom > o.mining_up_top) {
     prov << "; upsampled part-of-vehicle mining in rows " << o.mining_up_top << "-" << o.mining_up_bottom << " down to "
