@@ -72,7 +72,7 @@ std::optional<Result<InterpolatedFrame>> GroundTruthOracle::clip_truth(const std
   const auto it = clips_.find(file);
   if (it == clips_.end()) return std::nullopt;
   auto truth = interpolate_frame(it->second.annotations, frame, it->second.rules);
-  if (!truth.ok()) return Result<InterpolatedFrame>(truth.status().with_context("'" + file + "' "));
+  if (!truth.ok()) return Result<InterpolatedFrame>(truth.status().with_context("'" + file + "'"));
   return truth;
 }
 
