@@ -78,10 +78,15 @@ class KalmanImageTracker final : public ImageTracker {
     detection_boxes.reserve(detections.size());
     for (const ImageDetection& d : detections) detection_boxes.push_back(internal::box_of(d));
     // part_of[d]: the one confirmed track detection d is a part of (-1: none, or several).
-    const std::vector<int> part_of =
-        params_.part_observations ? parts_of(predicted, detection_boxes) : std::vector<int>{};
+    // too_small[t][d]: detection d is too small to be confirmed track t's whole box.
+    std::vector<int> part_of;
+    std::vector<std::vector<bool>> too_small;
+    if (params_.part_observations) {
+      part_of = parts_of(predicted, detection_boxes);
+      too_small = too_small_for(predicted, detection_boxes);
+    }
     const std::vector<internal::Match> matches = internal::associate(
-        predicted, detection_boxes, params_.gate_min_iou, params_.gate_max_center_distance_px, part_of);
+        predicted, detection_boxes, params_.gate_min_iou, params_.gate_max_center_distance_px, too_small);
 
     std::vector<bool> track_matched(tracks_.size(), false), detection_matched(detections.size(), false);
     for (const internal::Match& m : matches) {
@@ -173,6 +178,22 @@ class KalmanImageTracker final : public ImageTracker {
       if (owners != 1) part_of[d] = -1;
     }
     return part_of;
+  }
+
+  // too_small[t][d]: track t is confirmed (confirm_frames hits) and detection d's area is at most
+  // part_max_area_ratio of its predicted box's: not a detection of the whole vehicle, whether it is
+  // its part (mostly inside) or not.
+  std::vector<std::vector<bool>> too_small_for(const std::vector<internal::Box>& predicted,
+                                               const std::vector<internal::Box>& detection_boxes) const {
+    std::vector<std::vector<bool>> too_small(tracks_.size(), std::vector<bool>(detection_boxes.size(), false));
+    for (std::size_t t = 0; t < tracks_.size(); ++t) {
+      const internal::TrackLifecycle& life = tracks_[t].lifecycle;
+      if (!life.confirmed || life.total_hits < params_.confirm_frames) continue;
+      for (std::size_t d = 0; d < detection_boxes.size(); ++d) {
+        too_small[t][d] = area(detection_boxes[d]) <= params_.part_max_area_ratio * area(predicted[t]);
+      }
+    }
+    return too_small;
   }
 
   // Whether candidate part a is a better part of the track than b: with a previous part, the one

@@ -95,7 +95,7 @@ bool record_miss(TrackLifecycle& track, const ImageTrackerParams& params) {
 
 std::vector<Match> associate(const std::vector<Box>& predicted_tracks, const std::vector<Box>& detections,
                              double gate_min_iou, double gate_max_center_distance_px,
-                             const std::vector<int>& excluded_track) {
+                             const std::vector<std::vector<bool>>& excluded) {
   struct Candidate {
     int track_index;
     int detection_index;
@@ -106,7 +106,7 @@ std::vector<Match> associate(const std::vector<Box>& predicted_tracks, const std
   for (int t = 0; t < static_cast<int>(predicted_tracks.size()); ++t) {
     const Box& a = predicted_tracks[t];
     for (int d = 0; d < static_cast<int>(detections.size()); ++d) {
-      if (!excluded_track.empty() && excluded_track[d] == t) continue;
+      if (!excluded.empty() && excluded[t][d]) continue;
       const Box& b = detections[d];
       const double iou = box_iou(a.left_px, a.top_px, a.width_px, a.height_px, b.left_px, b.top_px, b.width_px,
                                  b.height_px);

@@ -55,10 +55,10 @@ struct Match {
   int track_index = -1;
   int detection_index = -1;
 };
-// excluded_track[d] (if given): a track index detection d may not be paired with (-1: none).
+// excluded[t][d] (if given, one row per track): track t may not be paired with detection d.
 std::vector<Match> associate(const std::vector<Box>& predicted_tracks, const std::vector<Box>& detections,
                              double gate_min_iou, double gate_max_center_distance_px,
-                             const std::vector<int>& excluded_track = {});
+                             const std::vector<std::vector<bool>>& excluded = {});
 
 // INVALID_ARGUMENT for a non-finite timestamp / box or a non-positive size; OUT_OF_RANGE for
 // a timestamp that does not increase.

@@ -204,6 +204,36 @@ TEST(PartObservations, ATrackBornOnThePartFeedsTheVehiclesTrackInsteadOfReplacin
   }
 }
 
+TEST(PartObservations, AMuchSmallerBoxStickingOutOfAConfirmedTrackIsNotItsWholeBox) {
+  // A confirmed 200 x 100 car; then only a 90 x 50 window over its lower edge (60 % inside): not a
+  // part (inside < 0.8) and too small to be the car's box, so the car coasts at its size instead of
+  // shrinking onto the window (which starts a tentative track of its own).
+  auto tracker = make(part_params());
+  std::vector<ImageTrack> tracks;
+  for (int k = 0; k < 6; ++k) {
+    auto r = tracker->update({whole_at(300)}, k * kFrameStepS);
+    ASSERT_TRUE(r.ok());
+    tracks = *r;
+  }
+  const std::int32_t id = tracks[0].id;
+  auto r = tracker->update({box(320, 370, kPartWidthPx, kPartHeightPx)}, 6 * kFrameStepS);
+  ASSERT_TRUE(r.ok());
+  const std::optional<ImageTrack> car = find(*r, id);
+  ASSERT_TRUE(car.has_value());
+  EXPECT_EQ(car->missed_frames, 1);
+  EXPECT_NEAR(car->width_px, kCarWidthPx, 1.0);
+  EXPECT_EQ(r->size(), 2u);
+
+  // Without part observations the window is the car's whole-box match (IoU 0.14 >= gate 0.1).
+  auto plain = make(ImageTrackerParams{});
+  for (int k = 0; k < 6; ++k) ASSERT_TRUE(plain->update({whole_at(300)}, k * kFrameStepS).ok());
+  auto q = plain->update({box(320, 370, kPartWidthPx, kPartHeightPx)}, 6 * kFrameStepS);
+  ASSERT_TRUE(q.ok());
+  ASSERT_EQ(q->size(), 1u);
+  EXPECT_EQ((*q)[0].missed_frames, 0);
+  EXPECT_LT((*q)[0].width_px, 0.9 * kCarWidthPx);
+}
+
 TEST(PartObservations, ADetectionInsideTwoTracksIsAPartOfNeither) {
   // Two confirmed, overlapping cars; then only a small box in their overlap, too far from either
   // centre and too small for the association gates: neither track is kept by it, and it starts a

@@ -46,8 +46,9 @@ struct ImageTrackerParams {
   // Part observations (Kalman only; seed chapter 6: a part of a vehicle is evidence of the vehicle).
   // A detection is a part of a confirmed track (one seen confirm_frames times) when at least
   // part_min_inside_fraction of its area lies inside the track's predicted box, its area is at most
-  // part_max_area_ratio of that box's, and it is such a part of no other confirmed track. A part is
-  // never a whole-box match for that track and never starts a track (it may still be the whole-box
+  // part_max_area_ratio of that box's, and it is such a part of no other confirmed track. A
+  // detection that small (inside or not) is never a whole-box match for that track; a part never
+  // starts a track (it may still be the whole-box
   // match of another, smaller track, e.g. one born on the part before the vehicle's box covered it). When no whole-box detection
   // matches the track, its part keeps it alive: the track counts as seen (missed_frames 0), its
   // box moves by the part's displacement since the previous frame (the part moves with the
