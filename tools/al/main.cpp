@@ -82,6 +82,9 @@ constexpr const char* kUsage =
     "                        did not raise the passive / misclassification ratio, cost 3-9x the\n"
     "                        labelling time and come from the evaluation videos)\n"
     "  --clip-gap N          those frames are >= N frames from every annotated frame, >= 1, default 3\n"
+    "  --clip-part-negatives IOU  clip frames: a detection near vehicles overlapping every interpolated\n"
+    "                        box by IoU < IOU (and no one-neighbour box) is a false positive, [0, 0.99],\n"
+    "                        default 0 = uncertain (conservative)\n"
     "  --review-score P      query by misclassification shows the oracle detections with p >= P,\n"
     "                        [0, 1], default 0 (every reported window)\n"
     "  --surplus RULE        query by misclassification, when the reviewed samples of a class outnumber\n"
@@ -116,6 +119,7 @@ struct Options {
   bool clip_frames = false;  // unannotated udacity-clips frames as independent frames (opt-in: docs/active_learning.md, session 6)
   int clip_gap = 3;          // [frames] their distance to every annotated (evaluation) frame
   double review_score = 0.0; // [-] query by misclassification reviews detections with p >= this
+  double clip_part_iou = 0.0; // [-] InterpolationRules::part_negative_max_iou (0 = conservative)
   SurplusRule surplus = SurplusRule::kFirst;
   bool quick = false;
 };
@@ -128,7 +132,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
       argc, argv,
       {{"out"}, {"data"}, {"families"}, {"methods"}, {"sizes"}, {"initial"}, {"rounds"}, {"epsilon"}, {"tau"},
        {"frame-windows"}, {"horizon"}, {"min-width"}, {"scale-factor"}, {"hog-c"}, {"haar-stages"},
-       {"haar-features"}, {"haar-max-weak"}, {"threads"}, {"seed"}, {"clip-frames"}, {"clip-gap"}, {"review-score"}, {"surplus"}, {"quick", false},
+       {"haar-features"}, {"haar-max-weak"}, {"threads"}, {"seed"}, {"clip-frames"}, {"clip-gap"}, {"review-score"}, {"surplus"}, {"clip-part-negatives"}, {"quick", false},
        {"help", false}});
   if (!args.ok()) return fail(args.status().message());
   if (args->has("help")) {
@@ -154,6 +158,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
   auto seed = args->integer_or("seed", static_cast<long long>(o.seed), 0, 2147483647LL);
   auto clip_gap = args->integer_or("clip-gap", o.clip_gap, 1, 1000);
   auto review_score = args->number_or("review-score", o.review_score, 0.0, 1.0);
+  auto clip_part_iou = args->number_or("clip-part-negatives", o.clip_part_iou, 0.0, 0.99);
   auto scale_factor = args->number_or("scale-factor", o.quick ? 1.3 : o.scale_factor, 1.0, 4.0);
   auto epsilon = args->number_or("epsilon", o.epsilon, 0.0, 0.5);
   auto tau = args->number_or("tau", o.tau, 0.0, 1.0);
@@ -161,7 +166,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
   for (const Status& st :
        {out.status(), families.status(), methods.status(), sizes.status(), initial.status(), rounds.status(),
         frame_windows.status(), horizon.status(), min_width.status(), haar_stages.status(), haar_features.status(),
-        haar_max_weak.status(), threads.status(), seed.status(), clip_gap.status(), review_score.status(), scale_factor.status(), epsilon.status(),
+        haar_max_weak.status(), threads.status(), seed.status(), clip_gap.status(), review_score.status(), clip_part_iou.status(), scale_factor.status(), epsilon.status(),
         tau.status(), hog_c.status()}) {
     if (!st.ok()) return fail(st.message());
   }
@@ -175,6 +180,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
   o.clip_frames = clip_frames == "on";
   o.clip_gap = static_cast<int>(*clip_gap);
   o.review_score = *review_score;
+  o.clip_part_iou = *clip_part_iou;
   auto surplus = parse_surplus_rule(args->get_or("surplus", "first"));
   if (!surplus.ok()) return fail("--surplus: " + surplus.status().message());
   o.surplus = *surplus;
@@ -353,6 +359,7 @@ Status load_data(const Options& o, Data& d) {
   const fs::path clips = o.data / "udacity-clips";
   InterpolationRules rules;
   rules.min_gap_frames = o.clip_gap;
+  rules.part_negative_max_iou = o.clip_part_iou;
   for (const auto& [name, video] : std::vector<std::pair<std::string, std::string>>{
            {"shadow", "project_video_shadow.mp4"}, {"small1", "test_small1.mp4"}}) {
     auto ann = detect::load_mot_annotations((clips / "gt" / name / "gt.txt").string());
@@ -537,6 +544,7 @@ int main(int argc, char** argv) {
     out["clip_frames"] = o.clip_frames;
     out["clip_gap"] = o.clip_gap;
     out["review_score"] = o.review_score;
+    out["clip_part_negatives"] = o.clip_part_iou;
     out["surplus"] = surplus_rule_name(o.surplus);
     out["time_model"] = {{"corpus_label_s", d.oracle.time_model().corpus_label}, {"click_s", d.oracle.time_model().click},
                          {"draw_box_s", d.oracle.time_model().draw_box},     {"frame_look_s", d.oracle.time_model().frame_look},

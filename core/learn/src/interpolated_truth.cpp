@@ -19,6 +19,9 @@ Status InterpolationRules::validate() const {
   if (!(std::isfinite(one_sided_growth) && one_sided_growth >= 0)) return bad("one_sided_growth", ">= 0", one_sided_growth);
   if (!(iou_threshold > 0 && iou_threshold < 1)) return bad("iou_threshold", "in (0, 1)", iou_threshold);
   if (!(min_neighbour_iou >= 0 && min_neighbour_iou <= 1)) return bad("min_neighbour_iou", "in [0, 1]", min_neighbour_iou);
+  if (!(part_negative_max_iou >= 0 && part_negative_max_iou < 1)) {
+    return bad("part_negative_max_iou", "in [0, 1)", part_negative_max_iou);
+  }
   return {};
 }
 
@@ -37,6 +40,17 @@ cv::Rect2d grow(const cv::Rect2d& b, double dx, double dy) {
 }
 
 bool intersects(const cv::Rect2d& a, const cv::Rect2d& b) { return (a & b).area() > 0; }
+
+// A window near boxes (inside a zone) that still counts as a false positive under
+// part_negative_max_iou: below that IoU with every box, and away from every one-sided box's zone.
+bool part_negative(const cv::Rect2d& window, const InterpolatedFrame& truth, const InterpolationRules& rules) {
+  if (rules.part_negative_max_iou <= 0) return false;
+  for (const auto& tb : truth.boxes) {
+    if (overlap(window, tb.box) >= rules.part_negative_max_iou) return false;
+    if (tb.one_sided && intersects(window, tb.zone)) return false;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -80,6 +94,7 @@ Result<InterpolatedFrame> interpolate_frame(const detect::Annotations& a, int fr
     const double extra_x = both ? 0.0 : rules.one_sided_growth * b.box_px.width;
     const double extra_y = both ? 0.0 : rules.one_sided_growth * b.box_px.height;
     ib.zone = grow(b.box_px, rules.margin_px + extra_x, rules.margin_px + extra_y);
+    ib.one_sided = !both;
     out.boxes.push_back(ib);
   }
   return out;
@@ -122,7 +137,7 @@ InterpolatedReview review_interpolated(const std::vector<ImageDetection>& detect
     if (best_box >= 0) {
       matched[std::size_t(best_box)] = true;
       r.verdicts[d] = Verdict::kTruePositive;
-    } else if (!near_any) {
+    } else if (!near_any || part_negative(box, truth, rules)) {
       r.verdicts[d] = Verdict::kFalsePositive;
     }  // else uncertain (kIgnored)
   }
@@ -150,7 +165,7 @@ Verdict label_interpolated_window(const cv::Rect2d& window, const InterpolatedFr
     if (tb.firm && overlap(window, tb.box) > rules.iou_threshold) return Verdict::kTruePositive;
     near_any = near_any || intersects(window, tb.zone);
   }
-  return near_any ? Verdict::kIgnored : Verdict::kFalsePositive;
+  return near_any && !part_negative(window, truth, rules) ? Verdict::kIgnored : Verdict::kFalsePositive;
 }
 
 }  // namespace surround::learn

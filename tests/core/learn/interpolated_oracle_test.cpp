@@ -245,6 +245,25 @@ TEST(InterpolatedOracle, ChargedTimeFollowsTheModel) {
   EXPECT_DOUBLE_EQ(oracle.charged_seconds(), 7.0 + 8.0 + 3 * 3.0);
 }
 
+TEST(InterpolatedOracle, PartNegativeOptionLabelsWindowsBesideAFirmBoxButNotBesideAOneSidedOne) {
+  InterpolationRules rules;
+  rules.part_negative_max_iou = 0.3;
+  GroundTruthOracle oracle(distinct_times());
+  ASSERT_TRUE(oracle.add_interpolated_clip(kClip, clip_annotations(), rules).ok());
+  // Frame 6: the right half of track 1 (105, 100, 80, 60) has IoU 0.5 with it (uncertain), a
+  // window over its right edge IoU 0.14 (now a FP); beside one-sided track 2 it stays uncertain.
+  auto r = oracle.review_frame(frame_query(6, {det(145, 100, 40, 60, 0.9), det(170, 100, 40, 60, 0.8),
+                                                det(630, 300, 50, 40, 0.7)}));
+  ASSERT_TRUE(r.ok()) << r.status().to_string();
+  EXPECT_EQ(r->verdicts, (std::vector<Verdict>{Verdict::kIgnored, Verdict::kFalsePositive, Verdict::kIgnored}));
+  // Off by default: the same window is uncertain.
+  auto conservative = clip_oracle().review_frame(frame_query(6, {det(170, 100, 40, 60, 0.8)}));
+  ASSERT_TRUE(conservative.ok());
+  EXPECT_EQ(conservative->verdicts[0], Verdict::kIgnored);
+  rules.part_negative_max_iou = 1.0;
+  EXPECT_NE(rules.validate().message().find("interpolation.part_negative_max_iou"), std::string::npos);
+}
+
 TEST(InterpolatedOracle, BadRulesNameTheField) {
   GroundTruthOracle oracle;
   InterpolationRules r;

@@ -17,7 +17,9 @@
 //   detection FP when it intersects no zone; TP when its IoU with a firm interpolated box exceeds
 //             `iou_threshold` (best unmatched firm box, detections best score first, Eq. 2.2);
 //             anything else (a second detection of a firm box, a detection on a soft box, a loose
-//             detection near a box) is uncertain: not archived.
+//             detection near a box) is uncertain: not archived (unless part_negative_max_iou is
+//             set: then a window overlapping every box by less than it, away from one-sided boxes,
+//             is a false positive).
 //   missed    a firm box no detection matched is a missed vehicle (archived as a positive) only
 //             when it is *defensible*: the two neighbours' boxes overlap by IoU >= `min_neighbour_iou`
 //             (the vehicle hardly moved or changed size, so linear interpolation is close), the box
@@ -44,6 +46,12 @@ struct InterpolationRules {
   double one_sided_growth = 1.0;   // [box sizes] extra growth of a box seen in one neighbour only, >= 0
   double iou_threshold = 0.5;      // [-] Eq. 2.2 match of a detection with a firm box, in (0, 1)
   double min_neighbour_iou = 0.6;  // [-] IoU of the two neighbours' boxes for a defensible missed box, in [0, 1]
+  // [-] Less conservative option, in [0, 1): when > 0, a detection (or window) inside a zone that is
+  // not the TP of a firm box is a false positive when its IoU with every interpolated box is below
+  // this and it touches no zone of a box seen in one neighbour only (a part or shifted window of a
+  // vehicle whose position both neighbours agree on, as train_hog's hard-negative mining with 0.3).
+  // 0 (the default) = such detections are uncertain.
+  double part_negative_max_iou = 0.0;
   Status validate() const;         // names the bad field and its range
 };
 
@@ -53,6 +61,7 @@ struct InterpolatedBox {
   cv::Rect2d zone;         // [px] box grown by the margin (and the one-sided growth)
   bool firm = false;       // must-detect in both neighbours
   bool defensible = false; // firm and the neighbours' boxes overlap by >= min_neighbour_iou
+  bool one_sided = false;  // seen in one neighbour only
 };
 
 struct InterpolatedFrame {
