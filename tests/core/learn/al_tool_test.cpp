@@ -63,6 +63,8 @@ TEST(SurroundAl, BadFlagsAreOneLineErrorsNamingTheFlag) {
   EXPECT_NE(err.find("--surplus"), std::string::npos) << err;
   EXPECT_EQ(run_al("--out " + (dir / "o").string() + " --review-score 2", dir, &err), 2);
   EXPECT_NE(err.find("--review-score"), std::string::npos) << err;
+  EXPECT_EQ(run_al("--out " + (dir / "o").string() + " --clip-part-negatives 1", dir, &err), 2);
+  EXPECT_NE(err.find("--clip-part-negatives"), std::string::npos) << err;
   EXPECT_EQ(run_al("--sizes 10", dir, &err), 2);
   EXPECT_NE(err.find("--out"), std::string::npos) << err;
   fs::remove_all(dir);
