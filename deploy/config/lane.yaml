@@ -63,6 +63,12 @@ lane:
                                # over >= fit.min_length of paint (between dashes), range [0, 1]
     max_hidden_travel: 18.0    # [m] an outer boundary unseen for less than this distance travelled loses confidence
                                # only by the observed share of its profile (the longest dash cycle), range [0, 1000]
+    # Evidence along the road: with a measured ego speed each boundary's samples are kept by road position
+    # (odometer + z) and the type is voted on the accumulated profile (newest observation per 0.1 m wins)
+    accumulate: true           # false: each frame votes on its own profile (the behaviour before session 6)
+    accumulate_length: 30.0    # [m] road up to the far end of the view voted on, range [1, 1000];
+                               # >= marking.z_max - ipm.z_min (the view, 24 m)
+    accumulate_bin: 0.1        # [m] bin size along the road, range [0.01, 1]
   # Without a calibration file: a default camera pitched/yawed to the estimated vanishing point
   calibration:
     default_height: 1.3        # [m] camera height, range [0.2, 10]

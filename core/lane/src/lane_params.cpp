@@ -54,6 +54,9 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   marking.read("min_gap_length", p.marking.min_gap_length, 0.1, 50.0);
   marking.read("unseen_support", p.marking.unseen_support, 0.0, 1.0);
   marking.read("max_hidden_travel", p.marking.max_hidden_travel, 0.0, 1000.0);
+  marking.read("accumulate", p.marking.accumulate);
+  marking.read("accumulate_length", p.marking.accumulate_length, 1.0, 1000.0);
+  marking.read("accumulate_bin", p.marking.accumulate_bin, 0.01, 1.0);
   ConfigReader cal = section.section("calibration");
   cal.read("default_height", p.calibration.default_height, 0.2, 10.0);
   cal.read("default_focal_ratio", p.calibration.default_focal_ratio, 0.1, 10.0);
@@ -79,6 +82,9 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
     }
     if (p.track.prior_lane_width < p.track.min_lane_width || p.track.prior_lane_width > p.track.max_lane_width) {
       section.fail("track.prior_lane_width", "must lie within [track.min_lane_width, track.max_lane_width]");
+    }
+    if (p.marking.accumulate_length < p.marking.z_max - p.ipm.z_min) {
+      section.fail("marking.accumulate_length", "must be at least marking.z_max - ipm.z_min (one frame's view)");
     }
     if (p.marking.min_coverage >= p.marking.solid_coverage) {
       section.fail("marking.min_coverage", "must be below marking.solid_coverage");

@@ -11,6 +11,7 @@
 
 #include "surround/lane/ground_homography.hpp"
 #include "surround/lane/lane_kalman.hpp"
+#include "surround/lane/marking_accumulator.hpp"
 #include "surround/lane/marking_classifier.hpp"
 #include "surround/lane/road_model.hpp"
 #include "surround/lane/steerable_filter.hpp"
@@ -106,6 +107,7 @@ class LaneTrackerImpl final : public LaneTracker {
     kf_.reset();
     for (auto& s : slots_) s = SlotState{};
     outer_[0] = outer_[1] = OuterBoundary{};
+    evidence_.clear_all();
     has_time_ = false;
     tracked_frames_ = 0;
   }
@@ -158,6 +160,8 @@ class LaneTrackerImpl final : public LaneTracker {
   SteerableResponses resp_;
   std::vector<Candidate> cands_;
   std::array<SlotState, kSlots> slots_;
+  MarkingEvidence evidence_;  // marking samples along the road per slot (moves with slots_ on a lane change)
+  MarkingProfile frame_profile_;  // scratch: one boundary's samples this frame
   OuterBoundary outer_[2];  // [0] left of the left lane, [1] right of the right lane
   double ego_fit_C_ = 0;
   double camera_x_ = 0;     // [m] lateral position of the camera
@@ -448,6 +452,7 @@ bool LaneTrackerImpl::initialise_ego(double now) {
   for (int s : {kLeft, kRight}) {
     SlotState& st = slots_[s];
     st.marking.reset();
+    evidence_.clear(s);
     st.seen_this_frame = st.fit.valid;
     st.confidence = 0;
     if (st.fit.valid) st.last_seen = now;
@@ -572,6 +577,7 @@ void LaneTrackerImpl::track_outer(double now) {
       ob = slope_seen ? OuterBoundary{true, d_meas, e_meas, 0.05}
                       : OuterBoundary{true, sign * (bf.x(z_c, C) - inner_model.x(z_c, C)), 0.0, 0.05};
       st.marking.reset();
+      evidence_.clear(slot);
       st.confidence = 0;
     } else {
       // Scalar Kalman update of d (random walk); e low-passed. A short piece of the boundary (the rest
@@ -622,6 +628,7 @@ void LaneTrackerImpl::check_lane_change(LaneFrameOutput& out) {
     slots_[kLeft] = slots_[kLeftLeft];
     slots_[kLeftLeft] = SlotState{};
     outer_[0] = OuterBoundary{};
+    evidence_.shift(-1);
     out.lane_change = -1;
   } else if (xr < -m) {  // into the right lane
     const double new_w = outer_[1].active ? outer_[1].d : W;
@@ -637,6 +644,7 @@ void LaneTrackerImpl::check_lane_change(LaneFrameOutput& out) {
     slots_[kRight] = slots_[kRightRight];
     slots_[kRightRight] = SlotState{};
     outer_[1] = OuterBoundary{};
+    evidence_.shift(+1);
     out.lane_change = +1;
   } else {
     return;
@@ -650,20 +658,36 @@ void LaneTrackerImpl::check_lane_change(LaneFrameOutput& out) {
 
 // The marking pattern along each tracked boundary (z_min .. marking.z_max of the IPM). A sample outside the
 // image or the IPM, or whose image point lies in a vehicle box given this frame, is unknown (not a gap):
-// see marking_classifier.hpp. A frame whose observed evidence cannot tell keeps the filtered type.
+// see marking_classifier.hpp. A frame whose observed evidence cannot tell keeps the filtered type. With odometry
+// the type is voted on the evidence accumulated along the road (marking_accumulator.hpp); the confidence
+// reads this frame's profile alone.
 void LaneTrackerImpl::classify_markings(const VehicleMask& mask, double now) {
   const int r_far = std::max(0, static_cast<int>(std::lround(mapper_->row_of_z(p_.marking.z_max))));
   const int r_near = ridge_.rows - 1;
   const int half = std::max(1, static_cast<int>(std::lround(0.1 / p_.ipm.resolution_x)));
   const cv::Mat& valid = mapper_->valid_mask();
-  std::vector<float> profile;
-  std::vector<std::uint8_t> observed;
+  std::vector<float>& profile = frame_profile_.responses;
+  std::vector<std::uint8_t>& observed = frame_profile_.observed;
+  std::vector<std::uint8_t>& clean = frame_profile_.clean;
+  const bool accumulate = evidence_.accumulating();
+  const int guard = static_cast<int>(std::ceil(3.0 * p_.filter.sigma_px));  // the ridge filter's radius [px]
+  // The filter's support around a sample lies in the valid IPM when the corners of its square do (the valid
+  // area is the image's convex footprint; beyond the IPM's first and last rows the filter replicates them).
+  auto support_valid = [&](int j, int c) {
+    const int j0 = std::max(0, j - guard), j1 = std::min(valid.rows - 1, j + guard);
+    if (c - guard < 0 || c + guard >= valid.cols) return false;
+    return valid.at<std::uint8_t>(j0, c - guard) && valid.at<std::uint8_t>(j0, c + guard) &&
+           valid.at<std::uint8_t>(j1, c - guard) && valid.at<std::uint8_t>(j1, c + guard);
+  };
+  frame_profile_.z_first = mapper_->z_of_row(r_far);
+  frame_profile_.step = -p_.ipm.resolution_z;  // rows run far to near
   for (int s = 0; s < kSlots; ++s) {
     SlotState& st = slots_[s];
     const bool tracked = (s == kLeft || s == kRight) ? kf_.initialised() : outer_[s == kLeftLeft ? 0 : 1].active;
     if (!tracked) continue;
     profile.clear();
     observed.clear();
+    clean.clear();
     for (int j = r_far; j <= r_near; ++j) {
       const double z = mapper_->z_of_row(j);
       const double x = slot_x(s, z);
@@ -680,15 +704,20 @@ void LaneTrackerImpl::classify_markings(const VehicleMask& mask, double now) {
       }
       profile.push_back(m);
       observed.push_back(seen ? 1 : 0);
+      if (accumulate) clean.push_back(seen && support_valid(j, c) ? 1 : 0);
     }
     // Rows run far to near; the classifier reads the profile in either order alike.
     const MarkingProfileFeatures f =
         marking_features(profile, observed, p_.ipm.resolution_z, p_.marking, p_.filter.min_ridge_response);
     if (f.observed_length <= 0) continue;
-    if (auto vote = vote_marking(f, p_.marking, p_.filter.min_ridge_response)) {
+    const MarkingProfile& evidence =
+        evidence_.vote_profile(s, frame_profile_, p_.marking, guard);
+    const MarkingProfileFeatures fv =
+        &evidence == &frame_profile_ ? f : profile_features(evidence, p_.marking, p_.filter.min_ridge_response);
+    if (auto vote = vote_marking(fv, p_.marking, p_.filter.min_ridge_response)) {
       st.marking.update(*vote, p_.marking.smoothing);
     } else if (!st.marking.started()) {
-      st.marking.update(classify_marking(f, p_.marking, p_.filter.min_ridge_response), p_.marking.smoothing);
+      st.marking.update(classify_marking(fv, p_.marking, p_.filter.min_ridge_response), p_.marking.smoothing);
     }
     // Confidence: low-pass of this frame's support (painted share and fit length). An outer boundary without a
     // fit whose predicted line still runs over a painted run as long as a fit needs (between dashes) keeps some
@@ -883,6 +912,9 @@ Result<LaneFrameOutput> LaneTrackerImpl::process(const cv::Mat& bgr, TimestampNs
   last_t_ = t;
   speed_ = ego_speed.value_or(p_.track.default_speed);
   yaw_rate_ = yaw_rate.value_or(0.0);
+  // Odometry for the marking evidence: only from a measured speed (track.default_speed is an assumption).
+  evidence_.advance(p_.marking.accumulate && ego_speed && dt_ > 0 ? std::optional<double>(*ego_speed * dt_)
+                                                                  : std::nullopt);
   for (auto& s : slots_) s.seen_this_frame = false;
   if (kf_.initialised()) {
     kf_.predict(dt_, speed_, yaw_rate_);
@@ -932,6 +964,7 @@ Status validate(const LaneParams& p) {
   if (!(p.track.min_tracked_lane_width > 0) || p.track.min_tracked_lane_width > p.track.min_lane_width) {
     return invalid_argument("lane.track.min_tracked_lane_width: must lie in (0, track.min_lane_width]");
   }
+  SURROUND_RETURN_IF_ERROR(check_accumulate_params(p.marking, p.ipm.z_min));
   auto mask = VehicleMask::create({}, p.vehicle_mask);  // checks lane.vehicle_mask's ranges
   if (!mask.ok()) return mask.status();
   return Status::ok_status();

@@ -41,11 +41,11 @@ struct TypeCounts {
 
 // Runs 50 frames of a road with the outer line `outer_dashed` or solid, hidden by the two patches, with or
 // without their boxes; counts the right-of-right boundary's types after 10 frames.
-TypeCounts outer_types(bool outer_dashed, bool give_boxes) {
+TypeCounts outer_types(bool outer_dashed, bool give_boxes, const LaneParams& params = LaneParams{}) {
   const camera::PinholeCamera cam = road_camera();
   const std::vector<VehicleBox> boxes = {box_over_ground(cam, 4.6, 6.4, 14.0, 19.0),
                                          box_over_ground(cam, 4.6, 6.4, 24.0, 29.0)};
-  auto tracker = LaneTracker::create(LaneParams{}, cam);
+  auto tracker = LaneTracker::create(params, cam);
   EXPECT_TRUE(tracker.ok());
   TypeCounts c;
   for (int k = 0; k < 50; ++k) {
@@ -72,14 +72,25 @@ TypeCounts outer_types(bool outer_dashed, bool give_boxes) {
 }
 
 TEST(LaneOcclusion, SolidLinePartlyHiddenByVehicleBoxesIsTypedSolid) {
-  const TypeCounts without = outer_types(false, false);
-  const TypeCounts with = outer_types(false, true);
-  // Without the boxes the hidden stretches read as gaps between ~5 m runs: dashed (the old failure).
+  LaneParams per_frame;
+  per_frame.marking.accumulate = false;
+  const TypeCounts without = outer_types(false, false, per_frame);
+  const TypeCounts with = outer_types(false, true, per_frame);
+  // Each frame alone, without the boxes the hidden stretches read as gaps between ~5 m runs: dashed (the old
+  // failure).
   ASSERT_GE(without.reported, 30);
   EXPECT_GT(without.dashed, without.frames / 2);
   // With them those stretches are unknown and the seen paint is unbroken: solid.
   ASSERT_GE(with.reported, 38);
   EXPECT_GE(with.solid, with.frames - 2);
+  // With the evidence accumulated along the road (the default), the line seen from ~9 m to the first patch keeps
+  // its paint on record after it leaves the view: 6 m more of unbroken paint behind the near end, a run longer
+  // than any dash even without the boxes.
+  const TypeCounts accumulated = outer_types(false, false);
+  ASSERT_GE(accumulated.reported, 30);
+  EXPECT_GT(accumulated.solid, accumulated.frames / 2);
+  EXPECT_LE(accumulated.dashed, accumulated.frames / 10);
+  EXPECT_GE(outer_types(false, true).solid, with.frames - 2);
 }
 
 TEST(LaneOcclusion, DashedLinePartlyHiddenByVehicleBoxesIsStillDashed) {

@@ -84,6 +84,14 @@ struct MarkingParams {
                                     // unobservable, its confidence weighs only the observed share of its profile;
                                     // 18 m is the longest dash cycle (6 m dash + 12 m gap): between dashes, not
                                     // behind a vehicle for long
+  // Evidence along the road (marking_accumulator.hpp): with a measured ego speed, each boundary's samples are
+  // kept by road position (odometer + z) and the type is voted on the last accumulate_length metres up to the
+  // far end of the view, so frames that each see a few metres of a line add up. false: each frame votes alone.
+  bool accumulate = true;
+  double accumulate_length = 30.0;  // [m] road behind the far end of the view voted on, >= z_max - ipm.z_min (the
+                                    // 24 m view): 6 m behind its near end; 40 m kept an old solid type ~0.4 s too
+                                    // long after a solid -> dashed change (docs/lanes.md)
+  double accumulate_bin = 0.1;      // [m] bin size along the road, in (0, 1]; 0.1 = the IPM's row spacing
 };
 
 struct CalibrationParams {
