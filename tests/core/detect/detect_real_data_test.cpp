@@ -39,16 +39,18 @@ constexpr double kMaxFpPerFrame = 0.50;
 constexpr double kShadowHorizonRow = 418;  // [px]
 constexpr double kSmall1HorizonRow = 423;  // [px]
 
-// With ground_gate_on, extra.ground_gate is enabled with the clip's horizon row.
-std::vector<EvalFrame> shipped_model_frames(const DetectOptions& extra, std::string* skip, bool ground_gate_on = false) {
+// With ground_gate_on, extra.ground_gate is enabled with the clip's horizon row. model / threshold:
+// another shipped model and its operating point (default: the default model at kScoreThreshold).
+std::vector<EvalFrame> shipped_model_frames(const DetectOptions& extra, std::string* skip, bool ground_gate_on = false,
+                                            const fs::path& model = shipped_model(), double threshold = kScoreThreshold) {
   const fs::path u = data_dir() / "udacity-clips";
   std::vector<EvalFrame> frames;
   if (!fs::is_directory(u / "gt")) {
     *skip = "no " + (u / "gt").string() + " (set SURROUND_DATA)";
     return frames;
   }
-  EXPECT_TRUE(fs::is_regular_file(shipped_model())) << shipped_model();
-  auto detector = load_detector(shipped_model().string());
+  EXPECT_TRUE(fs::is_regular_file(model)) << model;
+  auto detector = load_detector(model.string());
   EXPECT_TRUE(detector.ok()) << detector.status().message();
   if (!detector.ok()) return frames;
   for (const auto& [clip, video] : std::vector<std::pair<std::string, std::string>>{
@@ -65,7 +67,7 @@ std::vector<EvalFrame> shipped_model_frames(const DetectOptions& extra, std::str
         o.ground_gate.enabled = true;
         o.ground_gate.horizon_row_px = clip == "shadow" ? kShadowHorizonRow : kSmall1HorizonRow;
       }
-      o.score_threshold = kScoreThreshold;
+      o.score_threshold = threshold;
       auto dets = (*detector)->detect(image, o);
       if (!dets.ok()) return dets.status();
       EvalFrame e;
@@ -164,6 +166,29 @@ TEST(UdacityGt, HardNegativeCropsKeepProvenanceAndAvoidEveryBox) {
     EXPECT_EQ(c.image.size(), c.box_px.size());
     EXPECT_FALSE(overlaps_any(c.box_px, gt->frames.at(c.frame), 4.0)) << "frame " << c.frame;
   }
+}
+
+}  // namespace
+}  // namespace surround::detect
+
+namespace surround::detect {
+namespace {
+
+// models/hog_svm_vehicle_views.yml (a 2-component view mixture, format_version 2) with the ground
+// gate at its card's best point (p >= 0.6916 rounded; 0.691557): measured 38 TP / 3 FP on the 25 frames (models/
+// hog_svm_vehicle_views.md). Bounds with a margin of two vehicles and four false positives.
+TEST(ShippedViewMixture, UdacityGtNoWorseThanMeasured) {
+  std::string skip;
+  const fs::path model = fs::path(SURROUND_SOURCE_DIR) / "models" / "hog_svm_vehicle_views.yml";
+  constexpr double kViewsThreshold = 0.6915;  // the curve's point is p >= 0.691557
+  const std::vector<EvalFrame> frames = shipped_model_frames(DetectOptions{}, &skip, true, model, kViewsThreshold);
+  if (!skip.empty()) GTEST_SKIP() << skip;
+  const DetectionCounts c = count_frames(frames, kViewsThreshold);
+  ASSERT_EQ(c.frames, 25);
+  ASSERT_EQ(c.vehicles, 48);
+  EXPECT_GE(c.true_positives, 36);
+  EXPECT_LE(c.false_positives, 7);
+  std::cout << "view mixture on udacity gt, gated: TP " << c.true_positives << ", FP " << c.false_positives << "\n";
 }
 
 }  // namespace
