@@ -52,12 +52,12 @@ image_tracker:
   # Part observations (Kalman; seed ch. 6, docs/image_tracking.md "Session 6"): a detection mostly inside one
   # confirmed track and much smaller than it is that vehicle's part: no new track, no whole-box match; it keeps
   # the track alive with its box moved by the part's displacement (size held, clipped to the image).
-  part_observations: false      # opt-in (measured: docs/image_tracking.md)
+  part_observations: true       # default since session 6 (measured: docs/image_tracking.md)
   part_min_inside_fraction: 0.8 # [-] share of the detection inside the track's predicted box (= fusion's 0.8); (0, 1]
   part_max_area_ratio: 0.5      # [-] detection area / track box area at most this (smaller boxes are never whole matches); (0, 1)
   part_max_frames: 10           # [frames] on parts away from the image border, then the track coasts and ends; [0, 1000]
   part_border_margin_px: 8.0    # [px] a box this close to an image edge touches it (no part limit there); [0, 1000]
-  image_width_px: 0             # [px] the camera image; 0 = unknown (no clipping, no border); [0, 100000]
+  image_width_px: 0             # [px] the camera image; 0 = unknown (no clipping, no border limit exemption); [0, 100000]
   image_height_px: 0            # [px]
 
 # Lane/vehicle integration and camera/radar fusion (core/fusion, seed 5.4.2-5.4.3); the

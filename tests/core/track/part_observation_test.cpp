@@ -31,6 +31,12 @@ ImageTrackerParams part_params() {
   return p;
 }
 
+ImageTrackerParams no_part_params() {
+  ImageTrackerParams p;
+  p.part_observations = false;
+  return p;
+}
+
 std::unique_ptr<ImageTracker> make(const ImageTrackerParams& p) {
   auto tracker = create_image_tracker(p);
   EXPECT_TRUE(tracker.ok()) << tracker.status().to_string();
@@ -81,7 +87,7 @@ TEST(PartObservations, APartInsideAConfirmedTrackKeepsItAliveAndConfirmedAndStar
 
   // Without part observations the part is a whole box: the car's track ends or shrinks onto it,
   // and the part gets a track of its own.
-  auto plain = make(ImageTrackerParams{});
+  auto plain = make(no_part_params());
   const auto without = run(*plain, 30, 6, 300, 60);
   bool other_track = false;
   for (const ImageTrack& t : without.back()) other_track = other_track || t.id != id;
@@ -225,7 +231,7 @@ TEST(PartObservations, AMuchSmallerBoxStickingOutOfAConfirmedTrackIsNotItsWholeB
   EXPECT_EQ(r->size(), 2u);
 
   // Without part observations the window is the car's whole-box match (IoU 0.14 >= gate 0.1).
-  auto plain = make(ImageTrackerParams{});
+  auto plain = make(no_part_params());
   for (int k = 0; k < 6; ++k) ASSERT_TRUE(plain->update({whole_at(300)}, k * kFrameStepS).ok());
   auto q = plain->update({box(320, 370, kPartWidthPx, kPartHeightPx)}, 6 * kFrameStepS);
   ASSERT_TRUE(q.ok());
@@ -301,8 +307,8 @@ TEST(PartObservations, AOneFrameFalsePositiveStillNeverBecomesAConfirmedTrack) {
   EXPECT_GE(car_id, 0);
 }
 
-TEST(PartObservations, OffByDefaultAndBadValuesAreRejectedNamingTheKey) {
-  EXPECT_FALSE(ImageTrackerParams{}.part_observations);
+TEST(PartObservations, OnByDefaultAndBadValuesAreRejectedNamingTheKey) {
+  EXPECT_TRUE(ImageTrackerParams{}.part_observations);
   auto cfg = ConfigReader::from_string(
       "image_tracker:\n  part_observations: true\n  part_max_frames: 20\n  part_max_area_ratio: 0.4\n");
   ASSERT_TRUE(cfg.ok());

@@ -57,8 +57,10 @@ struct ImageTrackerParams {
   // lives at most part_max_frames frames on parts since its last whole-box match (or since it last
   // touched the border); at the border (a vehicle cut off
   // by the image edge, which the whole-vehicle detector cannot find) it has no limit. The particle
-  // tracker ignores these keys.
-  bool part_observations = false;
+  // tracker ignores these keys. On by default since session 6 (docs/image_tracking.md: development
+  // data = the udacity gt clips and synthetic dense seeds 8-10; the thresholds 0.8 and 0.5 are the
+  // fusion's part threshold and a round "much smaller", not tuned on the clips).
+  bool part_observations = true;
   double part_min_inside_fraction = 0.8;  // [-] in (0, 1]; = fusion.duplicate_max_inside_fraction
   double part_max_area_ratio = 0.5;       // [-] part area / predicted track box area, in (0, 1)
   int part_max_frames = 10;               // [frames] on parts alone away from the border; [0, 1000]
