@@ -32,15 +32,16 @@ lcm:
   rss_ego_return_decel: 4.0    # [m/s^2] an ego that sped up falls back to its earlier speed this hard, [0, 10]
   rss_follower_may_pass: true  # a braking manoeuvre is checked against the ego-lane follower as if in the target lane (it may pull out to pass)
   rss_follower_pass_below: 0.0 # [m/s^2] ... a manoeuvre with an acceleration below this, [-10, 10]
-  rss_leader_may_change: false # an accelerating manoeuvre is checked against the ego-lane leader as if in the target lane (it may change too)
-  rss_leader_change_above: 0.0 # [m/s^2] ... a manoeuvre with an acceleration above this, [-10, 10]
+  rss_leader_may_change: true  # an accelerating manoeuvre is checked against the ego-lane leader as if in the target lane (it may change too)
+  rss_leader_change_above: -10.0 # [m/s^2] ... a manoeuvre with an acceleration above this, [-10, 10]
   rss_beyond_lane_may_enter: false  # the lane beyond the target's nearest vehicles checked as if in the target lane too
-  rss_passed_accel: 0.0         # [m/s^2] a target-lane car passed while preparing may speed up this hard (0 = rss_other_accel), [0, 10]
+  rss_passed_accel: 2.0         # [m/s^2] a target-lane car passed while preparing may speed up this hard (0 = rss_other_accel), [0, 10]
   # The ego during the change as its own IDM driver toward its cruise speed (ACC set speed, else its
   # speed) behind the nearest vehicle ahead; the fixed drift above (rss_ego_change_accel,
-  # rss_ego_return_decel, rss_ego_speed_margin) applies only with rss_ego_idm: false. Off: on the
-  # held-out seeds it gave more recommendations but more unsafe ones too (docs/lcm_eval.md).
-  rss_ego_idm: false
+  # rss_ego_return_decel, rss_ego_speed_margin) applies only with rss_ego_idm: false. On since session 6
+  # with the leader check for every manoeuvre, rss_passed_accel 2 and lane_entry_time 6: more
+  # recommendations and fewer unsafe ones on every seed set measured (docs/lcm_eval.md, "Session 6").
+  rss_ego_idm: true
   rss_ego_model_error: 0.3     # [m/s^2] the ego's acceleration off its IDM's, toward the vehicle checked, [0, 5]
   ego_idm_max_accel: 1.4       # [m/s^2] a of the ego's IDM, [0.1, 10]
   ego_idm_comfortable_decel: 2.0  # [m/s^2] b, [0.1, 10]
@@ -53,7 +54,7 @@ lcm:
   unseen_closing_speed: 2.0    # [m/s] an unseen vehicle at the edge closes on the ego this fast, [0, 30]
   lane_entry_speed: 0.3        # [m/s] a neighbour drifting toward a lane this fast counts in it, [0, 5]
   lane_entry_margin: 0.4       # [m] ... as does one whose side is this close to it, [0, 3]
-  lane_entry_time: 0.0         # [s] ... or whose side reaches it this soon at its lateral speed (intent); 0 = off, [0, 30]
+  lane_entry_time: 6.0         # [s] ... or whose side reaches it this soon at its lateral speed (intent); 0 = off, [0, 30]
   lane_entry_time_min_speed: 0.1  # [m/s] lateral speeds below this are noise for lane_entry_time, [0.01, 5]
   ego_length: 4.8              # [m], [1, 30]
   ego_centre_z: 1.4            # [m] rear axle (ego frame origin) to the ego's centre, forward, [-10, 10]

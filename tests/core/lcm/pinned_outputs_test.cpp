@@ -229,21 +229,34 @@ std::uint64_t fnv1a(const std::string& s) {
   return h;
 }
 
-// Runs every scene with the default params, the recommender tests' nominal ones and the ranges
+// The defaults these outputs were recorded with: session 6 turned on the IDM ego, the leader check for
+// every manoeuvre, rss_passed_accel and lane_entry_time by default; the pinned sets keep the earlier
+// values so the golden table still pins the code (each rule has tests of its own).
+LcmParams recorded_defaults() {
+  LcmParams p;
+  p.rss_ego_idm = false;
+  p.rss_leader_may_change = false;
+  p.rss_leader_change_above = 0.0;
+  p.rss_passed_accel = 0.0;
+  p.lane_entry_time = 0.0;
+  return p;
+}
+
+// Runs every scene with the recorded default params, the recommender tests' nominal ones and the ranges
 // surround-eval-lcm uses, and returns the fingerprint of every frame.
 std::vector<Fingerprint> run_all() {
   std::vector<Fingerprint> out;
-  LcmParams nominal;
+  LcmParams nominal = recorded_defaults();
   nominal.observed_range_ahead = 1000.0;
   nominal.observed_range_behind = 1000.0;
   nominal.rss_other_accel = 0.0;
   nominal.rss_ego_change_accel = 0.0;
   nominal.rss_ego_return_decel = 0.0;
   nominal.rss_follower_may_pass = false;
-  LcmParams long_range;  // as surround-eval-lcm runs it
+  LcmParams long_range = recorded_defaults();  // as surround-eval-lcm runs it
   long_range.observed_range_ahead = 240.0;
   long_range.observed_range_behind = 240.0;
-  for (const LcmParams& params : {LcmParams{}, nominal, long_range}) {
+  for (const LcmParams& params : {recorded_defaults(), nominal, long_range}) {
     for (const std::vector<Frame>& scene : scenes()) {
       auto map = dpdm::DrivabilityMap::create(dpdm::DpdmParams{});
       EXPECT_TRUE(map.ok());
@@ -300,7 +313,7 @@ TEST(PinnedOutputs, TheScenesHaveValidAndInvalidRecommendations) {
     for (const Frame& f : scene) {
       ASSERT_TRUE(map->update(t, f.lanes, f.objects, f.ego_speed, f.ego_yaw_rate).ok());
       t += kStep;
-      LcmParams long_range;
+      LcmParams long_range = recorded_defaults();
       long_range.observed_range_ahead = 240.0;
       long_range.observed_range_behind = 240.0;
       for (const SidePlan& sp : plan_maneuvers(*map, f.ego_speed, long_range, f.context)) {

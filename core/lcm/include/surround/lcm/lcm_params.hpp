@@ -48,8 +48,11 @@ struct LcmParams {
   double rss_follower_pass_below = 0.0;  // [m/s^2] ... for manoeuvres with an acceleration below this
   // A manoeuvre that speeds the ego up (acceleration above rss_leader_change_above) is checked
   // against the ego lane's leader too, as if in the target lane (it may change lanes meanwhile).
-  bool rss_leader_may_change = false;
-  double rss_leader_change_above = 0.0;  // [m/s^2]
+  // On by default since session 6 with rss_leader_change_above -10 (every manoeuvre), rss_ego_idm,
+  // rss_passed_accel 2 and lane_entry_time 6: on every seed set measured, more recommendations and
+  // fewer unsafe ones than the session-5 default (docs/lcm_eval.md, "Session 6").
+  bool rss_leader_may_change = true;
+  double rss_leader_change_above = -10.0;  // [m/s^2]
   // The nearest vehicles ahead and behind in the lane beyond the target lane are checked too, as if
   // in the target lane (they may change into it from the other side during the manoeuvre: the
   // simulator's drivers do so without a lateral precursor, docs/lcm_eval.md).
@@ -57,7 +60,7 @@ struct LcmParams {
   // [m/s^2] a target-lane vehicle the ego passes while preparing (ahead now, behind when the change
   // starts) is assumed to speed up at this, not rss_other_accel (a stopped or slow car may drive
   // off: the simulator's stop-and-go slowdowns end). 0 = off (rss_other_accel).
-  double rss_passed_accel = 0.0;
+  double rss_passed_accel = 2.0;
   // [m/s] speeding up during the change, the ego stays below its speed before or after the
   // preparation (the higher) plus this. The default, 50, leaves it uncapped: 2 m/s made every
   // held-out free-flow recommendation of surround-eval-lcm unsafe (docs/lcm_eval.md).
@@ -68,7 +71,7 @@ struct LcmParams {
   // manoeuvre) behind the nearest vehicle ahead in the target lane and, checking a follower, in the
   // ego lane; its acceleration is assumed off the IDM's by rss_ego_model_error toward the vehicle
   // checked (the driver's parameters are not known exactly).
-  bool rss_ego_idm = false;
+  bool rss_ego_idm = true;
   double rss_ego_model_error = 0.3;       // [m/s^2]
   double ego_idm_max_accel = 1.4;         // a [m/s^2]
   double ego_idm_comfortable_decel = 2.0; // b [m/s^2]
@@ -87,7 +90,7 @@ struct LcmParams {
   // side, at its lateral speed toward a neighbouring lane (relative to the lane's direction, at
   // least lane_entry_time_min_speed), reaches that lane's edge within lane_entry_time counts in
   // that lane too (time-to-line-crossing within the manoeuvre). 0 = off: the two rules above only.
-  double lane_entry_time = 0.0;           // [s]
+  double lane_entry_time = 6.0;           // [s]
   double lane_entry_time_min_speed = 0.1; // [m/s] below this the lateral speed is taken as noise
 
   // The ego vehicle.
