@@ -248,7 +248,10 @@ class PipelineImpl final : public Pipeline {
   void set_lane_tracker(std::unique_ptr<lane::LaneTracker> t) { shared_->lanes = std::move(t); }
   void set_map(dpdm::DrivabilityMap map) { shared_->map = std::move(map); }
   void set_detector(std::unique_ptr<detect::VehicleDetector> d) { shared_->detector = std::move(d); }
-  void set_image_tracker(std::unique_ptr<track::ImageTracker> t) { shared_->image_tracker = std::move(t); }
+  void set_image_tracker(std::unique_ptr<track::ImageTracker> t, bool wants_image_size = false) {
+    shared_->image_tracker = std::move(t);
+    shared_->image_tracker_wants_image_size = wants_image_size;
+  }
   void set_fusion(std::unique_ptr<fusion::VehicleFusion> f) { shared_->fusion = std::move(f); }
 
  private:
@@ -287,7 +290,8 @@ Result<std::unique_ptr<Pipeline>> Pipeline::create(const PipelineParams& params,
     if (params.enable_image_tracking) {
       auto image_tracker = track::create_image_tracker(params.image_tracker);
       if (!image_tracker.ok()) return image_tracker.status().with_context("pipeline.image_tracker");
-      p->set_image_tracker(std::move(image_tracker).value());
+      const bool sized = params.image_tracker.image_width_px > 0 || params.image_tracker.image_height_px > 0;
+      p->set_image_tracker(std::move(image_tracker).value(), /*wants_image_size=*/!sized);
       auto fusion = fusion::VehicleFusion::create(params.fusion);
       if (!fusion.ok()) return fusion.status();  // the message names fusion.<key>
       p->set_fusion(std::move(fusion).value());

@@ -153,6 +153,15 @@ class ImageTrackingStage final : public Stage {
     const TimestampNs t = context.input->timestamp_ns;
     // The tracker wants strictly increasing times; a repeated timestamp is the same instant.
     if (shared_->last_image_track_ns && t <= *shared_->last_image_track_ns) return Status::ok_status();
+    if (shared_->image_tracker_wants_image_size && !shared_->last_image_track_ns && !context.image.empty()) {
+      track::ImageTrackerParams sized = shared_->params.image_tracker;
+      sized.image_width_px = context.image.cols;
+      sized.image_height_px = context.image.rows;
+      auto rebuilt = track::create_image_tracker(sized);
+      if (!rebuilt.ok()) return rebuilt.status().with_context("image tracker with the frame's size");
+      shared_->image_tracker = std::move(rebuilt).value();
+      shared_->image_tracker_wants_image_size = false;
+    }
     auto tracks = shared_->image_tracker->update(context.result.detections, ns_to_seconds(t));
     if (!tracks.ok()) return tracks.status();
     shared_->last_image_track_ns = t;

@@ -30,6 +30,10 @@ struct SharedState {
   std::unique_ptr<detect::VehicleDetector> detector;  // null when detection is disabled
   std::optional<double> horizon_row_px;      // [px] from the lane tracker's last vanishing point
   std::unique_ptr<track::ImageTracker> image_tracker;  // null when image tracking is disabled
+  // The pipeline built image_tracker from params.image_tracker without an image size: the image
+  // tracking stage rebuilds it with the first decoded frame's size before its first update (the
+  // tracker clips boxes moved by part observations to the image and exempts boxes at its border).
+  bool image_tracker_wants_image_size = false;
   std::optional<TimestampNs> last_image_track_ns;      // [ns] the image tracker's last update
   std::vector<track::ImageTrack> image_tracks;         // every live image track of that update
   int lane_change = 0;  // this frame's LaneFrameOutput::lane_change (-1 ego entered the left lane, +1 right)

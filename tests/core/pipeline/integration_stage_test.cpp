@@ -200,5 +200,43 @@ TEST(LaneStage, HandsThePredictedVehicleBoxesToTheLaneTracker) {
   EXPECT_TRUE(stage->process(context).ok());
 }
 
+// The pipeline builds its image tracker before it has seen a frame; the image tracking stage gives it the
+// first frame's size, so a track kept alive by a part of its vehicle is clipped at the image edge.
+TEST(ImageTrackingStage, GivesTheTrackerTheFramesSizeSoPartFollowedBoxesStayInTheImage) {
+  auto run = [](bool wants_size) {
+    auto shared = std::make_shared<SharedState>(PipelineParams{}, std::nullopt);
+    shared->image_tracker = std::move(track::create_image_tracker(shared->params.image_tracker)).value();
+    shared->image_tracker_wants_image_size = wants_size;
+    auto stage = make_image_tracking_stage(shared);
+    FrameInput input;
+    FrameContext context;
+    context.input = &input;
+    context.image = cv::Mat(480, 704, CV_8UC3, cv::Scalar::all(0));
+    context.result.detections_valid = true;
+    std::vector<track::ImageTrack> last;
+    for (int k = 0; k < 8; ++k) {
+      input.timestamp_ns = seconds_to_ns(0.04 * k);
+      ImageDetection d;
+      d.score = 0.9;
+      if (k < 4) {  // the whole vehicle, 120 x 80 px, right edge at 680
+        d.left_px = 560, d.top_px = 200, d.width_px = 120, d.height_px = 80;
+      } else {      // then only a part of it, moving right 20 px a frame
+        d.left_px = 600 + 20 * (k - 4), d.top_px = 230, d.width_px = 40, d.height_px = 30;
+      }
+      context.result.detections = {d};
+      EXPECT_TRUE(stage->process(context).ok());
+      last = shared->image_tracks;
+    }
+    return last;
+  };
+  ASSERT_TRUE(PipelineParams{}.image_tracker.part_observations) << "the test needs part observations on";
+  const auto sized = run(true), unsized = run(false);
+  ASSERT_EQ(sized.size(), 1u);
+  ASSERT_EQ(unsized.size(), 1u);
+  EXPECT_TRUE(sized[0].confirmed);
+  EXPECT_LE(sized[0].left_px + sized[0].width_px, 704.0 + 1e-9) << "the box leaves the 704 px image";
+  EXPECT_GT(unsized[0].left_px + unsized[0].width_px, 704.0) << "without a size nothing is clipped (the test's contrast)";
+}
+
 }  // namespace
 }  // namespace surround::pipeline
