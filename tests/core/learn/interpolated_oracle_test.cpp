@@ -11,6 +11,7 @@
 
 #include "surround/learn/active_learning.hpp"
 #include "surround/learn/oracle.hpp"
+#include "distinct_times.hpp"
 #include "support/detections.hpp"
 
 namespace surround::learn {
@@ -40,15 +41,7 @@ detect::Annotations clip_annotations() {
   return a;
 }
 
-AnnotationTimeModel distinct_times() {
-  AnnotationTimeModel m;
-  m.click = 2.0;
-  m.draw_box = 7.0;
-  m.frame_look = 1.0;
-  m.crop_decision = 3.0;
-  m.mark_crop = 0.5;
-  return m;
-}
+using test_support::distinct_times;
 
 GroundTruthOracle clip_oracle() {
   GroundTruthOracle oracle(distinct_times());

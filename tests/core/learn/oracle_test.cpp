@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "distinct_times.hpp"
 #include "support/detections.hpp"
 
 namespace surround::learn {
@@ -20,15 +21,7 @@ ImageDetection det(double left, double top, double width, double height, double 
   return test_support::detection_box(left, top, width, height, score);
 }
 
-AnnotationTimeModel distinct_times() {
-  AnnotationTimeModel m;  // distinct values so each term of the charge is visible
-  m.click = 2.0;
-  m.draw_box = 7.0;
-  m.frame_look = 1.0;
-  m.crop_decision = 3.0;
-  m.mark_crop = 0.5;
-  return m;
-}
+using test_support::distinct_times;
 
 TEST(GroundTruthOracle, ReviewFrameMarksDetectionsAndChargesLookClicksAndBoxes) {
   GroundTruthOracle oracle(distinct_times());
