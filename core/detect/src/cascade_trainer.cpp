@@ -267,12 +267,7 @@ Status check_params(const fs::path& file, const CascadeTrainerParams& p, std::si
 
 }  // namespace
 
-Status validate(const CascadeTrainerParams& params) {
-  CascadeTrainerParams p = params;
-  auto c = ParamCheck::validating("cascade_trainer");
-  visit(p, c);
-  return c.status();
-}
+Status validate(const CascadeTrainerParams& params) { return validate_with_visit(params, "cascade_trainer", visit); }
 
 double acceptance_rate(const CascadeEvaluator& evaluator, const std::vector<cv::Mat>& windows) {
   if (windows.empty()) return 0.0;

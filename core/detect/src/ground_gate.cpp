@@ -29,19 +29,10 @@ void visit(GroundGateParams& p, ParamCheck& c) {
 
 }  // namespace
 
-Status validate(const GroundGateParams& params) {
-  GroundGateParams copy = params;
-  ParamCheck c = ParamCheck::validating("ground_gate");
-  visit(copy, c);
-  return c.status();
-}
+Status validate(const GroundGateParams& params) { return validate_with_visit(params, "ground_gate", visit); }
 
 Result<GroundGateParams> load_ground_gate_params(ConfigReader section) {
-  GroundGateParams p;
-  ParamCheck c = ParamCheck::reading(section);
-  visit(p, c);
-  SURROUND_RETURN_IF_ERROR(section.status());
-  return p;
+  return load_with_visit<GroundGateParams>(section, visit);
 }
 
 bool passes_ground_gate(const ImageDetection& d, const GroundGateParams& p, int image_width_px) {

@@ -55,19 +55,8 @@ void visit(FusionParams& p, ParamCheck& c) {
 
 }  // namespace
 
-Status validate(const FusionParams& params) {
-  FusionParams copy = params;
-  ParamCheck c = ParamCheck::validating("fusion");
-  visit(copy, c);
-  return c.status();
-}
+Status validate(const FusionParams& params) { return validate_with_visit(params, "fusion", visit); }
 
-Result<FusionParams> load_fusion_params(ConfigReader section) {
-  FusionParams p;
-  ParamCheck c = ParamCheck::reading(section);
-  visit(p, c);
-  SURROUND_RETURN_IF_ERROR(section.status());
-  return p;
-}
+Result<FusionParams> load_fusion_params(ConfigReader section) { return load_with_visit<FusionParams>(section, visit); }
 
 }  // namespace surround::fusion
