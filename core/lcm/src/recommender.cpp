@@ -148,7 +148,11 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
       // Ahead or behind as the change starts (as keeps_rss_distance decides it).
       const bool ahead_at_start = v.offset + std::max(v.speed, 0.0) * time - prep_travel >= 0.0;
       const EgoDriver* driver = p.rss_ego_idm ? (ahead_at_start ? &leader_check : &follower_check) : nullptr;
-      if (v.offset >= 0.0 && !ahead_at_start && p.rss_passed_accel > p.rss_other_accel) {
+      // Alongside or ahead now (its front beyond the ego's rear), behind as the change starts: passed
+      // while preparing. A slow car beside the ego is passed just like one ahead (urban seed 412 of
+      // surround-eval-lcm: a car 0.03 m behind the ego's centre at 4.7 m/s, accelerating).
+      const bool alongside_or_ahead = v.offset + 0.5 * (v.length + p.ego_length) > 0.0;
+      if (alongside_or_ahead && !ahead_at_start && p.rss_passed_accel > p.rss_other_accel) {
         // Passed while preparing: it may speed up harder (and then not be passed at all).
         LcmParams passed = p;
         passed.rss_other_accel = p.rss_passed_accel;

@@ -533,6 +533,28 @@ TEST(Recommender, ACarPassedWhilePreparingMayDriveOffWithRssPassedAccel) {
   EXPECT_EQ(constant[1].best.cost, drive_off[1].best.cost);
 }
 
+TEST(Recommender, ACarAlongsideLeftBehindWhilePreparingMayDriveOffToo) {
+  // A slow car beside the ego (its centre 0.5 m behind the ego's) in the left lane, the ego at 13.6 m/s:
+  // the manoeuvres that leave it behind before changing in front of it are "passed while preparing"
+  // like those that pass a car ahead, so rss_passed_accel removes some of them.
+  Scene scene;
+  scene.ego_speed = 13.6;
+  LcmParams p = nominal();
+  scene.objects = {make_car(1, -3.7, p.ego_centre_z - 0.5, 4.7)};
+  const dpdm::DrivabilityMap map = settled_map(scene);
+  const auto constant = plan_maneuvers(map, 13.6, p);
+  p.rss_passed_accel = 2.0;
+  const auto drive_off = plan_maneuvers(map, 13.6, p);
+  int blocked = 0;
+  for (std::size_t j = 1; j < constant[0].forward.cells[1].size(); ++j) {
+    const bool before = constant[0].forward.cells[1][j].feasible;
+    const bool after = drive_off[0].forward.cells[1][j].feasible;
+    EXPECT_TRUE(before || !after) << "cell " << j;  // only ever stricter
+    blocked += before && !after;
+  }
+  EXPECT_GT(blocked, 0) << describe(constant[0].forward) << describe(drive_off[0].forward);
+}
+
 TEST(Recommender, TheLaneBeyondTheTargetIsCheckedWhenItsVehiclesMayEnterIt) {
   // A car two lanes right, 40 m behind at the ego's 20 m/s, driving straight: not a right-lane
   // vehicle, unless the rule says the lane beyond may change into the target lane (RSS ~60 m).
