@@ -486,6 +486,19 @@ TEST(Recommender, AnEgoLaneFollowerDriftingTowardTheTargetLaneIsCheckedThere) {
   EXPECT_TRUE(drifting[1].forward.cells[1][0].feasible) << describe(drifting[1].forward);  // away from the right
 }
 
+// Left forward cells of the first row beyond the ego's that `before` finds feasible and `after` does not;
+// every cell `after` finds feasible must be feasible in `before` too (the change only ever removes cells).
+int cells_made_infeasible(const std::array<SidePlan, 2>& before, const std::array<SidePlan, 2>& after) {
+  int blocked = 0;
+  for (std::size_t j = 1; j < before[0].forward.cells[1].size(); ++j) {
+    const bool was = before[0].forward.cells[1][j].feasible;
+    const bool is = after[0].forward.cells[1][j].feasible;
+    EXPECT_TRUE(was || !is) << "cell " << j;
+    blocked += was && !is;
+  }
+  return blocked;
+}
+
 TEST(Recommender, ACarPassedWhilePreparingNoLongerShieldsTheOnesBeyondIt) {
   // Left lane: a slower car alongside (19 m/s) and one 150 m ahead (21.6 m/s); the ego at 24 m/s.
   // Accelerating to a cell ahead, the ego passes the near car before changing, and the far one is
@@ -498,14 +511,8 @@ TEST(Recommender, ACarPassedWhilePreparingNoLongerShieldsTheOnesBeyondIt) {
   const auto near_only = plan_maneuvers(settled_map(scene), 24.0, p);
   scene.objects.push_back(make_car(2, -3.7, p.ego_centre_z + 150.0, 21.6));
   const auto both = plan_maneuvers(settled_map(scene), 24.0, p);
-  int blocked = 0;
-  for (std::size_t j = 1; j < both[0].forward.cells[1].size(); ++j) {
-    const bool without = near_only[0].forward.cells[1][j].feasible;
-    const bool with = both[0].forward.cells[1][j].feasible;
-    EXPECT_TRUE(without || !with) << "cell " << j;  // a car more can only remove feasible cells
-    blocked += without && !with;
-  }
-  EXPECT_GT(blocked, 0) << describe(near_only[0].forward) << describe(both[0].forward);
+  // A car more can only remove feasible cells.
+  EXPECT_GT(cells_made_infeasible(near_only, both), 0) << describe(near_only[0].forward) << describe(both[0].forward);
 }
 
 TEST(Recommender, ACarPassedWhilePreparingMayDriveOffWithRssPassedAccel) {
@@ -520,14 +527,8 @@ TEST(Recommender, ACarPassedWhilePreparingMayDriveOffWithRssPassedAccel) {
   const auto constant = plan_maneuvers(map, 9.0, p);
   p.rss_passed_accel = 2.0;
   const auto drive_off = plan_maneuvers(map, 9.0, p);
-  int blocked = 0;
-  for (std::size_t j = 1; j < constant[0].forward.cells[1].size(); ++j) {
-    const bool before = constant[0].forward.cells[1][j].feasible;
-    const bool after = drive_off[0].forward.cells[1][j].feasible;
-    EXPECT_TRUE(before || !after) << "cell " << j;  // only ever stricter
-    blocked += before && !after;
-  }
-  EXPECT_GT(blocked, 0) << describe(constant[0].forward) << describe(drive_off[0].forward);
+  EXPECT_GT(cells_made_infeasible(constant, drive_off), 0) << describe(constant[0].forward)
+                                                           << describe(drive_off[0].forward);
   // The right side, with nothing in it, does not change.
   EXPECT_EQ(constant[1].best.valid, drive_off[1].best.valid);
   EXPECT_EQ(constant[1].best.cost, drive_off[1].best.cost);
@@ -545,14 +546,8 @@ TEST(Recommender, ACarAlongsideLeftBehindWhilePreparingMayDriveOffToo) {
   const auto constant = plan_maneuvers(map, 13.6, p);
   p.rss_passed_accel = 2.0;
   const auto drive_off = plan_maneuvers(map, 13.6, p);
-  int blocked = 0;
-  for (std::size_t j = 1; j < constant[0].forward.cells[1].size(); ++j) {
-    const bool before = constant[0].forward.cells[1][j].feasible;
-    const bool after = drive_off[0].forward.cells[1][j].feasible;
-    EXPECT_TRUE(before || !after) << "cell " << j;  // only ever stricter
-    blocked += before && !after;
-  }
-  EXPECT_GT(blocked, 0) << describe(constant[0].forward) << describe(drive_off[0].forward);
+  EXPECT_GT(cells_made_infeasible(constant, drive_off), 0) << describe(constant[0].forward)
+                                                           << describe(drive_off[0].forward);
 }
 
 TEST(Recommender, TheLaneBeyondTheTargetIsCheckedWhenItsVehiclesMayEnterIt) {
