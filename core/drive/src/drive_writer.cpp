@@ -137,15 +137,11 @@ class DirectoryDriveWriter final : public DriveWriter {
                                  "or one video, not both");
     }
     const fs::path source(source_path);
-    std::string extension = source.extension().string();
-    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (extension != ".mp4" && extension != ".avi") {
-      return invalid_argument("set_video: '" + source_path + "' must end in .mp4 or .avi (the drive format's two "
-                              "video names); re-encode or rename it");
-    }
+    auto name = drive_video_name(source_path);
+    if (!name.ok()) return invalid_argument("set_video: " + name.status().message());
     std::error_code ec;
     if (!fs::is_regular_file(source, ec)) return not_found("set_video: '" + source_path + "' is not a readable file");
-    const fs::path target = dir_ / "camera" / ("video" + extension);
+    const fs::path target = dir_ / "camera" / *name;
     if (link) {
       const fs::path absolute = fs::absolute(source, ec);
       if (!ec) fs::create_symlink(absolute, target, ec);
@@ -231,6 +227,16 @@ class DirectoryDriveWriter final : public DriveWriter {
 };
 
 }  // namespace
+
+Result<std::string> drive_video_name(const std::string& source_path) {
+  std::string extension = fs::path(source_path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension != ".mp4" && extension != ".avi") {
+    return invalid_argument("'" + source_path + "' must end in .mp4 or .avi (the drive format's two video names); "
+                            "re-encode or rename it");
+  }
+  return "video" + extension;
+}
 
 Result<std::unique_ptr<DriveWriter>> DriveWriter::create(const std::string& directory, const DriveInfo& info,
                                                          const std::optional<camera::PinholeCamera>& camera) {

@@ -1,6 +1,5 @@
 #include "surround/drive/video_import.hpp"
 
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 
@@ -17,12 +16,8 @@ constexpr double kMaxSpeed = 100.0;   // [m/s]
 Status validate(const VideoImportOptions& o) {
   if (o.video_path.empty()) return invalid_argument("video_path is empty");
   if (o.out_directory.empty()) return invalid_argument("out_directory is empty");
-  std::string extension = std::filesystem::path(o.video_path).extension().string();
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (extension != ".mp4" && extension != ".avi") {
-    return invalid_argument("video '" + o.video_path + "' must end in .mp4 or .avi (the drive format's two video names); "
-                            "re-encode or rename it");
-  }
+  // Checked before anything is written (set_video checks it again, after the drive exists).
+  if (auto name = drive_video_name(o.video_path); !name.ok()) return invalid_argument("video " + name.status().message());
   if (!std::isfinite(o.fps) || o.fps < 0.0 || o.fps > kMaxFps) {
     return invalid_argument("fps = " + std::to_string(o.fps) + " is out of range: allowed (0, 1000], or 0 for the video's own rate");
   }

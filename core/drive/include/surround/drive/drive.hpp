@@ -116,6 +116,11 @@ class CameraImageReader {
   std::unique_ptr<Video> video_;
 };
 
+// The name a video takes in a drive's camera/ folder: "video.mp4" or "video.avi" by the extension of
+// source_path (case-insensitive). Any other extension: INVALID_ARGUMENT, "'<source_path>' must end in
+// .mp4 or .avi ...".
+Result<std::string> drive_video_name(const std::string& source_path);
+
 // Writes a drive incrementally (a long drive never sits in memory whole): each add_* appends one
 // line to its open file, images are encoded at once. Refuses a directory that already holds a
 // drive.json, non-finite values and timestamps that go backwards within a stream, so everything
