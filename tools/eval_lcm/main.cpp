@@ -34,6 +34,9 @@ constexpr const char* kUsage =
     "  --lcm-safe-time-gap SEC       recommender's t_s (LcmParams::safe_time_gap), default 1\n"
     "  --lcm-min-gap M               recommender's min_gap [m], default 2\n"
     "  --lcm-ttc-threshold SEC       recommender's tau [s], default 5\n"
+    "  --explain-misses              attribute every missed opportunity to the recommender's checks (each\n"
+    "                                left out in turn, then in pairs) on the tracked map and on a map of the\n"
+    "                                ground-truth vehicles: JSON \"miss_attribution\" per class\n"
     "  --help\n";
 
 int fail(const std::string& m) {
@@ -49,7 +52,8 @@ int main(int argc, char** argv) {
   auto args = cli::Args::parse(argc, argv,
                                {{"scenarios"}, {"seed"}, {"out"}, {"histogram"}, {"duration-per-scenario"},
                                 {"threads"}, {"classes"}, {"density-scale"}, {"long-range-radar"}, {"lcm-config"},
-                                {"lcm-safe-time-gap"}, {"lcm-min-gap"}, {"lcm-ttc-threshold"}, {"judge-lanes"}, {"help", false}});
+                                {"lcm-safe-time-gap"}, {"lcm-min-gap"}, {"lcm-ttc-threshold"}, {"judge-lanes"}, {"explain-misses", false},
+                                {"help", false}});
   if (!args.ok()) return fail(args.status().message());
   if (args->has("help")) {
     std::cout << kUsage;
@@ -95,6 +99,7 @@ int main(int argc, char** argv) {
     }
   }
   if (*radar != 0 && *radar < 20) return fail("--long-range-radar must be 0 (none) or a range in [20, 500] m");
+  params.explain_misses = args->has("explain-misses");
   params.duration = *duration;
   params.threads = static_cast<int>(*threads);
   params.density_scale = *density;

@@ -30,6 +30,8 @@ struct DirectionInput {
   int target_lane_index = 0;  // -1 left, +1 right
   int direction = 1;          // +1 forward, -1 rearward
   double ego_speed = 0.0;     // [m/s]
+  std::uint32_t disabled = 0;  // Check bits left out (explain_invalid)
+  bool off(Check check) const { return (disabled & check) != 0; }
 };
 
 // Algorithm 2's loop body for cell (i, j): spatial + distance + dynamics cost.
@@ -44,10 +46,15 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
   if (!c.available) return c;
   if (!in_target_lane && j == 0) return c;  // the ego's own cell: where it is, no cost
 
-  double probability = map.cell(row, lane).probability_drivable;
+  const dpdm::MapCell& cell = map.cell(row, lane);
+  double probability = cell.probability_drivable;
   // After a wait the cell's occupants have moved on: its vehicles are judged by the predictions
   // below (Eq. 7.12, RSS), its legality by P(D | L).
-  if (wait > 0.0) probability = map.cell(row, lane).probability_given_lanes;
+  if (wait > 0.0) probability = cell.probability_given_lanes;
+  if (in_target_lane ? in.off(kCheckSpatialTarget) || (in.off(kCheckSpatialTargetLag) && !cell.occupied && cell.lane_passable)
+                     : in.off(kCheckSpatialEgo)) {
+    probability = 1.0;
+  }
   // A merge: the ego lane does not go on past its end.
   if (!in_target_lane && map.row_start_z(row + 1) > in.context->ego_lane_end) probability = 0.0;
   c.spatial = spatial_cost(probability, p.spatial_cost_gain);  // Eq. 7.9
@@ -58,7 +65,7 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
   c.preparation_time = j == 0 ? wait : p.preparation_time;
   c.preparation_acceleration = j == 0 ? 0.0 : distance_acceleration(distance, p.preparation_time);
   c.distance = distance_cost(c.preparation_acceleration, distance);
-  bool feasible = std::abs(c.preparation_acceleration) <= p.max_acceleration;
+  bool feasible = std::abs(c.preparation_acceleration) <= p.max_acceleration || in.off(kCheckPreparationLimit);
 
   // Eq. 7.12 against the vehicles of the cell's lane, at the moment the ego would reach the cell:
   // everything predicted at constant speed over the preparation time.
@@ -68,14 +75,14 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
   double up_time = 0.0, down_time = 0.0;            // [s]
   const std::vector<LaneVehicle>& vehicles = in_target_lane ? *in.target_lane : *in.ego_lane;
   for (const LaneVehicle& v : vehicles) {
-    if (!in_target_lane && feasible &&
+    if (!in_target_lane && feasible && !in.off(kCheckEgoLaneGap) &&
         !keeps_gap_while_preparing(v.offset, v.speed, v.length, in.ego_speed, c.preparation_acceleration,
                                    c.preparation_time, p)) {
       feasible = false;
     }
     const double offset_there = v.offset + (v.speed - in.ego_speed) * c.preparation_time - distance;
     const SafeDynamics s = safe_dynamics(offset_there, v.speed, v.length, speed_there, p);
-    if (!s.feasible) feasible = false;
+    if (!s.feasible && !in.off(kCheckSafeDynamics)) feasible = false;
     if (!s.pertinent) continue;
     dynamics += s.cost;
     if (s.acceleration > strongest_up) {
@@ -88,7 +95,7 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
     }
   }
   // A leader that asks for braking and a follower that asks for acceleration squeeze the gap shut.
-  if (strongest_up > 0.0 && strongest_down < 0.0) feasible = false;
+  if (strongest_up > 0.0 && strongest_down < 0.0 && !in.off(kCheckSafeDynamics)) feasible = false;
   c.safe_acceleration = strongest_up > 0.0 ? strongest_up : strongest_down;
   c.safe_time = strongest_up > 0.0 ? up_time : down_time;
   // RSS, for the manoeuvre this cell would recommend: a_j + a_safe for max(t_j, t_safe), then the change.
@@ -143,8 +150,8 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
         }
       }
     }
-    auto check = [&](const LaneVehicle& v) {
-      if (!feasible) return;
+    auto check = [&](const LaneVehicle& v, Check kind) {
+      if (!feasible || in.off(kind)) return;
       // Ahead or behind as the change starts (as keeps_rss_distance decides it).
       const bool ahead_at_start = v.offset + std::max(v.speed, 0.0) * time - prep_travel >= 0.0;
       const EgoDriver* driver = p.rss_ego_idm ? (ahead_at_start ? &leader_check : &follower_check) : nullptr;
@@ -152,7 +159,7 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
       // while preparing. A slow car beside the ego is passed just like one ahead (urban seed 412 of
       // surround-eval-lcm: a car 0.03 m behind the ego's centre at 4.7 m/s, accelerating).
       const bool alongside_or_ahead = v.offset + 0.5 * (v.length + p.ego_length) > 0.0;
-      if (alongside_or_ahead && !ahead_at_start && p.rss_passed_accel > p.rss_other_accel) {
+      if (alongside_or_ahead && !ahead_at_start && p.rss_passed_accel > p.rss_other_accel && !in.off(kCheckRssPassed)) {
         // Passed while preparing: it may speed up harder (and then not be passed at all).
         LcmParams passed = p;
         passed.rss_other_accel = p.rss_passed_accel;
@@ -169,7 +176,7 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
       const double at_start = offset_at_start(v);
       if (at_start >= 0.0 ? at_start <= nearest_ahead + p.lane_order_margin
                           : at_start >= nearest_behind - p.lane_order_margin) {
-        check(v);
+        check(v, at_start >= 0.0 ? kCheckRssTargetAhead : kCheckRssTargetBehind);
       }
     }
     // A manoeuvre that slows the ego invites its follower to pull out and pass, into the very
@@ -179,7 +186,7 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
       for (const LaneVehicle& v : *in.ego_lane) {
         if (v.offset < 0.0 && (!follower || v.offset > follower->offset)) follower = &v;
       }
-      if (follower) check(*follower);
+      if (follower) check(*follower, kCheckRssFollower);
     }
     // Likewise a manoeuvre that speeds the ego up toward its ego-lane leader, which may itself
     // change into the target lane meanwhile: the nearest ego-lane vehicle ahead is checked as if there.
@@ -188,7 +195,7 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
       for (const LaneVehicle& v : *in.ego_lane) {
         if (v.offset >= 0.0 && (!leader || v.offset < leader->offset)) leader = &v;
       }
-      if (leader) check(*leader);
+      if (leader) check(*leader, kCheckRssLeader);
     }
     // Vehicles of the lane beyond may change into the target lane from the other side: its nearest
     // ones ahead and behind are checked as if there.
@@ -202,12 +209,12 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
           behind = &v;
         }
       }
-      if (ahead) check(*ahead);
-      if (behind) check(*behind);
+      if (ahead) check(*ahead, kCheckRssBeyond);
+      if (behind) check(*behind, kCheckRssBeyond);
     }
     if (in.unseen) {
       for (const LaneVehicle& v : *in.unseen) {
-        if (v.offset >= 0.0 ? !std::isfinite(nearest_ahead) : !std::isfinite(nearest_behind)) check(v);
+        if (v.offset >= 0.0 ? !std::isfinite(nearest_ahead) : !std::isfinite(nearest_behind)) check(v, kCheckRssUnseen);
       }
     }
   }
@@ -285,7 +292,7 @@ ManeuverPlan plan_direction(const DirectionInput& in, bool side_usable, const Ce
   plan.timing = std::max(target.preparation_time, target.safe_time);
   plan.target_offset = in.direction * best;
   plan.target_row = in.map->ego_row() + plan.target_offset;
-  plan.valid = plan.cost <= p.max_valid_cost;
+  plan.valid = in.off(kCheckCostLimit) ? plan.cost < p.infeasible_cost : plan.cost <= p.max_valid_cost;
 
   plan.path = plan.path_to(best);
   return plan;
@@ -320,7 +327,13 @@ std::vector<PathCell> ManeuverPlan::path_to(int j) const {
 
 std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double ego_speed, const LcmParams& params,
                                        const ManeuverContext& context) {
+  return plan_maneuvers(map, ego_speed, params, context, 0u);
+}
+
+std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double ego_speed, const LcmParams& params,
+                                       const ManeuverContext& context, std::uint32_t disabled_checks) {
   std::array<SidePlan, 2> plans;
+  const bool entry_rules = (disabled_checks & kCheckLaneEntry) == 0;
   plans[0].side = Side::kLeft;
   plans[1].side = Side::kRight;
   const bool inputs_sane = std::isfinite(ego_speed) && ego_speed >= 0.0 && validate(params).ok();
@@ -337,6 +350,7 @@ std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double e
     if (o.lane == kLaneUnknown || o.lane < -m || o.lane > m) continue;
     const LaneVehicle vehicle{o.object.position.y() - params.ego_centre_z, o.object.velocity.y(), o.object.length};
     by_lane[o.lane + m].push_back(vehicle);
+    if (!entry_rules) continue;
     // A vehicle about to enter a neighbouring lane is already there for the recommender: its side
     // near that lane's edge, or its velocity relative to the lane's direction pointing to it.
     const double z = o.object.position.y();
@@ -379,6 +393,7 @@ std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double e
     in.ego_lane = m >= 0 ? &by_lane[m] : &kNone;
     in.target_lane = &kNone;
     in.ego_speed = ego_speed;
+    in.disabled = disabled_checks;
     for (int d = 0; d < 2; ++d) {
       in.direction = d == 0 ? 1 : -1;
       ego_lane_costs[d].resize(params.search_cells + 1);
@@ -390,11 +405,11 @@ std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double e
     const int target_lane = sp.side == Side::kLeft ? -1 : 1;
     sp.kind = context.merge_side && *context.merge_side == sp.side ? ManeuverKind::kMerge : ManeuverKind::kLaneChange;
     sp.lane_exists = m >= 1;
-    sp.crossing_allowed = sp.lane_exists && map.crossing_allowed(sp.side);
+    sp.crossing_allowed = sp.lane_exists && (map.crossing_allowed(sp.side) || (disabled_checks & kCheckCrossing) != 0);
     const double target_end = sp.side == Side::kLeft ? context.left_lane_end : context.right_lane_end;  // [m]
     const double needed = safe_speed * (params.preparation_time + params.rss_lane_change_duration) +
                           params.observed_range_ahead;  // [m] the lane must go on at least this far
-    const bool target_continues = !(target_end < needed);
+    const bool target_continues = !(target_end < needed) || (disabled_checks & kCheckLaneEnd) != 0;
     const bool usable = inputs_sane && sp.lane_exists && map.updated() && target_continues;
     DirectionInput in;
     in.map = &map;
@@ -406,6 +421,7 @@ std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double e
     in.beyond_lane = sp.lane_exists && std::abs(2 * target_lane) <= m ? &by_lane[2 * target_lane + m] : nullptr;
     in.unseen = &unseen;
     in.ego_speed = ego_speed;
+    in.disabled = disabled_checks;
     in.direction = 1;
     in.ego_lane_costs = &ego_lane_costs[0];
     // The cell beside the ego (j = 0, with its waits) does not depend on the direction.
@@ -423,6 +439,88 @@ std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double e
     sp.best = to_recommendation(better, sp.side, sp.kind, usable && sp.crossing_allowed);
   }
   return plans;
+}
+
+const char* check_name(Check check) {
+  switch (check) {
+    case kCheckSpatialTarget: return "spatial_target";
+    case kCheckSpatialTargetLag: return "spatial_target_lag";
+    case kCheckSpatialEgo: return "spatial_ego";
+    case kCheckPreparationLimit: return "preparation_limit";
+    case kCheckEgoLaneGap: return "ego_lane_gap";
+    case kCheckSafeDynamics: return "safe_dynamics";
+    case kCheckRssTargetAhead: return "rss_target_ahead";
+    case kCheckRssTargetBehind: return "rss_target_behind";
+    case kCheckRssPassed: return "rss_passed";
+    case kCheckLaneEntry: return "lane_entry";
+    case kCheckRssLeader: return "rss_leader";
+    case kCheckRssFollower: return "rss_follower";
+    case kCheckRssBeyond: return "rss_beyond";
+    case kCheckRssUnseen: return "rss_unseen";
+    case kCheckCostLimit: return "cost_limit";
+    case kCheckCrossing: return "crossing";
+    case kCheckLaneEnd: return "lane_end";
+  }
+  return "unknown";
+}
+
+InvalidExplanation explain_invalid(const dpdm::DrivabilityMap& map, double ego_speed, const LcmParams& params,
+                                   const ManeuverContext& context, Side side) {
+  InvalidExplanation e;
+  const int s = side == Side::kLeft ? 0 : 1;
+  auto valid_without = [&](std::uint32_t disabled) {
+    return plan_maneuvers(map, ego_speed, params, context, disabled)[s].best.valid;
+  };
+  if (valid_without(0u)) {
+    e.valid = true;
+    return e;
+  }
+  if (!(std::isfinite(ego_speed) && ego_speed >= 0.0) || !validate(params).ok()) {
+    e.structural = "bad_input";
+    return e;
+  }
+  if (!map.updated()) {
+    e.structural = "map_not_updated";
+    return e;
+  }
+  if (map.lanes_per_side() < 1) {
+    e.structural = "no_lane";
+    return e;
+  }
+  for (int i = 0; i < kCheckCount; ++i) {
+    if (valid_without(1u << i)) e.single |= 1u << i;
+  }
+  if (e.single != 0) return e;
+  for (int i = 0; i < kCheckCount; ++i) {
+    for (int j = i + 1; j < kCheckCount; ++j) {
+      const std::uint32_t pair = (1u << i) | (1u << j);
+      if (valid_without(pair)) e.pairs.push_back(pair);
+    }
+  }
+  e.needs_more = e.pairs.empty();
+  return e;
+}
+
+std::string explanation_key(const InvalidExplanation& e) {
+  if (e.valid) return "";
+  if (!e.structural.empty()) return e.structural;
+  auto names = [](std::uint32_t bits, const char* separator) {
+    std::string out;
+    for (int i = 0; i < kCheckCount; ++i) {
+      if ((bits & (1u << i)) == 0) continue;
+      if (!out.empty()) out += separator;
+      out += check_name(static_cast<Check>(1u << i));
+    }
+    return out;
+  };
+  if (e.single != 0) return names(e.single, "|");
+  if (e.needs_more) return "three_or_more";
+  std::string out;
+  for (std::uint32_t pair : e.pairs) {
+    if (!out.empty()) out += "|";
+    out += names(pair, "+");
+  }
+  return out;
 }
 
 std::vector<Recommendation> recommend(const dpdm::DrivabilityMap& map, double ego_speed, const LcmParams& params,

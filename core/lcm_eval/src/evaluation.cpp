@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -77,7 +78,56 @@ void DriveStats::add(const DriveStats& o) {
   map_errors += o.map_errors;
 }
 
+const std::vector<MissWhatIf>& miss_what_ifs() {
+  static const std::vector<MissWhatIf> kWhatIfs{
+      {"rss_other_accel_0", [](lcm::LcmParams& p) { p.rss_other_accel = 0.0; }},
+      {"rss_passed_accel_off", [](lcm::LcmParams& p) { p.rss_passed_accel = 0.0; }},
+      {"rss_ego_model_error_0", [](lcm::LcmParams& p) { p.rss_ego_model_error = 0.0; }},
+      {"no_drift", [](lcm::LcmParams& p) {
+         p.rss_other_accel = 0.0;
+         p.rss_passed_accel = 0.0;
+         p.rss_ego_model_error = 0.0;
+       }},
+      {"lane_change_4s", [](lcm::LcmParams& p) { p.rss_lane_change_duration = 4.0; }},
+      {"lane_order_margin_0", [](lcm::LcmParams& p) { p.lane_order_margin = 0.0; }},
+      {"search_cells_10", [](lcm::LcmParams& p) { p.search_cells = 10; }},
+      {"preparation_time_2.5", [](lcm::LcmParams& p) { p.preparation_time = 2.5; }},
+      {"max_wait_8s", [](lcm::LcmParams& p) { p.max_wait_time = 8.0; }},
+  };
+  return kWhatIfs;
+}
+
+void MissCounts::record(const lcm::InvalidExplanation& tracked, const lcm::InvalidExplanation& truth,
+                        const std::vector<std::string>& valid_if_names) {
+  ++missed;
+  for (const std::string& name : valid_if_names) ++valid_if[name];
+  ++by_key[lcm::explanation_key(tracked)];
+  for (int i = 0; i < lcm::kCheckCount; ++i) {
+    if (tracked.single & (1u << i)) ++by_single_check[i];
+  }
+  if (truth.valid) {
+    ++valid_with_truth_objects;
+  } else {
+    ++truth_by_key[lcm::explanation_key(truth)];
+  }
+}
+
+void MissCounts::add(const MissCounts& o) {
+  missed += o.missed;
+  for (const auto& [k, n] : o.by_key) by_key[k] += n;
+  for (int i = 0; i < lcm::kCheckCount; ++i) by_single_check[i] += o.by_single_check[i];
+  valid_with_truth_objects += o.valid_with_truth_objects;
+  for (const auto& [k, n] : o.truth_by_key) truth_by_key[k] += n;
+  for (const auto& [k, n] : o.valid_if) valid_if[k] += n;
+}
+
+void MissAttribution::add(const MissAttribution& o) {
+  missed.add(o.missed);
+  robust_missed.add(o.robust_missed);
+}
+
 void ClassResult::add(const ClassResult& o) {
+  misses.add(o.misses);
   drive.add(o.drive);
   lcm.add(o.lcm);
   mobil.add(o.mobil);
@@ -292,6 +342,10 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
   ego::EgoMotionEstimator ego;
   auto map = dpdm::DrivabilityMap::create(dpdm::DpdmParams{});
   if (!map.ok()) return map.status();
+  // explain_misses: the same map fed the ground-truth vehicles (perfect tracking and ego motion).
+  auto truth_map = dpdm::DrivabilityMap::create(dpdm::DpdmParams{});
+  if (!truth_map.ok()) return truth_map.status();
+  std::vector<TrackedObject> truth_objects;
 
   ClassResult result;
   result.name = preset_name;
@@ -321,9 +375,31 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
     const double speed = state ? state->speed : 0.0;
     const double yaw_rate = state ? state->yaw_rate : 0.0;
     const std::vector<TrackedObject> tracks = tracker.tracks_at(now, ego);
-    if (!map->update(now, sim::lane_boundaries(w), tracks, speed, yaw_rate).ok()) {
+    const std::vector<LaneBoundary> boundaries = sim::lane_boundaries(w);
+    if (!map->update(now, boundaries, tracks, speed, yaw_rate).ok()) {
       ++result.drive.map_errors;
       continue;
+    }
+    bool truth_map_ok = false;
+    if (params.explain_misses) {
+      truth_objects.clear();
+      // [m] what the sensors could see (beyond it the recommender assumes an unseen vehicle anyway)
+      const double truth_range = std::max(lcm_params.observed_range_ahead, lcm_params.observed_range_behind) +
+                                 params.long_range_radar_margin;
+      for (const sim::EgoFrameVehicle& v : w.vehicles_in_ego_frame(truth_range)) {
+        TrackedObject t;
+        t.track_id = static_cast<std::uint32_t>(v.id);
+        t.position = v.position;
+        t.velocity = v.velocity;
+        t.width = v.width;
+        t.length = v.length;
+        t.heading = v.heading;
+        t.object_class = v.object_class;
+        t.confirmed = true;
+        t.lane_index = v.lane_index;
+        truth_objects.push_back(t);
+      }
+      truth_map_ok = truth_map->update(now, boundaries, truth_objects, w.ego().speed, w.ego_motion.yaw_rate).ok();
     }
     lcm::ManeuverContext context;
     const sim::Vehicle& ego_vehicle = w.ego();
@@ -351,6 +427,41 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
       ++result.drive.skipped_steps;
       continue;
     }
+
+    std::array<std::optional<lcm::InvalidExplanation>, 2> explained;  // per side, on a miss
+    auto explain = [&](Side side) -> const lcm::InvalidExplanation& {
+      auto& e = explained[side == Side::kLeft ? 0 : 1];
+      if (!e) e = lcm::explain_invalid(*map, speed, lcm_params, context, side);
+      return *e;
+    };
+    std::array<std::optional<std::vector<std::string>>, 2> what_if;  // per side: the variants valid
+    auto valid_if = [&](Side side) -> const std::vector<std::string>& {
+      auto& names = what_if[side == Side::kLeft ? 0 : 1];
+      if (!names) {
+        names.emplace();
+        for (const MissWhatIf& v : miss_what_ifs()) {
+          lcm::LcmParams changed = lcm_params;
+          v.apply(changed);
+          for (const Recommendation& r : lcm::recommend(*map, speed, changed, context)) {
+            if (r.side == side && r.valid) names->push_back(v.name);
+          }
+        }
+      }
+      return *names;
+    };
+    std::array<std::optional<lcm::InvalidExplanation>, 2> explained_truth;
+    auto explain_truth = [&](Side side) -> const lcm::InvalidExplanation& {
+      auto& e = explained_truth[side == Side::kLeft ? 0 : 1];
+      if (!e) {
+        if (truth_map_ok) {
+          e = lcm::explain_invalid(*truth_map, w.ego().speed, lcm_params, context, side);
+        } else {
+          e = lcm::InvalidExplanation{};
+          e->structural = "truth_map_error";
+        }
+      }
+      return *e;
+    };
 
     OutcomeCache cache(sim, params.safety);
     const bool oracle_step = k % oracle_every == 0;
@@ -389,6 +500,7 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
         ++result.mobil.opportunities;
         ++result.time_gap.opportunities;
         if (!lcm_valid) ++result.lcm.missed;
+        if (!lcm_valid && params.explain_misses) result.misses.missed.record(explain(side), explain_truth(side), valid_if(side));
         if (!mobil_valid) ++result.mobil.missed;
         if (!gap_valid) ++result.time_gap.missed;
       }
@@ -397,6 +509,9 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
         ++result.mobil.robust_opportunities;
         ++result.time_gap.robust_opportunities;
         if (!lcm_valid) ++result.lcm.robust_missed;
+        if (!lcm_valid && params.explain_misses) {
+          result.misses.robust_missed.record(explain(side), explain_truth(side), valid_if(side));
+        }
         if (!mobil_valid) ++result.mobil.robust_missed;
         if (!gap_valid) ++result.time_gap.robust_missed;
       }

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -64,7 +65,39 @@ void system_json(std::ostringstream& o, const SystemStats& s, double band, const
     << in << "\"pct_constant\": " << num(pct(n - acc - dec, n));
 }
 
+void counts_json(std::ostringstream& o, const MissCounts& c, const std::string& in) {
+  auto keys = [&](const std::map<std::string, std::int64_t>& m) {
+    std::string out = "{";
+    bool first = true;
+    for (const auto& [k, n] : m) {
+      out += (first ? "" : ", ") + std::string("\"") + k + "\": " + std::to_string(n);
+      first = false;
+    }
+    return out + "}";
+  };
+  o << "{\n" << in << "  \"missed\": " << c.missed << ",\n" << in << "  \"by_key\": " << keys(c.by_key) << ",\n"
+    << in << "  \"by_single_check\": {";
+  for (int i = 0; i < lcm::kCheckCount; ++i) {
+    o << (i ? ", " : "") << "\"" << lcm::check_name(static_cast<lcm::Check>(1u << i)) << "\": " << c.by_single_check[i];
+  }
+  o << "},\n"
+    << in << "  \"valid_with_truth_objects\": " << c.valid_with_truth_objects << ",\n"
+    << in << "  \"truth_by_key\": " << keys(c.truth_by_key) << ",\n"
+    << in << "  \"valid_if\": " << keys(c.valid_if) << "\n"
+    << in << "}";
+}
+
 }  // namespace
+
+std::string miss_attribution_json(const MissAttribution& misses, const std::string& in) {
+  std::ostringstream o;
+  o << "{\n" << in << "  \"missed\": ";
+  counts_json(o, misses.missed, in + "  ");
+  o << ",\n" << in << "  \"robust_missed\": ";
+  counts_json(o, misses.robust_missed, in + "  ");
+  o << "\n" << in << "}";
+  return o.str();
+}
 
 std::string to_json(const std::vector<ClassResult>& classes, int scenarios, std::uint64_t seed, const EvalParams& p) {
   std::ostringstream o;
@@ -84,6 +117,7 @@ std::string to_json(const std::vector<ClassResult>& classes, int scenarios, std:
     o << "    \"" << c.name << "\": {\n";
     drive_json(o, c.drive, "      ");
     system_json(o, c.lcm, p.constant_band, "      ");
+    if (p.explain_misses) o << ",\n      \"miss_attribution\": " << miss_attribution_json(c.misses, "      ");
     o << ",\n      \"baselines\": {\n        \"mobil\": {\n";
     drive_json(o, c.drive, "          ");
     system_json(o, c.mobil, p.constant_band, "          ");

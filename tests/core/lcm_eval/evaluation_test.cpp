@@ -59,6 +59,72 @@ TEST(Evaluation, TheJudgeLaneRuleIsRecordedAndTheIndexRuleStillRuns) {
   EXPECT_NE(to_json(*result, 1, 5, params).find("\"judge_lanes\": \"index\""), std::string::npos);
 }
 
+// A hand-made pair of misses: one that the leader check alone (or the cost limit alone) explains
+// and that perfect tracking would not have missed, one that needs a pair of checks left out.
+TEST(MissAttribution, CountsEachMissUnderItsKeyItsSingleChecksAndTheTruthMap) {
+  lcm::InvalidExplanation leader;
+  leader.single = lcm::kCheckRssLeader | lcm::kCheckCostLimit;
+  lcm::InvalidExplanation truth_valid;
+  truth_valid.valid = true;
+  lcm::InvalidExplanation pair;
+  pair.pairs = {lcm::kCheckSpatialTarget | lcm::kCheckRssTargetAhead};
+  MissAttribution a;
+  a.missed.record(leader, truth_valid);
+  a.missed.record(pair, pair);
+  a.robust_missed.record(pair, pair);
+  MissAttribution total;
+  total.add(a);
+  total.add(a);
+  EXPECT_EQ(total.missed.missed, 4);
+  EXPECT_EQ(total.missed.by_key.at("rss_leader|cost_limit"), 2);
+  EXPECT_EQ(total.missed.by_key.at("spatial_target+rss_target_ahead"), 2);
+  EXPECT_EQ(total.missed.by_key.size(), 2u);
+  EXPECT_EQ(total.missed.by_single_check[9], 2);   // rss_leader is bit 9
+  EXPECT_EQ(total.missed.by_single_check[13], 2);  // cost_limit is bit 13
+  EXPECT_EQ(total.missed.by_single_check[6], 0);   // rss_target_ahead: only in a pair
+  EXPECT_EQ(total.missed.valid_with_truth_objects, 2);
+  EXPECT_EQ(total.missed.truth_by_key.at("spatial_target+rss_target_ahead"), 2);
+  EXPECT_EQ(total.robust_missed.missed, 2);
+  EXPECT_EQ(total.robust_missed.valid_with_truth_objects, 0);
+  const std::string json = miss_attribution_json(total, "");
+  for (const char* key : {"\"rss_leader|cost_limit\": 2", "\"rss_leader\": 2", "\"valid_with_truth_objects\": 2",
+                          "\"robust_missed\": {", "\"truth_by_key\": {\"spatial_target+rss_target_ahead\": 2}"}) {
+    EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
+  }
+}
+
+// On a seeded drive every miss gets exactly one key, the robust misses are a subset, and the other
+// figures are those of a run without the attribution.
+TEST(MissAttribution, EveryMissOfASeededDriveIsAttributedOnceAndNothingElseChanges) {
+  EvalParams params;
+  params.duration = 20.0;
+  params.threads = 1;
+  const EvalParams plain_params = params;
+  auto plain = run_classes({"urban"}, 1, 5, plain_params);
+  params.explain_misses = true;
+  auto explained = run_classes({"urban"}, 1, 5, params);
+  ASSERT_TRUE(plain.ok() && explained.ok());
+  const ClassResult& c = (*explained)[0];
+  ASSERT_GT(c.lcm.missed, 0) << "the drive must have misses for this test to say anything";
+  EXPECT_EQ(c.misses.missed.missed, c.lcm.missed);
+  EXPECT_EQ(c.misses.robust_missed.missed, c.lcm.robust_missed);
+  for (const MissCounts* m : {&c.misses.missed, &c.misses.robust_missed}) {
+    std::int64_t keyed = 0, truth_keyed = 0;
+    for (const auto& [key, n] : m->by_key) {
+      EXPECT_FALSE(key.empty());
+      keyed += n;
+    }
+    for (const auto& [key, n] : m->truth_by_key) truth_keyed += n;
+    EXPECT_EQ(keyed, m->missed);
+    EXPECT_EQ(truth_keyed + m->valid_with_truth_objects, m->missed);
+  }
+  EXPECT_EQ((*plain)[0].lcm.recommendations, c.lcm.recommendations);
+  EXPECT_EQ((*plain)[0].lcm.unsafe, c.lcm.unsafe);
+  EXPECT_EQ((*plain)[0].lcm.opportunities, c.lcm.opportunities);
+  EXPECT_EQ(to_json(*plain, 1, 5, plain_params).find("miss_attribution"), std::string::npos);
+  EXPECT_NE(to_json(*explained, 1, 5, params).find("\"miss_attribution\""), std::string::npos);
+}
+
 TEST(Evaluation, RejectsBadParams) {
   EvalParams params;
   params.oracle_accelerations = {3.0};

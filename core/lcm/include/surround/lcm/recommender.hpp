@@ -6,7 +6,9 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <limits>
+#include <string>
 #include <optional>
 #include <vector>
 
@@ -85,6 +87,59 @@ struct SidePlan {
 // A side is invalid while the boundary to cross is solid or undetected (Eq. 7.6), whatever the cost.
 std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double ego_speed, const LcmParams& params,
                                        const ManeuverContext& context = {});
+
+// The recommender's checks that can make a side invalid, as bit flags. plan_maneuvers can leave
+// any of them out (`disabled_checks`), which is how explain_invalid attributes an invalid side to
+// the checks that made it so (surround-eval-lcm --explain-misses). 0 = every check, the normal plan.
+enum Check : std::uint32_t {
+  kCheckSpatialTarget = 1u << 0,     // Eq. 7.9 on target-lane cells: P(D) taken as 1
+  kCheckSpatialTargetLag = 1u << 1,  // ... only where this update's evidence says free (not occupied,
+                                     //     lane passable): the Markov filter's memory (Eq. 7.8)
+  kCheckSpatialEgo = 1u << 2,        // Eq. 7.9 on ego-lane cells (the merge's lane end still counts)
+  kCheckPreparationLimit = 1u << 3,  // |a_j| of Eq. 7.10 <= max_acceleration
+  kCheckEgoLaneGap = 1u << 4,        // keeps_gap_while_preparing to the ego lane's vehicles
+  kCheckSafeDynamics = 1u << 5,      // Eq. 7.12's infeasibility (gap, headway, max_acceleration, squeeze)
+  kCheckRssTargetAhead = 1u << 6,    // RSS against the target lane's vehicles (tracked there by centre)
+                                     //     ahead of the ego when the change starts
+  kCheckRssPassed = 1u << 7,         // rss_passed_accel for the ones passed while preparing (off: rss_other_accel)
+  kCheckLaneEntry = 1u << 8,         // vehicles counted in a neighbouring lane by lane_entry_* (off: their own lane only)
+  kCheckRssLeader = 1u << 9,         // rss_leader_may_change
+  kCheckRssFollower = 1u << 10,      // rss_follower_may_pass
+  kCheckRssBeyond = 1u << 11,        // rss_beyond_lane_may_enter
+  kCheckRssUnseen = 1u << 12,        // the unseen vehicle at the sensors' reach
+  kCheckCostLimit = 1u << 13,        // max_valid_cost (off: valid unless an infeasible cell is on the path)
+  kCheckCrossing = 1u << 14,         // Eq. 7.6, the boundary is crossable now
+  kCheckLaneEnd = 1u << 15,          // the target lane goes on long enough (ManeuverContext::*_lane_end)
+  kCheckRssTargetBehind = 1u << 16,  // ... and behind it when the change starts (also the passed ones)
+};
+constexpr int kCheckCount = 17;
+// "spatial_target", "rss_leader", ...: the check's name in surround-eval-lcm's JSON.
+const char* check_name(Check check);
+
+std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double ego_speed, const LcmParams& params,
+                                       const ManeuverContext& context, std::uint32_t disabled_checks);
+
+// Why one side is invalid, by counterfactual: which checks, left out, make it valid.
+struct InvalidExplanation {
+  bool valid = false;           // the side is valid: nothing to explain
+  // Set when no check can be left out to help: "no_lane" (the map has no lane there),
+  // "map_not_updated", "bad_input" (ego speed or params).
+  std::string structural;
+  std::uint32_t single = 0;     // every check that alone, left out, makes the side valid
+  // When no single one does: every pair (bit pair) that does, in the order of the Check bits.
+  std::vector<std::uint32_t> pairs;
+  bool needs_more = false;      // no single check and no pair does
+};
+
+// Plans with every check, then (if `side` is invalid) once per check left out, then per pair.
+// Costs up to 1 + 17 + 136 plans: for diagnostics, not for the 10 Hz loop.
+InvalidExplanation explain_invalid(const dpdm::DrivabilityMap& map, double ego_speed, const LcmParams& params,
+                                   const ManeuverContext& context, Side side);
+
+// One key per explanation, partitioning invalid sides: the structural cause; else the names of the
+// single checks joined by '|' (e.g. "rss_leader" or "rss_leader|rss_target_ahead"); else the pairs
+// joined by '|', each "a+b"; else "three_or_more"; "" for a valid side.
+std::string explanation_key(const InvalidExplanation& explanation);
 
 // The best recommendation per side: {left, right}.
 std::vector<Recommendation> recommend(const dpdm::DrivabilityMap& map, double ego_speed, const LcmParams& params,

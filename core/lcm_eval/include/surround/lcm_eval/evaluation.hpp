@@ -4,12 +4,15 @@
 // manoeuvres to count the opportunities the system missed. The same for two baselines.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "surround/common/status.hpp"
 #include "surround/lcm/lcm_params.hpp"
+#include "surround/lcm/recommender.hpp"
 #include "surround/lcm_eval/baselines.hpp"
 #include "surround/lcm_eval/manoeuvre.hpp"
 
@@ -33,6 +36,10 @@ struct EvalParams {
   // 15-36 vehicles/km/lane, at which RSS-safe gaps almost never occur). See docs/lcm_eval.md.
   double density_scale = 0.35;
   double long_range_radar_margin = 10.0;  // [m]
+  // Attribute every missed (and robust-missed) opportunity to the recommender's checks
+  // (lcm::explain_invalid), on the tracked map and on a second map fed the ground-truth vehicles
+  // (perfect tracking). JSON "miss_attribution"; the other figures do not change.
+  bool explain_misses = false;
   SafetyParams safety;
   lcm::LcmParams lcm;
   MobilBaselineParams mobil;
@@ -68,6 +75,40 @@ struct SystemStats {
   void add(const SystemStats& other);
 };
 
+// Why the recommender missed opportunities (EvalParams::explain_misses), for one kind of
+// opportunity (the issue's, or the robust ones).
+struct MissCounts {
+  std::int64_t missed = 0;
+  // lcm::explanation_key on the tracked map -> count; the keys partition `missed`.
+  std::map<std::string, std::int64_t> by_key;
+  // [bit] missed ones that this check alone, left out, makes valid (one miss may count for several).
+  std::array<std::int64_t, lcm::kCheckCount> by_single_check{};
+  // Of `missed`: the recommender would have been valid on the map fed the ground-truth vehicles
+  // (tracking, not the model, made the side invalid).
+  std::int64_t valid_with_truth_objects = 0;
+  // explanation_key on the ground-truth map, for the misses still invalid there.
+  std::map<std::string, std::int64_t> truth_by_key;
+  // What-if: of `missed`, valid on the tracked map with one modelling assumption of LcmParams
+  // changed (name -> count; see miss_what_ifs()). Diagnostics, not candidate defaults.
+  std::map<std::string, std::int64_t> valid_if;
+  void record(const lcm::InvalidExplanation& tracked, const lcm::InvalidExplanation& truth,
+              const std::vector<std::string>& valid_if_names = {});
+  void add(const MissCounts& other);
+};
+
+// The what-if variants of MissCounts::valid_if: a name and the LcmParams it changes.
+struct MissWhatIf {
+  std::string name;
+  void (*apply)(lcm::LcmParams&);
+};
+const std::vector<MissWhatIf>& miss_what_ifs();
+
+struct MissAttribution {
+  MissCounts missed;         // the opportunities
+  MissCounts robust_missed;  // the robust ones
+  void add(const MissAttribution& other);
+};
+
 // The seed's Tables 7.2-7.5: the ego's drive over the segments (ground truth, decision steps).
 struct DriveStats {
   int segments = 0;
@@ -84,6 +125,7 @@ struct ClassResult {
   std::string name;  // preset: merge, free-flow, dense, urban
   DriveStats drive;
   SystemStats lcm, mobil, time_gap;
+  MissAttribution misses;  // EvalParams::explain_misses only
   void add(const ClassResult& other);
 };
 
@@ -93,6 +135,10 @@ Result<ClassResult> run_scenario(const std::string& preset, std::uint64_t seed, 
 // params.threads threads; the result does not depend on the thread count.
 Result<std::vector<ClassResult>> run_classes(const std::vector<std::string>& presets, int count, std::uint64_t seed,
                                              const EvalParams& params);
+
+// The "miss_attribution" JSON object of one class (no trailing comma or newline); `indent` prefixes
+// its inner lines.
+std::string miss_attribution_json(const MissAttribution& misses, const std::string& indent);
 
 // The JSON report (see docs/lcm_eval.md for the keys).
 std::string to_json(const std::vector<ClassResult>& classes, int scenarios, std::uint64_t seed,
