@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <sstream>
@@ -40,6 +42,12 @@ constexpr const char* kUsage =
     "  --size WxH          canvas size when there is no image\n"
     "  --width PX          lane width [px], default 30\n"
     "  --per-frame         also print each frame's counts and the best IoU of each truth ego lane\n"
+    "  --culane-report FILE.csv  also write one row per frame and ego side (truth or predicted ego lane):\n"
+    "                      matched or why not (no_prediction, wrong_side, extent, lateral_offset,\n"
+    "                      far_shape, wrong_marking; spurious: a predicted ego lane on a side without\n"
+    "                      truth), the IoUs and offsets behind it; prints the table of causes\n"
+    "  --culane-overlay DIR  also write DIR/<frame>.png: the image, truth ego lanes 30 px wide in green,\n"
+    "                      all truth lanes thin blue, predicted lanes red, the ego causes as text\n"
     "  Reports all lanes and the two ego boundaries (the lanes nearest the image centre at the\n"
     "  bottom row, on either side; chosen the same way in prediction and truth).\n"
     "TuSimple (accuracy, FP, FN; 20 px threshold, 85 % of points):\n"
@@ -68,7 +76,7 @@ int fail(const std::string& m) {
 }
 
 int eval_culane(const std::string& pred_dir, const std::string& gt_dir, int def_w, int def_h, int width_px,
-                bool per_frame) {
+                bool per_frame, const std::string& report_path, const std::string& overlay_dir) {
   std::error_code ec;
   if (!fs::is_directory(gt_dir, ec)) return fail("--culane-gt '" + gt_dir + "' is not a readable directory");
   if (!fs::is_directory(pred_dir, ec)) return fail("--culane-pred '" + pred_dir + "' is not a readable directory");
@@ -82,6 +90,19 @@ int eval_culane(const std::string& pred_dir, const std::string& gt_dir, int def_
   }
   if (gts.empty()) return fail("no *.lines.txt under '" + gt_dir + "'");
   std::sort(gts.begin(), gts.end());
+  std::ofstream csv;
+  if (!report_path.empty()) {
+    csv.open(report_path);
+    if (!csv) return fail("cannot write --culane-report '" + report_path + "'");
+    csv << "frame,side,has_truth,has_prediction,cause,iou,best_iou_any,pred_top_y,pred_bottom_y,truth_top_y,"
+              "truth_bottom_y,median_dx_px,near_dx_px,far_dx_px,iou_resampled,iou_shifted\n";
+  }
+  if (!overlay_dir.empty()) {
+    std::error_code e2;
+    fs::create_directories(overlay_dir, e2);
+    if (!fs::is_directory(overlay_dir)) return fail("cannot create --culane-overlay directory '" + overlay_dir + "'");
+  }
+  std::map<std::string, int> cause_count[2];
   lane::DetectionCounts all, ego;
   int missing = 0;
   for (const auto& g : gts) {
@@ -100,11 +121,12 @@ int eval_culane(const std::string& pred_dir, const std::string& gt_dir, int def_
     int w = def_w, h = def_h;
     std::string img = g.string();
     img = img.substr(0, img.size() - 10) + ".jpg";
+    cv::Mat colour;
     if (fs::exists(img)) {
-      const cv::Mat m = cv::imread(img, cv::IMREAD_GRAYSCALE);
-      if (!m.empty()) {
-        w = m.cols;
-        h = m.rows;
+      colour = cv::imread(img, cv::IMREAD_COLOR);
+      if (!colour.empty()) {
+        w = colour.cols;
+        h = colour.rows;
       }
     }
     const lane::DetectionCounts a = lane::culane_match(pred, *truth, w, h, width_px);
@@ -112,6 +134,42 @@ int eval_culane(const std::string& pred_dir, const std::string& gt_dir, int def_
     const lane::DetectionCounts e = lane::culane_match(pe, te, w, h, width_px);
     all += a;
     ego += e;
+    if (csv.is_open() || !overlay_dir.empty()) {
+      const auto diag = lane::diagnose_ego_lanes(pred, *truth, w, h, width_px);
+      std::string text;
+      for (const auto& d : diag) {
+        const char* cause = lane::ego_loss_cause_name(d.cause);
+        ++cause_count[d.side][cause];
+        text += std::string(d.side == 0 ? "L " : "R ") + cause + " " + cv::format("%.2f  ", d.iou);
+        if (!csv.is_open()) continue;
+        auto num = [](double v) { return std::isfinite(v) ? cv::format("%.3f", v) : std::string(); };
+        csv << rel.string() << ',' << (d.side == 0 ? "left" : "right") << ',' << d.has_truth << ','
+               << d.has_prediction << ',' << cause << ',' << num(d.iou) << ',' << num(d.best_iou_any) << ','
+               << num(d.pred_top_y) << ',' << num(d.pred_bottom_y) << ',' << num(d.truth_top_y) << ','
+               << num(d.truth_bottom_y) << ',' << num(d.median_dx) << ',' << num(d.near_dx) << ','
+               << num(d.far_dx) << ',' << num(d.iou_resampled) << ',' << num(d.iou_shifted) << '\n';
+      }
+      if (!overlay_dir.empty()) {
+        if (colour.empty()) colour = cv::Mat(h, w, CV_8UC3, cv::Scalar(0, 0, 0));
+        auto poly = [](const ImageLane& l) {
+          std::vector<cv::Point> pts;
+          for (const auto& q : l) pts.emplace_back(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y())));
+          return pts;
+        };
+        cv::Mat layer = colour.clone();
+        for (const auto& t : te) cv::polylines(layer, poly(t), false, cv::Scalar(0, 200, 0), width_px);
+        cv::addWeighted(layer, 0.4, colour, 0.6, 0.0, colour);
+        for (const auto& t : *truth) cv::polylines(colour, poly(t), false, cv::Scalar(255, 0, 0), 1);
+        for (const auto& q : pred) cv::polylines(colour, poly(q), false, cv::Scalar(0, 0, 255), 2);
+        cv::putText(colour, rel.string() + "  " + text, cv::Point(10, 30), cv::FONT_HERSHEY_SIMPLEX, 0.8,
+                    cv::Scalar(255, 255, 255), 2);
+        fs::path o = fs::path(overlay_dir) / rel;
+        o.replace_extension("");
+        o.replace_extension(".png");
+        fs::create_directories(o.parent_path(), ec);
+        if (!cv::imwrite(o.string(), colour)) return fail("cannot write overlay '" + o.string() + "'");
+      }
+    }
     if (per_frame) {
       // Each truth ego lane's best IoU with any predicted ego lane.
       std::printf("%s  all TP %d FP %d FN %d  ego TP %d FP %d FN %d  ego IoU", rel.string().c_str(), a.true_positives,
@@ -132,6 +190,15 @@ int eval_culane(const std::string& pred_dir, const std::string& gt_dir, int def_
               gts.size(), missing, width_px);
   report("all lanes", all);
   report("ego boundaries", ego);
+  if (!report_path.empty() || !overlay_dir.empty()) {
+    std::printf("ego lanes by cause (truth sides; spurious: predicted side without truth)\n");
+    std::printf("%-16s %6s %6s\n", "cause", "left", "right");
+    for (int c = 0; c <= static_cast<int>(lane::EgoLossCause::kSpurious); ++c) {
+      const char* name = lane::ego_loss_cause_name(static_cast<lane::EgoLossCause>(c));
+      std::printf("%-16s %6d %6d\n", name, cause_count[0][name], cause_count[1][name]);
+    }
+  }
+  if (csv.is_open() && !csv.flush()) return fail("writing --culane-report '" + report_path + "' failed");
   return 0;
 }
 
@@ -319,6 +386,7 @@ int main(int argc, char** argv) {
   std::string lane_config, frames_csv;
   std::optional<lane::VehicleMasking> masking;
   bool per_frame = false;
+  std::string culane_report, culane_overlay;
   double warm_up = 0.0;
   int w = 1640, h = 590, width_px = 30;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -334,6 +402,10 @@ int main(int argc, char** argv) {
       return 0;
     } else if (a == "--per-frame") {
       per_frame = true;
+    } else if (a == "--culane-report") {
+      if (!value(culane_report)) return fail("--culane-report needs a CSV file (see --help)");
+    } else if (a == "--culane-overlay") {
+      if (!value(culane_overlay)) return fail("--culane-overlay needs a directory (see --help)");
     } else if (a == "--culane-pred") {
       if (!value(culane_pred)) return fail("--culane-pred needs a directory (see --help)");
     } else if (a == "--culane-gt") {
@@ -387,13 +459,16 @@ int main(int argc, char** argv) {
   if (synthetic.empty() && (!camera_path.empty() || !out.empty() || masking || !lane_config.empty() || !frames_csv.empty())) {
     return fail("--camera, --mask-vehicles, --lane-config, --frames-csv and --out belong to --synthetic-drive");
   }
+  if ((!culane_report.empty() || !culane_overlay.empty()) && culane_pred.empty() && culane_gt.empty()) {
+    return fail("--culane-report and --culane-overlay belong to --culane-pred/--culane-gt");
+  }
   if (!synthetic.empty()) {
     return eval_synthetic(synthetic, camera_path, warm_up, out, masking.value_or(lane::VehicleMasking::kNone),
                           lane_config, frames_csv);
   }
   if (!culane_pred.empty() || !culane_gt.empty()) {
     if (culane_pred.empty() || culane_gt.empty()) return fail("CULane needs both --culane-pred and --culane-gt");
-    return eval_culane(culane_pred, culane_gt, w, h, width_px, per_frame);
+    return eval_culane(culane_pred, culane_gt, w, h, width_px, per_frame, culane_report, culane_overlay);
   }
   if (!ts_pred.empty() || !ts_gt.empty()) {
     if (ts_pred.empty() || ts_gt.empty()) return fail("TuSimple needs both --tusimple-pred and --tusimple-gt");

@@ -1,6 +1,8 @@
 #include "surround/lane/lane_metrics.hpp"
 
 #include <algorithm>
+#include <array>
+#include <tuple>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -169,6 +171,115 @@ std::vector<ImageLane> ego_lanes(const std::vector<ImageLane>& lanes, int width,
   std::vector<ImageLane> out;
   if (left >= 0) out.push_back(lanes[left]);
   if (right >= 0) out.push_back(lanes[right]);
+  return out;
+}
+
+const char* ego_loss_cause_name(EgoLossCause c) {
+  switch (c) {
+    case EgoLossCause::kMatched: return "matched";
+    case EgoLossCause::kNoPrediction: return "no_prediction";
+    case EgoLossCause::kWrongSide: return "wrong_side";
+    case EgoLossCause::kExtent: return "extent";
+    case EgoLossCause::kLateralOffset: return "lateral_offset";
+    case EgoLossCause::kFarShape: return "far_shape";
+    case EgoLossCause::kWrongMarking: return "wrong_marking";
+    case EgoLossCause::kSpurious: return "spurious";
+  }
+  return "?";
+}
+
+namespace {
+// Index of the ego lane on each side (-1 when none), chosen as ego_lanes() does.
+std::array<int, 2> ego_indices(const std::vector<ImageLane>& lanes, int width, int height) {
+  const double centre = 0.5 * width, bottom = height - 1.0;
+  std::array<int, 2> idx = {-1, -1};
+  double lx = -1e18, rx = 1e18;
+  for (int i = 0; i < static_cast<int>(lanes.size()); ++i) {
+    const double x = lane_x_at_row(lanes[i], bottom);
+    if (!std::isfinite(x)) continue;
+    if (x < centre && x > lx) {
+      lx = x;
+      idx[0] = i;
+    }
+    if (x >= centre && x < rx) {
+      rx = x;
+      idx[1] = i;
+    }
+  }
+  return idx;
+}
+
+std::pair<double, double> row_range(const ImageLane& l) {
+  double lo = 1e18, hi = -1e18;
+  for (const auto& p : l) {
+    lo = std::min(lo, p.y());
+    hi = std::max(hi, p.y());
+  }
+  return {lo, hi};
+}
+}  // namespace
+
+std::vector<EgoLaneDiagnosis> diagnose_ego_lanes(const std::vector<ImageLane>& pred, const std::vector<ImageLane>& truth,
+                                                 int width, int height, int width_px, double iou_threshold,
+                                                 double near_tolerance_px) {
+  const auto pi = ego_indices(pred, width, height), ti = ego_indices(truth, width, height);
+  std::vector<EgoLaneDiagnosis> out;
+  for (int side = 0; side < 2; ++side) {
+    EgoLaneDiagnosis d;
+    d.side = side;
+    d.has_truth = ti[side] >= 0;
+    d.has_prediction = pi[side] >= 0;
+    if (!d.has_truth && !d.has_prediction) continue;
+    if (d.has_prediction) std::tie(d.pred_top_y, d.pred_bottom_y) = row_range(pred[pi[side]]);
+    if (!d.has_truth) {
+      d.cause = EgoLossCause::kSpurious;
+      out.push_back(d);
+      continue;
+    }
+    const ImageLane& t = truth[ti[side]];
+    std::tie(d.truth_top_y, d.truth_bottom_y) = row_range(t);
+    for (const auto& q : pred) d.best_iou_any = std::max(d.best_iou_any, culane_iou(q, t, width, height, width_px));
+    if (d.has_prediction) {
+      const ImageLane& p = pred[pi[side]];
+      d.iou = culane_iou(p, t, width, height, width_px);
+      // Offsets over the rows both lanes cover, every 5 px.
+      const double top = std::max(d.pred_top_y, d.truth_top_y), bottom = std::min(d.pred_bottom_y, d.truth_bottom_y);
+      std::vector<double> dx;
+      for (double y = bottom; y >= top; y -= 5.0) dx.push_back(lane_x_at_row(p, y) - lane_x_at_row(t, y));
+      if (!dx.empty()) {
+        std::vector<double> s = dx;
+        std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
+        d.median_dx = s[s.size() / 2];
+        const std::size_t half = (dx.size() + 1) / 2;  // dx[0] is the bottom row
+        double near = 0, far = 0;
+        for (std::size_t i = 0; i < dx.size(); ++i) (i < half ? near : far) += std::abs(dx[i]);
+        d.near_dx = near / static_cast<double>(half);
+        d.far_dx = dx.size() > half ? far / static_cast<double>(dx.size() - half) : d.near_dx;
+      }
+      ImageLane resampled, shifted;
+      for (const auto& tp : t) resampled.emplace_back(lane_x_at_row(p, tp.y()), tp.y());
+      d.iou_resampled = culane_iou(resampled, t, width, height, width_px);
+      const double shift = std::isfinite(d.median_dx) ? d.median_dx : 0.0;
+      for (const auto& rp : resampled) shifted.emplace_back(rp.x() - shift, rp.y());
+      d.iou_shifted = culane_iou(shifted, t, width, height, width_px);
+    }
+    if (d.has_prediction && d.iou > iou_threshold) {
+      d.cause = EgoLossCause::kMatched;
+    } else if (d.best_iou_any > iou_threshold) {
+      d.cause = EgoLossCause::kWrongSide;
+    } else if (!d.has_prediction) {
+      d.cause = EgoLossCause::kNoPrediction;
+    } else if (d.iou_resampled > iou_threshold) {
+      d.cause = EgoLossCause::kExtent;
+    } else if (d.iou_shifted > iou_threshold && std::abs(d.median_dx) <= width_px) {
+      d.cause = EgoLossCause::kLateralOffset;
+    } else if (d.near_dx <= near_tolerance_px && d.far_dx > near_tolerance_px) {
+      d.cause = EgoLossCause::kFarShape;
+    } else {
+      d.cause = EgoLossCause::kWrongMarking;
+    }
+    out.push_back(d);
+  }
   return out;
 }
 

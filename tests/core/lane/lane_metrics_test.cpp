@@ -53,6 +53,69 @@ TEST(CulaneMetric, ReadsAndWritesLinesFiles) {
   std::filesystem::remove(path);
 }
 
+// A truth pair of ego lanes converging toward (820, 400) and predictions built to fail in one way each.
+ImageLane line(double x_bottom, double x_top, double y_top = 400, double y_bottom = 590) {
+  ImageLane l;
+  for (double y = y_bottom; y >= y_top - 1e-9; y -= 10) {
+    l.emplace_back(x_bottom + (x_top - x_bottom) * (y_bottom - y) / (y_bottom - y_top), y);
+  }
+  return l;
+}
+
+EgoLossCause left_cause(const std::vector<ImageLane>& pred, const std::vector<ImageLane>& truth) {
+  for (const auto& d : diagnose_ego_lanes(pred, truth, 1640, 590)) {
+    if (d.side == 0) return d.cause;
+  }
+  return EgoLossCause::kSpurious;
+}
+
+TEST(CulaneEgoDiagnosis, NamesWhyEachTruthEgoLaneIsMissed) {
+  const std::vector<ImageLane> truth = {line(500, 800), line(1150, 840)};
+  const ImageLane right = line(1150, 840);
+  EXPECT_EQ(left_cause({line(500, 800), right}, truth), EgoLossCause::kMatched);
+  EXPECT_EQ(left_cause({right}, truth), EgoLossCause::kNoPrediction);
+  // Too short toward the horizon: only its lowest 60 px drawn; right once extrapolated over the truth's rows.
+  ImageLane short_left;
+  for (const auto& p : line(500, 800)) {
+    if (p.y() >= 530) short_left.push_back(p);
+  }
+  EXPECT_EQ(left_cause({short_left, right}, truth), EgoLossCause::kExtent);
+  // 30 px to the side everywhere (16 px across the slanted lane): IoU about 0.3, matches once shifted.
+  EXPECT_EQ(left_cause({line(530, 830), right}, truth), EgoLossCause::kLateralOffset);
+  // Right over the near half of the rows, bent up to 190 px away toward the horizon.
+  ImageLane bent;
+  for (const auto& p : line(500, 800)) bent.emplace_back(p.x() + (p.y() < 495 ? 2.0 * (495 - p.y()) : 0.0), p.y());
+  EXPECT_EQ(left_cause({bent, right}, truth), EgoLossCause::kFarShape);
+  // Another marking one lane further left.
+  EXPECT_EQ(left_cause({line(150, 760), right}, truth), EgoLossCause::kWrongMarking);
+  // The left truth lane found, but its bottom lies right of the image centre, so it counts as the right lane.
+  const std::vector<ImageLane> crossing = {line(810, 780), line(1150, 840)};
+  EXPECT_EQ(left_cause({line(825, 780), line(1150, 840)}, crossing), EgoLossCause::kWrongSide);
+  // A predicted ego lane on a side without truth.
+  const auto spurious = diagnose_ego_lanes({line(500, 800), right}, {right}, 1640, 590);
+  ASSERT_EQ(spurious.size(), 2u);
+  EXPECT_EQ(spurious[0].cause, EgoLossCause::kSpurious);
+  EXPECT_EQ(spurious[1].cause, EgoLossCause::kMatched);
+}
+
+TEST(CulaneEgoDiagnosis, ReportsOffsetsAndExtents) {
+  const std::vector<ImageLane> truth = {line(500, 800), line(1150, 840)};
+  ImageLane shorter;  // 30 px right of the truth's left lane, up to row 450 only
+  for (const auto& p : line(530, 830)) {
+    if (p.y() >= 450) shorter.push_back(p);
+  }
+  const auto d = diagnose_ego_lanes({shorter, line(1150, 840)}, truth, 1640, 590);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_NEAR(d[0].median_dx, 30.0, 1e-6);
+  EXPECT_NEAR(d[0].near_dx, 30.0, 1e-6);
+  EXPECT_NEAR(d[0].pred_top_y, 450.0, 1e-9);
+  EXPECT_NEAR(d[0].truth_top_y, 400.0, 1e-9);
+  EXPECT_LT(d[0].iou, 0.5);
+  EXPECT_GT(d[0].iou_shifted, 0.9);
+  EXPECT_NEAR(d[1].iou, 1.0, 1e-9);
+  EXPECT_STREQ(ego_loss_cause_name(d[0].cause), "lateral_offset");
+}
+
 // Made-up lanes with answers worked out by hand from TuSimple's LaneEval.bench.
 TEST(TusimpleMetric, KnownAnswers) {
   const std::vector<double> ys = {200, 210, 220, 230, 240, 250, 260, 270, 280, 290};

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,41 @@ double lane_x_at_row(const ImageLane& lane, double y);
 // The two ego boundaries: the lanes whose x at the bottom row is nearest to the image centre on
 // either side (at most two lanes, left first).
 std::vector<ImageLane> ego_lanes(const std::vector<ImageLane>& lanes, int width, int height);
+
+// Why a ground-truth ego lane was (not) matched: the CULane ego metric above, per truth lane.
+enum class EgoLossCause {
+  kMatched,          // a predicted ego lane on its side has IoU > threshold
+  kNoPrediction,     // no predicted ego lane on its side (and none elsewhere matches it)
+  kWrongSide,        // some predicted lane matches it (IoU > threshold) but is not the ego lane of its side
+  kExtent,           // the side's prediction matches once resampled over the truth's rows (too short/long in y)
+  kLateralOffset,    // ... matches once also shifted sideways by its median offset, which is <= width_px
+  kFarShape,         // near half within `near_tolerance_px`, the far half off: curvature / far-end bend
+  kWrongMarking,     // none of the above: the prediction follows another marking or a non-marking edge
+  kSpurious,         // (predicted side only) a predicted ego lane on a side without a truth ego lane
+};
+const char* ego_loss_cause_name(EgoLossCause c);
+
+struct EgoLaneDiagnosis {
+  int side = 0;                       // 0 left, 1 right of the image centre at the bottom row
+  bool has_truth = false, has_prediction = false;
+  EgoLossCause cause = EgoLossCause::kNoPrediction;
+  double iou = 0;                     // IoU of the side's predicted ego lane with the side's truth
+  double best_iou_any = 0;            // best IoU of any predicted lane (ego or not) with the side's truth
+  double pred_top_y = NAN, pred_bottom_y = NAN;    // [px] row range of the prediction
+  double truth_top_y = NAN, truth_bottom_y = NAN;  // [px] row range of the truth
+  double median_dx = NAN;             // [px] median of x_pred - x_truth over the common rows
+  double near_dx = NAN, far_dx = NAN; // [px] mean |x_pred - x_truth| over the lower / upper half of the common rows
+  double iou_resampled = NAN;         // IoU of the prediction resampled (extrapolated) over the truth's rows
+  double iou_shifted = NAN;           // ... and then shifted by -median_dx
+};
+
+// One entry per side where a truth or a predicted ego lane exists (left first). Counterfactual
+// tests in the order of the enum: resampling the prediction over the truth's rows (extent), then
+// shifting it by its median offset (lateral), then the near/far split (far shape).
+std::vector<EgoLaneDiagnosis> diagnose_ego_lanes(const std::vector<ImageLane>& predicted,
+                                                 const std::vector<ImageLane>& truth, int width, int height,
+                                                 int width_px = 30, double iou_threshold = 0.5,
+                                                 double near_tolerance_px = 15.0);
 
 // --- TuSimple ----------------------------------------------------------------------------------
 struct TusimpleFrame {
