@@ -36,6 +36,8 @@ lcm:
   rss_leader_change_above: -10.0 # [m/s^2] ... a manoeuvre with an acceleration above this, [-10, 10]
   rss_beyond_lane_may_enter: false  # the lane beyond the target's nearest vehicles checked as if in the target lane too
   rss_passed_accel: 2.0         # [m/s^2] a target-lane car passed while preparing may speed up this hard (0 = rss_other_accel), [0, 10]
+  rss_track_acceleration: false # seen vehicles predicted at their estimated acceleration (context's TrackAccelerations), rss_other_accel the error around it
+  rss_track_sigmas: 0.0         # seen vehicles checked from their track's state moved toward the ego by this many sigmas (position, speed); 0 = off, [0, 10]
   # The ego during the change as its own IDM driver toward its cruise speed (ACC set speed, else its
   # speed) behind the nearest vehicle ahead; the fixed drift above (rss_ego_change_accel,
   # rss_ego_return_decel, rss_ego_speed_margin) applies only with rss_ego_idm: false. On since session 6

@@ -111,6 +111,11 @@ bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_eg
 
 bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_ego, double acceleration, double time,
                         const LcmParams& params, const EgoDriver* driver) {
+  return keeps_rss_distance(x_o, v_o, other_length, v_ego, acceleration, time, params, driver, 0.0);
+}
+
+bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_ego, double acceleration, double time,
+                        const LcmParams& params, const EgoDriver* driver, double other_accel) {
   const bool idm = params.rss_ego_idm && driver != nullptr;
   const double half_lengths = 0.5 * (params.ego_length + other_length);  // [m]
   // Preparation: the ego holds `acceleration` for `time`. Passing the other vehicle meanwhile (in
@@ -118,10 +123,10 @@ bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_eg
   // at nominal speeds.
   double ego_speed = v_ego, ego_travel = 0.0, other_speed = std::max(v_o, 0.0), other_travel = 0.0;
   advance(ego_speed, ego_travel, acceleration, time);
-  advance(other_speed, other_travel, 0.0, time);
+  advance(other_speed, other_travel, other_accel, time);
   const bool ahead = x_o + other_travel - ego_travel >= 0.0;
   // The other vehicle brakes (ahead) or speeds up (behind) at rss_other_accel from now on.
-  const double a_other = ahead ? -params.rss_other_accel : params.rss_other_accel;  // [m/s^2]
+  const double a_other = other_accel + (ahead ? -params.rss_other_accel : params.rss_other_accel);  // [m/s^2]
   other_speed = std::max(v_o, 0.0);
   other_travel = 0.0;
   advance(other_speed, other_travel, a_other, time);

@@ -47,6 +47,8 @@ void visit(LcmParams& p, ParamCheck& c) {
   c.real("rss_leader_change_above", p.rss_leader_change_above, -10.0, 10.0);
   c.flag("rss_beyond_lane_may_enter", p.rss_beyond_lane_may_enter);
   c.real("rss_passed_accel", p.rss_passed_accel, 0.0, 10.0);
+  c.real("rss_track_sigmas", p.rss_track_sigmas, 0.0, 10.0);
+  c.flag("rss_track_acceleration", p.rss_track_acceleration);
   c.real("rss_ego_speed_margin", p.rss_ego_speed_margin, 0.0, 50.0);
   c.flag("rss_ego_idm", p.rss_ego_idm);
   c.real("rss_ego_model_error", p.rss_ego_model_error, 0.0, 5.0);

@@ -16,6 +16,9 @@ struct LaneVehicle {
   double offset = 0.0;  // [m] its centre relative to the ego's centre, ahead positive
   double speed = 0.0;   // [m/s] over ground along z
   double length = 0.0;  // [m]
+  double sigma_offset = 0.0;  // [m] standard deviation of `offset` (its track's z variance)
+  double sigma_speed = 0.0;   // [m/s] ... of `speed` (its track's vz variance)
+  double accel = 0.0;         // [m/s^2] its estimated acceleration along z (rss_track_acceleration), else 0
 };
 
 struct DirectionInput {
@@ -159,16 +162,24 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
       // while preparing. A slow car beside the ego is passed just like one ahead (urban seed 412 of
       // surround-eval-lcm: a car 0.03 m behind the ego's centre at 4.7 m/s, accelerating).
       const bool alongside_or_ahead = v.offset + 0.5 * (v.length + p.ego_length) > 0.0;
+      // rss_track_sigmas: the state checked is moved toward the ego by its track's uncertainty
+      // (ahead: nearer and slower; behind: nearer and faster).
+      LaneVehicle w = v;
+      if (p.rss_track_sigmas > 0.0) {
+        const double toward = ahead_at_start ? -1.0 : 1.0;
+        w.offset += toward * p.rss_track_sigmas * v.sigma_offset;
+        w.speed = std::max(0.0, v.speed + toward * p.rss_track_sigmas * v.sigma_speed);
+      }
       if (alongside_or_ahead && !ahead_at_start && p.rss_passed_accel > p.rss_other_accel && !in.off(kCheckRssPassed)) {
         // Passed while preparing: it may speed up harder (and then not be passed at all).
         LcmParams passed = p;
         passed.rss_other_accel = p.rss_passed_accel;
-        if (!keeps_rss_distance(v.offset, v.speed, v.length, in.ego_speed, acceleration, time, passed, driver)) {
+        if (!keeps_rss_distance(w.offset, w.speed, w.length, in.ego_speed, acceleration, time, passed, driver)) {
           feasible = false;
         }
         return;
       }
-      if (!keeps_rss_distance(v.offset, v.speed, v.length, in.ego_speed, acceleration, time, p, driver)) {
+      if (!keeps_rss_distance(w.offset, w.speed, w.length, in.ego_speed, acceleration, time, p, driver, w.accel)) {
         feasible = false;
       }
     };
@@ -348,7 +359,15 @@ std::array<SidePlan, 2> plan_maneuvers(const dpdm::DrivabilityMap& map, double e
   std::array<double, dpdm::kMaxBoundaries> xs{}, xs_ahead{};  // [m] boundary x at z and z + 1 m
   for (const dpdm::MapObject& o : map.objects()) {
     if (o.lane == kLaneUnknown || o.lane < -m || o.lane > m) continue;
-    const LaneVehicle vehicle{o.object.position.y() - params.ego_centre_z, o.object.velocity.y(), o.object.length};
+    const Eigen::Matrix4d& cov = o.object.covariance;  // (x, vx, z, vz)
+    double accel = 0.0;  // [m/s^2]
+    if (params.rss_track_acceleration && context.track_accelerations) {
+      if (const auto a = context.track_accelerations->acceleration(o.object.track_id)) {
+        accel = std::clamp(*a, -params.rss_max_accel, params.rss_max_accel);
+      }
+    }
+    const LaneVehicle vehicle{o.object.position.y() - params.ego_centre_z, o.object.velocity.y(), o.object.length,
+                              std::sqrt(std::max(cov(2, 2), 0.0)), std::sqrt(std::max(cov(3, 3), 0.0)), accel};
     by_lane[o.lane + m].push_back(vehicle);
     if (!entry_rules) continue;
     // A vehicle about to enter a neighbouring lane is already there for the recommender: its side

@@ -98,8 +98,13 @@ const std::vector<MissWhatIf>& miss_what_ifs() {
 }
 
 void MissCounts::record(const lcm::InvalidExplanation& tracked, const lcm::InvalidExplanation& truth,
-                        const std::vector<std::string>& valid_if_names) {
+                        const std::vector<std::string>& valid_if_names, double oracle_margin) {
   ++missed;
+  if (std::isfinite(oracle_margin)) {
+    int bin = 0;
+    while (bin < static_cast<int>(kMarginBinEdges.size()) && oracle_margin >= kMarginBinEdges[bin]) ++bin;
+    ++by_oracle_margin[bin];
+  }
   for (const std::string& name : valid_if_names) ++valid_if[name];
   ++by_key[lcm::explanation_key(tracked)];
   for (int i = 0; i < lcm::kCheckCount; ++i) {
@@ -119,6 +124,7 @@ void MissCounts::add(const MissCounts& o) {
   valid_with_truth_objects += o.valid_with_truth_objects;
   for (const auto& [k, n] : o.truth_by_key) truth_by_key[k] += n;
   for (const auto& [k, n] : o.valid_if) valid_if[k] += n;
+  for (std::size_t i = 0; i < by_oracle_margin.size(); ++i) by_oracle_margin[i] += o.by_oracle_margin[i];
 }
 
 void MissAttribution::add(const MissAttribution& o) {
@@ -201,12 +207,19 @@ sim::ObjectSensorParams front_corner_radar(bool left) {
 struct OracleVerdict {
   bool safe = false;    // the issue's oracle: some grid manoeuvre legal and safe
   bool robust = false;  // ... and robust_safe (ego-lane leader and follower judged in the target lane)
+  // [m] with full_search: the largest min RSS margin (gap - d_min over the change) of the safe
+  // (robust safe) grid manoeuvres; -inf: none.
+  double best_margin = -std::numeric_limits<double>::infinity();
+  double best_robust_margin = -std::numeric_limits<double>::infinity();
+  Manoeuvre best;  // the one with best_margin
 };
 
 // Oracle: some grid manoeuvre, legal and safe on ground truth. Forks share the preparation of
 // each acceleration across the timings. The search goes on past a safe manoeuvre until a robust
 // one is found (robust implies safe, so robust <= safe).
-OracleVerdict oracle_finds_safe(const sim::Simulator& sim, Side side, const EvalParams& params) {
+// full_search: every grid manoeuvre is tried (for the margins), not only until a robust one.
+OracleVerdict oracle_finds_safe(const sim::Simulator& sim, Side side, const EvalParams& params,
+                                bool full_search = false) {
   OracleVerdict verdict;
   // Only where a change may be started now (the target lane exists, does not end, and the boundary
   // is dashed here): the issue's rule that a solid boundary blocks until it turns dashed holds for
@@ -230,10 +243,17 @@ OracleVerdict oracle_finds_safe(const sim::Simulator& sim, Side side, const Eval
       if (collision) break;
       sim::Simulator change = prep;
       const ManoeuvreOutcome o = execute_lane_change(change, side, params.safety, false, neighbours);
-      if (o.safe() && o.legal) verdict.safe = true;
+      if (o.safe() && o.legal) {
+        verdict.safe = true;
+        if (o.min_rss_margin > verdict.best_margin) {
+          verdict.best_margin = o.min_rss_margin;
+          verdict.best = Manoeuvre{side, a, t};
+        }
+      }
       if (o.robust_safe() && o.legal) {
         verdict.robust = true;
-        return verdict;
+        verdict.best_robust_margin = std::max(verdict.best_robust_margin, o.min_rss_margin);
+        if (!full_search) return verdict;
       }
     }
   }
@@ -310,7 +330,8 @@ void log_unsafe_case(const std::string& preset, std::uint64_t seed, const sim::S
     const int k = mo.lane + map.geometry().lanes_per_side();  // its lane's left boundary
     os << "  track " << mo.object.track_id << " lane " << mo.lane << " z " << mo.object.position.y() << " x "
        << mo.object.position.x() << " vz " << mo.object.velocity.y() << " vx " << mo.object.velocity.x()
-       << " w " << mo.object.width << " edges " << xs[k] << " " << xs[k + 1] << "\n";
+       << " w " << mo.object.width << " sz " << std::sqrt(mo.object.covariance(2, 2)) << " svz "
+       << std::sqrt(mo.object.covariance(3, 3)) << " edges " << xs[k] << " " << xs[k + 1] << "\n";
   }
   (void)tracks;
   std::fprintf(stderr, "%s", os.str().c_str());
@@ -346,6 +367,7 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
   auto truth_map = dpdm::DrivabilityMap::create(dpdm::DpdmParams{});
   if (!truth_map.ok()) return truth_map.status();
   std::vector<TrackedObject> truth_objects;
+  lcm::TrackAccelerations track_accelerations;  // for LcmParams::rss_track_acceleration
 
   ClassResult result;
   result.name = preset_name;
@@ -358,6 +380,8 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
   const double start_station = sim.world().ego().station;
 
   const bool log_unsafe = std::getenv("SURROUND_LCM_EVAL_LOG_UNSAFE") != nullptr;
+  // With explain_misses: one line per missed opportunity (SURROUND_LCM_EVAL_LOG_MISSES set).
+  const bool log_misses = params.explain_misses && std::getenv("SURROUND_LCM_EVAL_LOG_MISSES") != nullptr;
   std::vector<CanSample> can;
   std::vector<ObjectScan> scans;
   for (std::int64_t k = 1; k <= total_steps; ++k) {
@@ -375,6 +399,7 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
     const double speed = state ? state->speed : 0.0;
     const double yaw_rate = state ? state->yaw_rate : 0.0;
     const std::vector<TrackedObject> tracks = tracker.tracks_at(now, ego);
+    track_accelerations.update(now, tracks);
     const std::vector<LaneBoundary> boundaries = sim::lane_boundaries(w);
     if (!map->update(now, boundaries, tracks, speed, yaw_rate).ok()) {
       ++result.drive.map_errors;
@@ -405,6 +430,7 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
     const sim::Vehicle& ego_vehicle = w.ego();
     // The speed the ego's driver returns to (an ACC's set speed; LcmParams::rss_ego_idm).
     context.ego_cruise_speed = ego_vehicle.idm.desired_speed;
+    context.track_accelerations = &track_accelerations;
     if (const auto end = w.road->lane_end(ego_vehicle.lane)) {
       context.merge_side = Side::kLeft;  // the on-ramp joins the main road on its left
       context.ego_lane_end = *end - ego_vehicle.station + w.ego_rear_axle_to_center;
@@ -454,7 +480,9 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
       auto& e = explained_truth[side == Side::kLeft ? 0 : 1];
       if (!e) {
         if (truth_map_ok) {
-          e = lcm::explain_invalid(*truth_map, w.ego().speed, lcm_params, context, side);
+          lcm::ManeuverContext truth_context = context;
+          truth_context.track_accelerations = nullptr;  // keyed by track ids, not by the truth's
+          e = lcm::explain_invalid(*truth_map, w.ego().speed, lcm_params, truth_context, side);
         } else {
           e = lcm::InvalidExplanation{};
           e->structural = "truth_map_error";
@@ -494,13 +522,21 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
       const Manoeuvre now_change{side, 0.0, 0.0};
       if (mobil_valid) count(result.mobil, now_change, cache.get(now_change));
       if (gap_valid) count(result.time_gap, now_change, cache.get(now_change));
-      const OracleVerdict oracle = oracle_step ? oracle_finds_safe(sim, side, params) : OracleVerdict{};
+      const OracleVerdict oracle =
+          oracle_step ? oracle_finds_safe(sim, side, params, params.explain_misses && !lcm_valid) : OracleVerdict{};
       if (oracle.safe) {
         ++result.lcm.opportunities;
         ++result.mobil.opportunities;
         ++result.time_gap.opportunities;
         if (!lcm_valid) ++result.lcm.missed;
-        if (!lcm_valid && params.explain_misses) result.misses.missed.record(explain(side), explain_truth(side), valid_if(side));
+        if (!lcm_valid && params.explain_misses) result.misses.missed.record(explain(side), explain_truth(side), valid_if(side), oracle.best_margin);
+        if (!lcm_valid && log_misses) {
+          std::fprintf(stderr, "MISS %s seed %llu t %.1f side %s key %s truth_key %s oracle a %.1f timing %.1f margin %.2f robust %d rec cost %.1f a %.2f timing %.1f ego v %.2f\n",
+                       preset_name.c_str(), static_cast<unsigned long long>(seed), ns_to_seconds(now),
+                       side == Side::kLeft ? "L" : "R", lcm::explanation_key(explain(side)).c_str(),
+                       lcm::explanation_key(explain_truth(side)).c_str(), oracle.best.acceleration, oracle.best.timing,
+                       oracle.best_margin, oracle.robust ? 1 : 0, rec.cost, rec.acceleration, rec.timing, speed);
+        }
         if (!mobil_valid) ++result.mobil.missed;
         if (!gap_valid) ++result.time_gap.missed;
       }
@@ -510,7 +546,8 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
         ++result.time_gap.robust_opportunities;
         if (!lcm_valid) ++result.lcm.robust_missed;
         if (!lcm_valid && params.explain_misses) {
-          result.misses.robust_missed.record(explain(side), explain_truth(side), valid_if(side));
+          result.misses.robust_missed.record(explain(side), explain_truth(side), valid_if(side),
+                                             oracle.best_robust_margin);
         }
         if (!mobil_valid) ++result.mobil.robust_missed;
         if (!gap_valid) ++result.time_gap.robust_missed;

@@ -83,7 +83,21 @@ void counts_json(std::ostringstream& o, const MissCounts& c, const std::string& 
   o << "},\n"
     << in << "  \"valid_with_truth_objects\": " << c.valid_with_truth_objects << ",\n"
     << in << "  \"truth_by_key\": " << keys(c.truth_by_key) << ",\n"
-    << in << "  \"valid_if\": " << keys(c.valid_if) << "\n"
+    << in << "  \"valid_if\": " << keys(c.valid_if) << ",\n"
+    << in << "  \"by_oracle_margin_m\": {";
+  const auto& edges = MissCounts::kMarginBinEdges;
+  auto num = [](double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+  };
+  for (std::size_t i = 0; i < c.by_oracle_margin.size(); ++i) {
+    const std::string label = i == 0 ? "below_" + num(edges[0])
+                              : i == edges.size() ? num(edges[i - 1]) + "_up"
+                                                  : num(edges[i - 1]) + "_" + num(edges[i]);
+    o << (i ? ", " : "") << "\"" << label << "\": " << c.by_oracle_margin[i];
+  }
+  o << "}\n"
     << in << "}";
 }
 

@@ -69,9 +69,9 @@ TEST(MissAttribution, CountsEachMissUnderItsKeyItsSingleChecksAndTheTruthMap) {
   lcm::InvalidExplanation pair;
   pair.pairs = {lcm::kCheckSpatialTarget | lcm::kCheckRssTargetAhead};
   MissAttribution a;
-  a.missed.record(leader, truth_valid);
-  a.missed.record(pair, pair);
-  a.robust_missed.record(pair, pair);
+  a.missed.record(leader, truth_valid, {"no_drift"}, 0.1);  // a tight opportunity: below 0.5 m
+  a.missed.record(pair, pair, {}, 3.0);                     // 2-5 m
+  a.robust_missed.record(pair, pair, {}, 25.0);             // 20 m and more
   MissAttribution total;
   total.add(a);
   total.add(a);
@@ -86,9 +86,13 @@ TEST(MissAttribution, CountsEachMissUnderItsKeyItsSingleChecksAndTheTruthMap) {
   EXPECT_EQ(total.missed.truth_by_key.at("spatial_target+rss_target_ahead"), 2);
   EXPECT_EQ(total.robust_missed.missed, 2);
   EXPECT_EQ(total.robust_missed.valid_with_truth_objects, 0);
+  EXPECT_EQ(total.missed.valid_if.at("no_drift"), 2);
+  EXPECT_EQ(total.missed.by_oracle_margin, (std::array<std::int64_t, 6>{2, 0, 2, 0, 0, 0}));
+  EXPECT_EQ(total.robust_missed.by_oracle_margin, (std::array<std::int64_t, 6>{0, 0, 0, 0, 0, 2}));
   const std::string json = miss_attribution_json(total, "");
   for (const char* key : {"\"rss_leader|cost_limit\": 2", "\"rss_leader\": 2", "\"valid_with_truth_objects\": 2",
-                          "\"robust_missed\": {", "\"truth_by_key\": {\"spatial_target+rss_target_ahead\": 2}"}) {
+                          "\"robust_missed\": {", "\"truth_by_key\": {\"spatial_target+rss_target_ahead\": 2}",
+                          "\"below_0.5\": 2", "\"2_5\": 2", "\"20_up\": 0"}) {
     EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
   }
 }
@@ -117,6 +121,9 @@ TEST(MissAttribution, EveryMissOfASeededDriveIsAttributedOnceAndNothingElseChang
     for (const auto& [key, n] : m->truth_by_key) truth_keyed += n;
     EXPECT_EQ(keyed, m->missed);
     EXPECT_EQ(truth_keyed + m->valid_with_truth_objects, m->missed);
+    std::int64_t binned = 0;
+    for (std::int64_t n : m->by_oracle_margin) binned += n;
+    EXPECT_EQ(binned, m->missed);  // a miss has a safe oracle manoeuvre, so a margin
   }
   EXPECT_EQ((*plain)[0].lcm.recommendations, c.lcm.recommendations);
   EXPECT_EQ((*plain)[0].lcm.unsafe, c.lcm.unsafe);

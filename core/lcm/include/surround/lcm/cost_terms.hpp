@@ -96,6 +96,11 @@ double ego_idm_acceleration(double v, double v0, double gap, double leader_speed
 // The other vehicle still brakes (ahead) or speeds up (behind) at rss_other_accel.
 bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_ego, double acceleration, double time,
                         const LcmParams& params, const EgoDriver* driver);
+// The same with the other vehicle predicted at `other_accel` [m/s^2] (its estimated acceleration,
+// LcmParams::rss_track_acceleration) instead of constant speed; rss_other_accel is then the error
+// around it (ahead: other_accel - rss_other_accel, behind: + rss_other_accel).
+bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_ego, double acceleration, double time,
+                        const LcmParams& params, const EgoDriver* driver, double other_accel);
 
 bool keeps_gap_while_preparing(double x_o, double v_o, double other_length, double v_ego, double acceleration,
                                double time, const LcmParams& params);

@@ -61,6 +61,16 @@ struct LcmParams {
   // starts) is assumed to speed up at this, not rss_other_accel (a stopped or slow car may drive
   // off: the simulator's stop-and-go slowdowns end). 0 = off (rss_other_accel).
   double rss_passed_accel = 2.0;
+  // The tracks' own uncertainty in the RSS check: a seen vehicle is checked from a state moved
+  // toward the ego by this many standard deviations of its track (position sigma_z and speed
+  // sigma_vz along the lane, from TrackedObject::covariance), then predicted as before. With
+  // rss_other_accel it adds to the drift; it is meant to replace it where the drift only stood in
+  // for tracking errors (docs/lcm_eval.md, "Session 7"). 0 = off.
+  double rss_track_sigmas = 0.0;
+  // Seen vehicles predicted at their estimated acceleration (ManeuverContext::track_accelerations,
+  // clamped to +-rss_max_accel) instead of constant speed, rss_other_accel then being the error
+  // around it; passed vehicles keep rss_passed_accel. Without accelerations in the context: off.
+  bool rss_track_acceleration = false;
   // [m/s] speeding up during the change, the ego stays below its speed before or after the
   // preparation (the higher) plus this. The default, 50, leaves it uncapped: 2 m/s made every
   // held-out free-flow recommendation of surround-eval-lcm unsafe (docs/lcm_eval.md).

@@ -15,6 +15,7 @@
 #include "surround/common/perception_result.hpp"
 #include "surround/dpdm/drivability_map.hpp"
 #include "surround/lcm/lcm_params.hpp"
+#include "surround/lcm/track_accelerations.hpp"
 
 namespace surround::lcm {
 
@@ -30,6 +31,9 @@ struct ManeuverContext {
   // [m/s] the speed the ego's driver (or ACC) returns to, for LcmParams::rss_ego_idm; NaN: unknown,
   // the ego's speed is used.
   double ego_cruise_speed = std::numeric_limits<double>::quiet_NaN();
+  // The tracks' estimated accelerations, for LcmParams::rss_track_acceleration (null: none; the
+  // caller feeds it the same tracks as the map, every update).
+  const TrackAccelerations* track_accelerations = nullptr;
 };
 
 // The cost of one DP cell (i = ego or target lane, j = cells ahead or behind), Algorithm 2's body.

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -91,8 +92,14 @@ struct MissCounts {
   // What-if: of `missed`, valid on the tracked map with one modelling assumption of LcmParams
   // changed (name -> count; see miss_what_ifs()). Diagnostics, not candidate defaults.
   std::map<std::string, std::int64_t> valid_if;
+  // How much room the oracle's best safe manoeuvre had: its min RSS margin over the change
+  // (gap - d_min [m]), binned by kMarginBinEdges: [0] below 0.5 m, ..., last: 20 m and more.
+  static constexpr std::array<double, 5> kMarginBinEdges{0.5, 2.0, 5.0, 10.0, 20.0};  // [m]
+  std::array<std::int64_t, 6> by_oracle_margin{};
+  // oracle_margin [m]: the oracle's best margin (non-finite: not known, not binned).
   void record(const lcm::InvalidExplanation& tracked, const lcm::InvalidExplanation& truth,
-              const std::vector<std::string>& valid_if_names = {});
+              const std::vector<std::string>& valid_if_names = {},
+              double oracle_margin = std::numeric_limits<double>::quiet_NaN());
   void add(const MissCounts& other);
 };
 
