@@ -80,6 +80,10 @@ constexpr const char* kUsage =
     "  --mining-max-iou F     a scanned window is a false positive when its box overlaps every vehicle\n"
     "                         box by IoU < F, (0, 0.5], default 0.3 (0.5 = every window the IoU > 0.5\n"
     "                         evaluation would count as a false positive)\n"
+    "  --mining-exclude X0:Y0:X1:Y1  no negative (random or mined) from a window whose centre lies in\n"
+    "                         this rectangle of the mining frames [px] (e.g. the oncoming carriageway,\n"
+    "                         where the boxes interpolated between annotated frames miss the fast small\n"
+    "                         oncoming cars, which would then become negatives); default: none\n"
     "  --no-box-calibration   keep the detection box = the window\n"
     "  --mining-max-width PX  [px] hard negatives only from scanned windows at most PX wide (a small\n"
     "                         model used only below the big model's width), default 0 = no limit\n"
@@ -95,6 +99,23 @@ constexpr const char* kUsage =
     "  --contact-sheet PNG    with --components > 1: a PNG of 12 training crops per cluster\n"
     "  --component-platt-on-all  with --components > 1: fit every component's Platt sigmoid on all\n"
     "                         held-out positives (not only its cluster's) and all held-out negatives\n"
+    "  --extra-positives VIDEO:GT  more positives (repeatable): the flag-1 boxes of the annotated frames\n"
+    "                         of a MOTChallenge-17 file GT ('frame,id,left,top,width,height,flag,...') on\n"
+    "                         VIDEO (a relative path is tried as given, then under --data), cut with\n"
+    "                         positive_window() (centred, the window's aspect ratio), boxes at least\n"
+    "                         --extra-min-height tall and away from the image edges; all on the training\n"
+    "                         side (hold other frames out in a second file, never given here); each is\n"
+    "                         also mirrored, and both get --extra-copies jittered copies; default: none\n"
+    "  --extra-min-height PX  [px] shortest extra positive box, default 16\n"
+    "  --extra-box-in-window L:T:W  cut each extra positive with the window that holds its box at\n"
+    "                         left L, top T and width W (shares of the window, as a box calibration;\n"
+    "                         the window's height from its aspect ratio), e.g. -0.10:0.01:1.06 frames\n"
+    "                         them as the small model's box calibration does; default: centred\n"
+    "  --extra-every-frame    with --extra-positives: also every frame between two annotated frames of\n"
+    "                         the file, with the boxes of the ids annotated in both interpolated\n"
+    "                         linearly (flag 1 in both); default: the annotated frames only\n"
+    "  --extra-copies N       jittered copies of every extra positive and of its mirror (window shifted\n"
+    "                         by up to 6 % of its size, scaled by 0.94-1.06), default 8\n"
     "  --seed S               default 1\n"
     "Synthetic drives (instead of every real set above; --data is then not needed):\n"
     "  --synthetic-drives DIR[,DIR...]  drives written by surround-sim (a drive directory, or a folder of\n"
@@ -138,6 +159,12 @@ struct Options {
   std::string contact_sheet;  // PNG of crops per cluster (components > 1); empty = none
   bool component_platt_on_all = false;  // components' Platt on every held-out positive, not their cluster's
   std::vector<std::string> synthetic_drives;  // empty = the real data sets
+  std::vector<std::pair<std::string, std::string>> extra_positives;  // (video, MOT gt) pairs
+  double extra_min_height_px = 16.0;  // [px]
+  int extra_copies = 8;               // jittered copies of every extra positive
+  bool extra_every_frame = false;     // also the frames between annotated ones (interpolated boxes)
+  cv::Rect2d mining_exclude;          // [px] no negative centred here; empty = none
+  std::optional<BoxCalibration> extra_box_in_window;  // box inside the window (width, height unused: aspect)
   int synthetic_frame_step = 5, synthetic_mining_step = 25;
   double min_visible = 0.7, min_height_px = 24.0, context = 0.0;
   HogParams hog;
@@ -163,6 +190,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     if (a == "--no-flip") { o.flip = false; continue; }
     if (a == "--no-box-calibration") { o.box_calibration = false; continue; }
     if (a == "--component-platt-on-all") { o.component_platt_on_all = true; continue; }
+    if (a == "--extra-every-frame") { o.extra_every_frame = true; continue; }
     if (i + 1 >= argc) return fail("unknown flag or missing value for '" + a + "' (see --help)");
     const std::string v = argv[++i];
     char* end = nullptr;
@@ -227,6 +255,32 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     else if (a == "--small-parts-per-frame") r = integer(o.small_parts_per_frame, 0, 10000);
     else if (a == "--components") r = integer(o.components, 1, 8);
     else if (a == "--contact-sheet") o.contact_sheet = v;
+    else if (a == "--extra-positives") {
+      const auto colon = v.rfind(':');
+      if (colon == std::string::npos || colon == 0 || colon + 1 == v.size()) {
+        return fail("--extra-positives: '" + v + "' must be VIDEO:GT (a video and its MOTChallenge-17 boxes)");
+      }
+      o.extra_positives.emplace_back(v.substr(0, colon), v.substr(colon + 1));
+    }
+    else if (a == "--extra-min-height") { if (!is_num || num < 8) return fail("--extra-min-height must be >= 8 px"); o.extra_min_height_px = num; }
+    else if (a == "--extra-copies") r = integer(o.extra_copies, 0, 100);
+    else if (a == "--mining-exclude") {
+      double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+      char rest = 0;
+      if (std::sscanf(v.c_str(), "%lf:%lf:%lf:%lf%c", &x0, &y0, &x1, &y1, &rest) != 4 || !(x1 > x0) || !(y1 > y0) || x0 < 0 || y0 < 0) {
+        return fail("--mining-exclude: '" + v + "' must be X0:Y0:X1:Y1 with 0 <= X0 < X1 and 0 <= Y0 < Y1 [px]");
+      }
+      o.mining_exclude = cv::Rect2d(x0, y0, x1 - x0, y1 - y0);
+    }
+    else if (a == "--extra-box-in-window") {
+      double l = 0, t = 0, w = 0;
+      char rest = 0;
+      if (std::sscanf(v.c_str(), "%lf:%lf:%lf%c", &l, &t, &w, &rest) != 3 || !std::isfinite(l) || !std::isfinite(t) ||
+          !(w > 0.2 && w < 5) || std::abs(l) > 1 || std::abs(t) > 1) {
+        return fail("--extra-box-in-window: '" + v + "' must be L:T:W with |L|, |T| <= 1 and W in (0.2, 5) (shares of the window)");
+      }
+      o.extra_box_in_window = BoxCalibration{l, t, w, 1.0};
+    }
     else if (a == "--lowres-share") { if (!is_num || num < 0 || num > 1) return fail("--lowres-share must be in [0, 1]"); o.lowres_share = num; }
     else if (a == "--occlude-share") { if (!is_num || num < 0 || num > 1) return fail("--occlude-share must be in [0, 1]"); o.occlude_share = num; }
     else if (a == "--mining-margin") { if (!is_num || num < 0) return fail("--mining-margin must be >= 0"); o.mining_margin = num; }
@@ -241,6 +295,8 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     return fail("--mining-max-width " + std::to_string(o.mining_max_width) + " is narrower than the " +
                 std::to_string(o.hog.window_px.width) + " px window: it must be 0 (no limit) or >= the window width");
   }
+  if (o.extra_every_frame && o.extra_positives.empty()) return fail("--extra-every-frame needs --extra-positives");
+  if (!o.synthetic_drives.empty() && !o.extra_positives.empty()) return fail("--extra-positives needs the real data sets (not --synthetic-drives)");
   if (!o.synthetic_drives.empty()) {
     if (!o.mining_horizon_given) o.mining_horizon = 0;  // rendered vehicles reach above the horizon: whole image
     return std::nullopt;
@@ -333,6 +389,7 @@ std::vector<ScoredWindow> false_positives(const HogSvmModel& m, const MiningFram
   std::vector<ScoredWindow> background, parts, small_parts;
   if (!windows.ok()) return {};
   for (const auto& w : *windows) {
+    if (o.mining_exclude.area() > 0 && o.mining_exclude.contains((w.window_px.tl() + w.window_px.br()) * 0.5)) continue;
     const cv::Rect2d box = calibrated_box(w.window_px, m.box, f.image.size());
     double best = 0;
     for (const auto& b : f.boxes) best = std::max(best, iou(box, b.box_px));
@@ -475,6 +532,73 @@ void add_low_resolution_positives(Dataset& train, const Options& o) {
     ++added;
   }
   std::cerr << "low-resolution positives: " << added << "\n";
+}
+
+// --extra-positives: the flag-1 boxes of the annotated frames of each (video, MOT file) pair, cut
+// with positive_window() at the model's aspect ratio, each also mirrored, and both with
+// --extra-copies jittered windows (shift up to 6 % of the window, scale 0.94-1.06; own random
+// stream, so the other augmentations draw as without this flag). All go to the training side.
+Status add_extra_positives(Dataset& train, const Options& o, const fs::path& data) {
+  std::mt19937 rng(o.seed + 404);
+  std::uniform_real_distribution<double> shift(-0.06, 0.06), scale(0.94, 1.06);
+  auto resolve = [&](const std::string& p) {
+    if (fs::exists(p) || fs::path(p).is_absolute()) return fs::path(p);
+    return data / p;
+  };
+  for (const auto& [video_arg, gt_arg] : o.extra_positives) {
+    const fs::path video = resolve(video_arg), gt = resolve(gt_arg);
+    if (!fs::is_regular_file(video)) return not_found("--extra-positives: no video '" + video_arg + "' (nor under --data)");
+    if (!fs::is_regular_file(gt)) return not_found("--extra-positives: no box file '" + gt_arg + "' (nor under --data)");
+    // Its annotated frames: a frames.txt beside the file when there is one, else the frames with lines.
+    auto a = load_mot_annotations(gt.string());
+    if (!a.ok()) return Status(a.status().code(), "--extra-positives: " + a.status().message());
+    std::vector<int> frames;
+    for (const auto& [f, boxes] : a->frames) frames.push_back(f);
+    if (o.extra_every_frame) {
+      *a = with_interpolated_frames(*a);
+      frames.clear();
+      for (const auto& [f, boxes] : a->frames) frames.push_back(f);
+    }
+    PositiveCropOptions pc;
+    pc.window_px = o.hog.window_px;
+    pc.min_height_px = o.extra_min_height_px;
+    const std::string group = "extra:" + video.stem().string();
+    long n = 0, boxes_seen = 0;
+    const Status st = for_each_video_frame(video.string(), frames, [&](int frame, const cv::Mat& image) -> Status {
+      const auto& boxes = a->frames.at(frame);
+      boxes_seen += std::count_if(boxes.begin(), boxes.end(), [](const AnnotatedBox& b) { return b.must_detect; });
+      for (const AnnotatedBox& b : boxes) {
+        if (!b.must_detect || b.box_px.height < o.extra_min_height_px) continue;
+        const auto kept = positive_crops(image, {b}, pc, video.string(), frame, group);
+        if (kept.empty()) continue;  // cut by an image edge or its window leaves the image
+        cv::Rect2d w = positive_window(b.box_px, o.hog.window_px);
+        if (o.extra_box_in_window) {
+          const BoxCalibration& k = *o.extra_box_in_window;
+          w = window_holding_box(b.box_px, o.hog.window_px, k.left, k.top, k.width);
+        }
+        for (int copy = 0; copy <= o.extra_copies; ++copy) {
+          cv::Rect2d j = w;
+          if (copy > 0) {
+            const double s = scale(rng), dx = shift(rng) * w.width, dy = shift(rng) * w.height;
+            j = cv::Rect2d(w.x + 0.5 * w.width * (1 - s) + dx, w.y + 0.5 * w.height * (1 - s) + dy, w.width * s, w.height * s);
+          }
+          cv::Mat crop = crop_window(image, j);
+          if (crop.empty()) continue;
+          cv::Mat flipped;
+          cv::flip(crop, flipped, 1);
+          add(train, crop, 1, copy == 0 ? "extra" : "extra-jitter", group);
+          if (o.flip) add(train, flipped, 1, copy == 0 ? "extra-flip" : "extra-jitter", group);
+          n += o.flip ? 2 : 1;
+        }
+      }
+      return {};
+    });
+    if (!st.ok()) return Status(st.code(), "--extra-positives '" + video_arg + "': " + st.message());
+    std::cerr << "extra positives from " << video.filename().string() << " (" << frames.size() << " frames, " << boxes_seen
+              << " flag-1 boxes): " << n << " crops with mirrored and jittered copies\n";
+    if (n == 0) return failed_precondition("--extra-positives '" + gt_arg + "': no box gave a positive (all shorter than --extra-min-height, cut by an edge, or flag 0)");
+  }
+  return {};
 }
 
 // The drives named by --synthetic-drives: each entry is a drive directory (holds drive.json) or a
@@ -750,6 +874,7 @@ int main(int argc, char** argv) {
       add(train, f, 1, "flip", lc.group);
     }
   }
+  if (const Status st = add_extra_positives(train, o, data); !st.ok()) return fail(st.message());
   add_truncated_positives(train, o);
   add_bottom_occluded_positives(train, o);
   add_low_resolution_positives(train, o);
@@ -806,8 +931,12 @@ int main(int argc, char** argv) {
       auto windows = vehicle_free_windows(f.image.size(), f.boxes, nw);
       std::shuffle(windows.begin(), windows.end(), rng);
       if (static_cast<int>(windows.size()) > o.random_per_frame) windows.resize(static_cast<std::size_t>(o.random_per_frame));
-      for (const auto& r : windows) add(f.validation ? validation : train, f.image(r).clone(), -1, "random");
-      n_random += static_cast<long>(windows.size());
+      for (const auto& r : windows) {
+        const cv::Point2d centre(r.x + 0.5 * r.width, r.y + 0.5 * r.height);
+        if (o.mining_exclude.area() > 0 && o.mining_exclude.contains(centre)) continue;
+        add(f.validation ? validation : train, f.image(r).clone(), -1, "random");
+        ++n_random;
+      }
     }
     std::cerr << "random vehicle-free windows: " << n_random << "\n";
   }
@@ -960,6 +1089,18 @@ int main(int argc, char** argv) {
        << "; " << train.labels.size() << " training samples, " << validation.labels.size() << " held out";
   if (o.occlude_share > 0) prov << "; bottom-hidden positives share " << o.occlude_share;
   if (o.lowres_share > 0) prov << "; low-resolution positives share " << o.lowres_share;
+  if (o.mining_exclude.area() > 0) {
+    prov << "; no negative centred in x " << o.mining_exclude.x << "-" << o.mining_exclude.x + o.mining_exclude.width << ", y "
+         << o.mining_exclude.y << "-" << o.mining_exclude.y + o.mining_exclude.height << " of the mining frames";
+  }
+  for (const auto& [v, g] : o.extra_positives) {
+    prov << "; extra positives " << fs::path(g).filename().string() << " on " << fs::path(v).filename().string() << " (>= "
+         << o.extra_min_height_px << " px, " << o.extra_copies << " jittered copies"
+         << (o.extra_every_frame ? ", every frame between annotated ones interpolated" : "")
+         << (o.extra_box_in_window ? ", box placed in the window as a calibration " + std::to_string(o.extra_box_in_window->left) + ":" +
+                                         std::to_string(o.extra_box_in_window->top) + ":" + std::to_string(o.extra_box_in_window->width)
+                                   : std::string()) << ")";
+  }
   if (mixture) {
     prov << "; view mixture of " << o.components << " components (k-means seed " << o.seed
          << " on the HOG of the training crops and mirrored copies, one SVM per cluster against all negatives, "

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numeric>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
@@ -373,6 +374,36 @@ cv::Rect2d positive_window(const cv::Rect2d& box, cv::Size window_px, double con
   h *= 1.0 + 2.0 * context;
   const double cx = box.x + 0.5 * box.width, cy = box.y + 0.5 * box.height;
   return {cx - 0.5 * w, cy - 0.5 * h, w, h};
+}
+
+cv::Rect2d window_holding_box(const cv::Rect2d& box, cv::Size window_px, double left, double top, double width) {
+  const double ww = box.width / width;
+  const double wh = ww * window_px.height / window_px.width;
+  return {box.x - left * ww, box.y - top * wh, ww, wh};
+}
+
+Annotations with_interpolated_frames(const Annotations& a) {
+  Annotations out = a;
+  for (auto it = a.frames.begin(); it != a.frames.end() && std::next(it) != a.frames.end(); ++it) {
+    const auto next = std::next(it);
+    const int f0 = it->first, f1 = next->first;
+    for (int f = f0 + 1; f < f1; ++f) {
+      const double s = static_cast<double>(f - f0) / (f1 - f0);
+      std::vector<AnnotatedBox> boxes;
+      for (const AnnotatedBox& p : it->second) {
+        for (const AnnotatedBox& q : next->second) {
+          if (p.id < 0 || q.id != p.id || !p.must_detect || !q.must_detect) continue;
+          AnnotatedBox b = p;
+          b.box_px = cv::Rect2d(p.box_px.x + s * (q.box_px.x - p.box_px.x), p.box_px.y + s * (q.box_px.y - p.box_px.y),
+                                p.box_px.width + s * (q.box_px.width - p.box_px.width),
+                                p.box_px.height + s * (q.box_px.height - p.box_px.height));
+          boxes.push_back(b);
+        }
+      }
+      if (!boxes.empty()) out.frames[f] = std::move(boxes);
+    }
+  }
+  return out;
 }
 
 std::vector<LabelledCrop> positive_crops(const cv::Mat& image, const std::vector<AnnotatedBox>& boxes,

@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "surround/detect/hog_svm_detector.hpp"
 #include "surround/detect/training_samples.hpp"
 
 namespace surround::detect {
@@ -65,6 +66,54 @@ TEST(PositiveCrops, BadOptionsAreNamedAndGiveNoCrops) {
   EXPECT_NE(st.message().find("PositiveCropOptions.context"), std::string::npos) << st.message();
   const cv::Mat image(50, 50, CV_8UC3, cv::Scalar::all(0));
   EXPECT_TRUE(positive_crops(image, {{1, cv::Rect2d(10, 10, 30, 30), true}}, options, "f", 1, "g").empty());
+}
+
+TEST(WindowHoldingBox, IsTheWindowWhoseCalibratedBoxHasTheBoxsLeftTopAndWidth) {
+  const cv::Size window(32, 24);
+  const cv::Size image(1280, 720);
+  for (const cv::Rect2d& box : {cv::Rect2d(280, 417, 55, 24), cv::Rect2d(328, 419, 49, 21), cv::Rect2d(600, 300, 99, 36)}) {
+    const double left = -0.10, top = 0.01, width = 1.06;
+    const cv::Rect2d w = window_holding_box(box, window, left, top, width);
+    EXPECT_NEAR(w.width / w.height, 32.0 / 24.0, 1e-9);
+    const cv::Rect2d back = calibrated_box(w, BoxCalibration{left, top, width, box.height / w.height}, image);
+    EXPECT_NEAR(back.x, box.x, 1e-6);
+    EXPECT_NEAR(back.y, box.y, 1e-6);
+    EXPECT_NEAR(back.width, box.width, 1e-6);
+    EXPECT_NEAR(back.height, box.height, 1e-6);
+  }
+  // The box sits at the window's top (top 0.01): the window reaches far below it (the barrier in
+  // front of an oncoming car), hardly above it; positive_window would centre it instead.
+  const cv::Rect2d w = window_holding_box(cv::Rect2d(100, 100, 53, 20), window, -0.10, 0.01, 1.06);
+  const double above = 100.0 - w.y, below = w.y + w.height - 120.0;
+  EXPECT_GT(above, 0.0);
+  EXPECT_GT(below, 10 * above);
+  const cv::Rect2d centred = positive_window(cv::Rect2d(100, 100, 53, 20), window);
+  EXPECT_NEAR(100.0 - centred.y, centred.y + centred.height - 120.0, 1e-9);
+}
+
+TEST(WithInterpolatedFrames, FillsTheFramesBetweenWithIdsMustDetectInBothNeighbours) {
+  Annotations a;
+  a.frames[10] = {{1, cv::Rect2d(100, 50, 40, 20), true}, {2, cv::Rect2d(300, 60, 30, 15), true},
+                  {3, cv::Rect2d(500, 60, 30, 15), true}};
+  a.frames[14] = {{1, cv::Rect2d(60, 50, 60, 30), true}, {2, cv::Rect2d(290, 60, 30, 15), false},
+                  {4, cv::Rect2d(700, 60, 30, 15), true}};
+  a.frames[20] = {};
+  const Annotations out = with_interpolated_frames(a);
+  ASSERT_EQ(out.frames.size(), 6u);  // 10, 11, 12, 13, 14, 20: no box lives through 14-20
+  for (int f : {11, 12, 13}) {
+    ASSERT_EQ(out.frames.at(f).size(), 1u) << "frame " << f;  // id 2 is don't care at 14, 3 and 4 in one frame only
+    const AnnotatedBox& b = out.frames.at(f)[0];
+    const double s = (f - 10) / 4.0;
+    EXPECT_EQ(b.id, 1);
+    EXPECT_TRUE(b.must_detect);
+    EXPECT_NEAR(b.box_px.x, 100 - 40 * s, 1e-9);
+    EXPECT_NEAR(b.box_px.width, 40 + 20 * s, 1e-9);
+    EXPECT_NEAR(b.box_px.height, 20 + 10 * s, 1e-9);
+  }
+  EXPECT_EQ(out.frames.at(10).size(), 3u);  // annotated frames unchanged
+  EXPECT_EQ(out.frames.at(14).size(), 3u);
+  EXPECT_TRUE(out.frames.at(20).empty());
+  EXPECT_TRUE(with_interpolated_frames(Annotations{}).frames.empty());
 }
 
 }  // namespace

@@ -153,6 +153,17 @@ Status validate(const PositiveCropOptions& options);
 // box calibration near the identity.
 cv::Rect2d positive_window(const cv::Rect2d& box_px, cv::Size window_px, double context = 0.0);
 
+// The window of window_px's aspect ratio that holds `box_px` the way a box calibration places a
+// box in its window: box left = window left + left * window width, box top = window top + top *
+// window height, box width = width * window width (the window's height follows from its aspect
+// ratio, so only the box's left, top and width are matched). `width` must be > 0.
+cv::Rect2d window_holding_box(const cv::Rect2d& box_px, cv::Size window_px, double left, double top, double width);
+
+// The annotations plus every frame strictly between two consecutive annotated frames that has an
+// id with a must-detect box in both: those boxes, interpolated linearly (ids in one frame only, or
+// don't care in either, are left out there). Annotated frames are returned unchanged.
+Annotations with_interpolated_frames(const Annotations& annotations);
+
 // Positive crops (label +1, group `group`) of the must_detect boxes of one frame that are at least
 // min_height_px tall, away from the image edges, and whose window lies inside the image. box_px of
 // each crop is its window (rounded to pixels).
