@@ -25,6 +25,10 @@ lane:
     search_gate: 0.7           # [m] lateral gate around a predicted boundary, range [0.1, 3]
     seed: 1                    # RANSAC random seed (runs are deterministic), range [0, 2^31-1]
     initial_max_curvature: 0.003  # [1/m] largest |C| of a fit without a track (radius >= 167 m), range [1e-5, 0.1]
+    initial_search_length: 20.0   # [m] z extent from ipm.z_min of the candidates whose x-histograms seed a fit without
+                                  # a track, range [1, 150]
+    complete_lane: true           # a fit without a track that found one ego boundary looks for the other one parallel
+                                  # to it, a lane width away, over the whole IPM (worn or partly hidden paint)
   # Kalman tracking of the lane state (Eq. 5.6); process noise per sqrt(second)
   track:
     sigma_phi: 0.25            # [m/sqrt(s)] lateral position in the lane, range [1e-4, 10]

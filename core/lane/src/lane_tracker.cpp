@@ -122,6 +122,7 @@ class LaneTrackerImpl final : public LaneTracker {
   int remove_vehicle_candidates(const VehicleMask& mask);
   bool alive(int slot, double now) const { return now - slots_[slot].last_seen <= p_.track.max_coast; }
   bool initialise_ego(double now);
+  void complete_lane(RoadFit& fit, double prior_width);
   void track_ego(double now);
   void track_outer(double now);
   void check_lane_change(LaneFrameOutput& out);
@@ -333,6 +334,57 @@ void LaneTrackerImpl::gate_candidates(std::vector<MarkingPoint>& pts, const std:
   }
 }
 
+// A first fit with one ego boundary: the other one of the lane runs parallel to it, a lane width away, but
+// its paint may show only part of the view (worn near the camera, hidden by a car, visible far away). The
+// candidates over the whole IPM are histogrammed by their lateral offset from the found boundary; the
+// best-supported offset within [min, max]_lane_width (closer to the prior width scores higher, as for the
+// pairs) is gated tightly and fitted with the found boundary's curvature (Eq. 5.5). It is kept only when it
+// passes the same tests as any boundary (fit.min_inliers over fit.min_length) and lies on its side of the
+// camera.
+void LaneTrackerImpl::complete_lane(RoadFit& fit, double prior_width) {
+  const int known = fit.boundaries[0].valid ? 0 : 1, missing = 1 - known;
+  const BoundaryFit& k = fit.boundaries[known];
+  const double sign = missing == 1 ? 1.0 : -1.0;  // the missing side's direction from the known one
+  const double bin = 0.1;                        // [m]
+  const double w0 = p_.track.min_lane_width, w1 = p_.track.max_lane_width;
+  const int nb = static_cast<int>(std::ceil((w1 - w0) / bin)) + 1;
+  std::vector<double> hist(nb, 0.0);
+  for (const Candidate& c : cands_) {
+    const double w = sign * (c.x - k.x(c.z, fit.C));
+    const int b = static_cast<int>(std::lround((w - w0) / bin));
+    if (b >= 0 && b < nb) hist[b] += c.w;
+  }
+  const double min_peak = p_.fit.min_inliers * p_.filter.min_ridge_response;
+  int best = -1;
+  double best_score = 0;
+  for (int b = 1; b + 1 < nb; ++b) {
+    const double sm = 0.25 * hist[b - 1] + 0.5 * hist[b] + 0.25 * hist[b + 1];
+    if (sm < min_peak) continue;
+    const double w = w0 + b * bin;
+    const double score = sm * (1.0 - 0.15 * std::abs(w - prior_width));
+    if (score > best_score) {
+      best_score = score;
+      best = b;
+    }
+  }
+  if (best < 0) return;
+  const double width = w0 + best * bin;
+  std::vector<MarkingPoint> pts;
+  for (const Candidate& c : cands_) {
+    const double w = sign * (c.x - k.x(c.z, fit.C));
+    if (std::abs(w - width) < 2.0 * p_.fit.inlier_tolerance) pts.push_back({c.x, c.z, c.w, 0});
+  }
+  std::seed_seq seq{p_.fit.seed, kInitialHypotheses};
+  std::mt19937 rng(seq);
+  const RoadFit side = fit_road_model(pts, 1, ransac_options(), rng, fit.C);
+  if (!side.valid) return;
+  const BoundaryFit& m = side.boundaries[0];
+  const double w = sign * (m.a - k.a);
+  if (w < w0 || w > w1) return;
+  if (sign * (m.x(camera_z_, fit.C) - camera_x_) <= 0.0) return;
+  fit.boundaries[missing] = m;
+}
+
 // Finds the ego boundaries without a track: histograms of the candidates over x, sheared by a range of
 // headings, give peaks; pairs of peaks straddling the camera with a plausible width (and single peaks,
 // discounted) are ranked, and the best few are each gated and fitted (Eq. 5.5). The fit with the most
@@ -344,7 +396,7 @@ bool LaneTrackerImpl::initialise_ego(double now) {
   };
   const double bin = 0.1;  // [m]
   const int nb = static_cast<int>((p_.ipm.x_max - p_.ipm.x_min) / bin);
-  const double z0 = p_.ipm.z_min, z1 = std::min(p_.ipm.z_max, p_.ipm.z_min + 20.0);
+  const double z0 = p_.ipm.z_min, z1 = std::min(p_.ipm.z_max, p_.ipm.z_min + p_.fit.initial_search_length);
   std::vector<Hypothesis> hyps;
   std::vector<double> hist(nb);
   const double prior_width = measured_lane_width().value_or(p_.track.prior_lane_width);  // [m]
@@ -398,7 +450,12 @@ bool LaneTrackerImpl::initialise_ego(double now) {
   RoadFit best_fit;
   double best_quality = 0;
   std::vector<MarkingPoint> pts;
-  for (const Hypothesis& hy : tried) {
+  for (std::size_t k = 0; k < tried.size(); ++k) {
+    const Hypothesis& hy = tried[k];
+    // Each hypothesis draws from its own stream (seed, k): its fit depends on this frame's candidates
+    // only, not on how many draws earlier frames or hypotheses took.
+    std::seed_seq seq{p_.fit.seed, static_cast<int>(k)};
+    std::mt19937 hyp_rng(seq);
     // Gate the candidates to the hypothesis' straight lines and fit Eq. 5.5.
     pts.clear();
     for (const Candidate& c : cands_) {
@@ -411,10 +468,10 @@ bool LaneTrackerImpl::initialise_ego(double now) {
     }
     RansacOptions init_options = ransac_options();
     init_options.max_curvature = p_.fit.initial_max_curvature;
-    RoadFit fit = fit_road_model(pts, 2, init_options, rng_);
+    RoadFit fit = fit_road_model(pts, 2, init_options, hyp_rng);
     // Occam: a straight road unless the bend explains clearly more paint (a bend fitted to one frame
     // often follows a car's edge beyond the marking's end).
-    RoadFit straight = fit_road_model(pts, 2, init_options, rng_, 0.0);
+    RoadFit straight = fit_road_model(pts, 2, init_options, hyp_rng, 0.0);
     auto weight_of = [](const RoadFit& f) {
       double w = 0;
       for (const auto& b : f.boundaries) w += b.valid ? b.inlier_weight : 0.0;
@@ -441,6 +498,9 @@ bool LaneTrackerImpl::initialise_ego(double now) {
     }
   }
   if (best_quality <= 0) return false;
+  if (p_.fit.complete_lane && best_fit.boundaries[0].valid != best_fit.boundaries[1].valid) {
+    complete_lane(best_fit, prior_width);
+  }
   const RoadFit& fit = best_fit;
   const bool hl = fit.boundaries[0].valid, hr = fit.boundaries[1].valid;
   LaneMeasurement y;

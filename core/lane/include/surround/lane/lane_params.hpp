@@ -34,6 +34,10 @@ struct FitParams {
   int seed = 1;                    // RANSAC random stream (deterministic runs)
   double initial_max_curvature = 0.003;  // [1/m] |C| of Eq. 5.5 a fit without a track may have (radius >= 167 m);
                                          // a car's edge stretched by the IPM bends far more
+  double initial_search_length = 20.0;   // [m] z extent from ipm.z_min of the candidates whose histograms seed a
+                                         // fit without a track
+  bool complete_lane = true;             // a fit without a track that found one ego boundary looks for the other
+                                         // one parallel to it, a lane width away, over the whole IPM
 };
 
 struct TrackParams {
