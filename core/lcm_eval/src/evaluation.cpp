@@ -132,7 +132,46 @@ void MissAttribution::add(const MissAttribution& o) {
   robust_missed.add(o.robust_missed);
 }
 
+namespace {
+double histogram_quantile(const std::array<std::int64_t, PredictionErrors::kBins>& h, std::int64_t n, double q,
+                          double bin) {
+  if (n <= 0) return 0.0;
+  const double target = q * static_cast<double>(n);
+  std::int64_t cumulative = 0;
+  for (int i = 0; i < PredictionErrors::kBins; ++i) {
+    cumulative += h[i];
+    if (static_cast<double>(cumulative) >= target - 1e-9) return (i + 1) * bin;
+  }
+  return PredictionErrors::kBins * bin;
+}
+}  // namespace
+
+double PredictionErrors::speed_quantile(int tau, double q) const {
+  return histogram_quantile(speed[tau - 1], samples[tau - 1], q, kSpeedBin);
+}
+double PredictionErrors::travel_quantile(int tau, double q) const {
+  return histogram_quantile(travel[tau - 1], samples[tau - 1], q, kTravelBin);
+}
+double PredictionErrors::speed_known_accel_quantile(int tau, double q) const {
+  return histogram_quantile(speed_known_accel[tau - 1], samples[tau - 1], q, kSpeedBin);
+}
+double PredictionErrors::travel_known_accel_quantile(int tau, double q) const {
+  return histogram_quantile(travel_known_accel[tau - 1], samples[tau - 1], q, kTravelBin);
+}
+void PredictionErrors::add(const PredictionErrors& o) {
+  for (int k = 0; k < kHorizons; ++k) {
+    samples[k] += o.samples[k];
+    for (int i = 0; i < kBins; ++i) {
+      speed[k][i] += o.speed[k][i];
+      travel[k][i] += o.travel[k][i];
+      speed_known_accel[k][i] += o.speed_known_accel[k][i];
+      travel_known_accel[k][i] += o.travel_known_accel[k][i];
+    }
+  }
+}
+
 void ClassResult::add(const ClassResult& o) {
+  prediction_errors.add(o.prediction_errors);
   misses.add(o.misses);
   drive.add(o.drive);
   lcm.add(o.lcm);
@@ -368,6 +407,14 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
   if (!truth_map.ok()) return truth_map.status();
   std::vector<TrackedObject> truth_objects;
   lcm::TrackAccelerations track_accelerations;  // for LcmParams::rss_track_acceleration
+  struct MotionSample {
+    std::int32_t id = 0;
+    std::int64_t step = 0;
+    double station = 0.0;  // [m]
+    double speed = 0.0;    // [m/s]
+    double accel = 0.0;    // [m/s^2]
+  };
+  std::vector<MotionSample> motion;  // explain_misses: the others' motion at the oracle steps
 
   ClassResult result;
   result.name = preset_name;
@@ -493,6 +540,12 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
 
     OutcomeCache cache(sim, params.safety);
     const bool oracle_step = k % oracle_every == 0;
+    if (params.explain_misses && oracle_step) {
+      for (std::size_t i = 1; i < w.vehicles.size(); ++i) {
+        const sim::Vehicle& v = w.vehicles[i];
+        if (std::abs(v.station - ego_vehicle.station) <= 150.0) motion.push_back({v.id, k, v.station, v.speed, v.acceleration});
+      }
+    }
     for (const Side side : {Side::kLeft, Side::kRight}) {
       Recommendation rec;
       for (const Recommendation& r : recs) {
@@ -555,6 +608,36 @@ Result<ClassResult> run_scenario(const std::string& preset_name, std::uint64_t s
     }
   }
   result.drive.length_total = sim.world().ego().station - start_station;
+  if (params.explain_misses) {
+    // Pairs (t, t + tau) of the same vehicle; both samples exist only while it stayed within 150 m.
+    std::sort(motion.begin(), motion.end(), [](const MotionSample& a, const MotionSample& b) {
+      return a.id != b.id ? a.id < b.id : a.step < b.step;
+    });
+    PredictionErrors& e = result.prediction_errors;
+    for (std::size_t i = 0; i < motion.size(); ++i) {
+      for (std::size_t j = i + 1; j < motion.size() && motion[j].id == motion[i].id; ++j) {
+        const double tau = static_cast<double>(motion[j].step - motion[i].step) * step;  // [s]
+        const int t = static_cast<int>(std::lround(tau));
+        if (t < 1 || t > PredictionErrors::kHorizons || std::abs(tau - t) > 1e-6) continue;
+        const double dv = std::abs(motion[j].speed - motion[i].speed);
+        const double dx = std::abs(motion[j].station - motion[i].station - motion[i].speed * tau);
+        // Known acceleration, speed floored at 0 (a braking car stops).
+        const MotionSample& m = motion[i];
+        const double t_stop = m.accel < 0.0 ? m.speed / -m.accel : std::numeric_limits<double>::infinity();
+        const double horizon = std::min(tau, t_stop);  // [s]
+        const double v_pred = std::max(0.0, m.speed + m.accel * tau);
+        const double s_pred = m.station + m.speed * horizon + 0.5 * m.accel * horizon * horizon;
+        const double dv_a = std::abs(motion[j].speed - v_pred);
+        const double dx_a = std::abs(motion[j].station - s_pred);
+        auto bin = [](double x, double width) { return std::min(PredictionErrors::kBins - 1, static_cast<int>(x / width)); };
+        ++e.speed_known_accel[t - 1][bin(dv_a, PredictionErrors::kSpeedBin)];
+        ++e.travel_known_accel[t - 1][bin(dx_a, PredictionErrors::kTravelBin)];
+        ++e.samples[t - 1];
+        ++e.speed[t - 1][std::min(PredictionErrors::kBins - 1, static_cast<int>(dv / PredictionErrors::kSpeedBin))];
+        ++e.travel[t - 1][std::min(PredictionErrors::kBins - 1, static_cast<int>(dx / PredictionErrors::kTravelBin))];
+      }
+    }
+  }
   return result;
 }
 

@@ -131,7 +131,29 @@ std::string to_json(const std::vector<ClassResult>& classes, int scenarios, std:
     o << "    \"" << c.name << "\": {\n";
     drive_json(o, c.drive, "      ");
     system_json(o, c.lcm, p.constant_band, "      ");
-    if (p.explain_misses) o << ",\n      \"miss_attribution\": " << miss_attribution_json(c.misses, "      ");
+    if (p.explain_misses) {
+      o << ",\n      \"miss_attribution\": " << miss_attribution_json(c.misses, "      ");
+      const PredictionErrors& e = c.prediction_errors;
+      o << ",\n      \"prediction_errors\": {\"tau_s\": [";
+      for (int t = 1; t <= PredictionErrors::kHorizons; ++t) o << (t > 1 ? ", " : "") << t;
+      o << "], \"samples\": [";
+      for (int t = 1; t <= PredictionErrors::kHorizons; ++t) o << (t > 1 ? ", " : "") << e.samples[t - 1];
+      for (const auto& [name, q] : {std::pair<const char*, double>{"p99", 0.99}, {"p999", 0.999}, {"max", 1.0}}) {
+        o << "], \"speed_" << name << "\": [";
+        for (int t = 1; t <= PredictionErrors::kHorizons; ++t) o << (t > 1 ? ", " : "") << num(e.speed_quantile(t, q));
+        o << "], \"travel_" << name << "\": [";
+        for (int t = 1; t <= PredictionErrors::kHorizons; ++t) o << (t > 1 ? ", " : "") << num(e.travel_quantile(t, q));
+        o << "], \"speed_known_accel_" << name << "\": [";
+        for (int t = 1; t <= PredictionErrors::kHorizons; ++t) {
+          o << (t > 1 ? ", " : "") << num(e.speed_known_accel_quantile(t, q));
+        }
+        o << "], \"travel_known_accel_" << name << "\": [";
+        for (int t = 1; t <= PredictionErrors::kHorizons; ++t) {
+          o << (t > 1 ? ", " : "") << num(e.travel_known_accel_quantile(t, q));
+        }
+      }
+      o << "]}";
+    }
     o << ",\n      \"baselines\": {\n        \"mobil\": {\n";
     drive_json(o, c.drive, "          ");
     system_json(o, c.mobil, p.constant_band, "          ");

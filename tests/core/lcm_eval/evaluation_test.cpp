@@ -125,11 +125,43 @@ TEST(MissAttribution, EveryMissOfASeededDriveIsAttributedOnceAndNothingElseChang
     for (std::int64_t n : m->by_oracle_margin) binned += n;
     EXPECT_EQ(binned, m->missed);  // a miss has a safe oracle manoeuvre, so a margin
   }
+  const PredictionErrors& pe = c.prediction_errors;
+  EXPECT_GT(pe.samples[0], 0);
+  for (int t = 0; t < PredictionErrors::kHorizons; ++t) {
+    std::int64_t n = 0, n_known = 0;
+    for (int i = 0; i < PredictionErrors::kBins; ++i) {
+      n += pe.travel[t][i];
+      n_known += pe.travel_known_accel[t][i];
+    }
+    EXPECT_EQ(n, pe.samples[t]);
+    EXPECT_EQ(n_known, pe.samples[t]);
+  }
+  EXPECT_EQ((*plain)[0].prediction_errors.samples[0], 0);  // only with explain_misses
   EXPECT_EQ((*plain)[0].lcm.recommendations, c.lcm.recommendations);
   EXPECT_EQ((*plain)[0].lcm.unsafe, c.lcm.unsafe);
   EXPECT_EQ((*plain)[0].lcm.opportunities, c.lcm.opportunities);
   EXPECT_EQ(to_json(*plain, 1, 5, plain_params).find("miss_attribution"), std::string::npos);
   EXPECT_NE(to_json(*explained, 1, 5, params).find("\"miss_attribution\""), std::string::npos);
+}
+
+TEST(PredictionErrors, QuantilesAreTheUpperEdgesOfTheBinsThatReachThem) {
+  PredictionErrors e;
+  // tau = 2 s: 90 samples with a 0.01 m/s speed error (bin 0), 9 with 1.02 (bin 20), 1 with 7.0 (bin 140).
+  e.samples[1] = 100;
+  e.speed[1][0] = 90;
+  e.speed[1][20] = 9;
+  e.speed[1][140] = 1;
+  e.travel[1][0] = 100;
+  EXPECT_DOUBLE_EQ(e.speed_quantile(2, 0.9), 0.05);
+  EXPECT_DOUBLE_EQ(e.speed_quantile(2, 0.99), 21 * PredictionErrors::kSpeedBin);
+  EXPECT_DOUBLE_EQ(e.speed_quantile(2, 1.0), 141 * PredictionErrors::kSpeedBin);
+  EXPECT_DOUBLE_EQ(e.travel_quantile(2, 1.0), PredictionErrors::kTravelBin);
+  EXPECT_DOUBLE_EQ(e.speed_quantile(3, 0.99), 0.0);  // no samples
+  PredictionErrors twice;
+  twice.add(e);
+  twice.add(e);
+  EXPECT_EQ(twice.samples[1], 200);
+  EXPECT_DOUBLE_EQ(twice.speed_quantile(2, 0.99), e.speed_quantile(2, 0.99));
 }
 
 TEST(Evaluation, RejectsBadParams) {

@@ -116,6 +116,27 @@ struct MissAttribution {
   void add(const MissAttribution& other);
 };
 
+// How far the other vehicles' true motion departs from a constant-velocity prediction, the error
+// the recommender's rss_other_accel stands for (explain_misses only): every oracle step, each vehicle
+// within 150 m of the ego; tau = 1 .. kHorizons s later, |v(t + tau) - v(t)| and
+// |s(t + tau) - s(t) - v(t) tau| (station s), in histograms; *_known_accel: the same errors of a
+// prediction that also knows the true acceleration a(t) (v + a tau, s + v tau + a tau^2 / 2, speed
+// floored at 0), what an acceleration-aware tracker could at best give.
+struct PredictionErrors {
+  static constexpr int kHorizons = 11;        // [s] tau = 1 .. 11
+  static constexpr double kSpeedBin = 0.05;   // [m/s]
+  static constexpr double kTravelBin = 0.1;   // [m]
+  static constexpr int kBins = 1000;          // the last bin takes everything beyond
+  std::array<std::array<std::int64_t, kBins>, kHorizons> speed{}, travel{}, speed_known_accel{}, travel_known_accel{};
+  std::array<std::int64_t, kHorizons> samples{};
+  // The q-quantile (0 < q <= 1) of |speed error| [m/s] or |travel error| [m] at tau [s] (bin upper edge).
+  double speed_quantile(int tau, double q) const;
+  double travel_quantile(int tau, double q) const;
+  double speed_known_accel_quantile(int tau, double q) const;
+  double travel_known_accel_quantile(int tau, double q) const;
+  void add(const PredictionErrors& other);
+};
+
 // The seed's Tables 7.2-7.5: the ego's drive over the segments (ground truth, decision steps).
 struct DriveStats {
   int segments = 0;
@@ -133,6 +154,7 @@ struct ClassResult {
   DriveStats drive;
   SystemStats lcm, mobil, time_gap;
   MissAttribution misses;  // EvalParams::explain_misses only
+  PredictionErrors prediction_errors;  // explain_misses only
   void add(const ClassResult& other);
 };
 
