@@ -20,6 +20,8 @@ void visit(LcmParams& p, ParamCheck& c) {
   c.real("spatial_cost_gain", p.spatial_cost_gain, 0.0, 1e4);
   c.whole("search_cells", p.search_cells, 0, 50);
   c.real("preparation_time", p.preparation_time, 0.5, 20.0);
+  c.real("preparation_time_step", p.preparation_time_step, 0.0, 20.0);
+  c.real("min_preparation_time", p.min_preparation_time, 0.5, 20.0);
   c.real("ttc_threshold", p.ttc_threshold, 0.0, 60.0);
   c.real("safe_time_gap", p.safe_time_gap, 0.0, 5.0);
   c.real("min_gap", p.min_gap, 0.0, 50.0);

@@ -39,7 +39,10 @@ struct DirectionInput {
 
 // Algorithm 2's loop body for cell (i, j): spatial + distance + dynamics cost.
 // `wait` [s]: for j = 0, hold the current speed this long before changing (0: change now).
-CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, double wait = 0.0) {
+// `preparation` [s]: for j > 0 in the target lane, reach the cell in this time instead of
+// preparation_time (then the ego lane's vehicles are checked for this preparation too); < 0: preparation_time.
+CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, double wait = 0.0,
+                       double preparation = -1.0) {
   const dpdm::DrivabilityMap& map = *in.map;
   const LcmParams& p = *in.params;
   const int lane = in_target_lane ? in.target_lane_index : 0;
@@ -65,10 +68,21 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
   // Eq. 7.10-7.11: reach the cell j cells ahead (or behind) of constant speed within t; the cell
   // beside the ego needs no preparation (a constant-velocity change, now or after `wait`).
   const double distance = in.direction * j * map.cell_length();  // [m] D_j in the moving frame
-  c.preparation_time = j == 0 ? wait : p.preparation_time;
-  c.preparation_acceleration = j == 0 ? 0.0 : distance_acceleration(distance, p.preparation_time);
+  const bool own_preparation = in_target_lane && j > 0 && preparation >= 0.0;
+  const double t_j = own_preparation ? preparation : p.preparation_time;  // [s]
+  c.preparation_time = j == 0 ? wait : t_j;
+  c.preparation_acceleration = j == 0 ? 0.0 : distance_acceleration(distance, t_j);
   c.distance = distance_cost(c.preparation_acceleration, distance);
   bool feasible = std::abs(c.preparation_acceleration) <= p.max_acceleration || in.off(kCheckPreparationLimit);
+  if (own_preparation && feasible && !in.off(kCheckEgoLaneGap)) {
+    // The ego-lane cells on the way were judged for preparation_time; this manoeuvre is quicker.
+    for (const LaneVehicle& v : *in.ego_lane) {
+      if (!keeps_gap_while_preparing(v.offset, v.speed, v.length, in.ego_speed, c.preparation_acceleration, t_j, p)) {
+        feasible = false;
+        break;
+      }
+    }
+  }
 
   // Eq. 7.12 against the vehicles of the cell's lane, at the moment the ego would reach the cell:
   // everything predicted at constant speed over the preparation time.
@@ -253,6 +267,21 @@ CellCost evaluate_target_beside(const DirectionInput& in) {
   return now;
 }
 
+// Target-lane cell j > 0: reached in preparation_time, or, when that is infeasible, in the first of
+// preparation_time - preparation_time_step, - 2 steps, ... >= min_preparation_time that is feasible
+// (a shorter manoeuvre leaves less time for the other vehicles' drift). An extension of Algorithm 2.
+CellCost evaluate_target_cell(const DirectionInput& in, int j) {
+  const LcmParams& p = *in.params;
+  CellCost c = evaluate_cell(in, true, j);
+  if (c.feasible || !c.available || p.preparation_time_step <= 0.0) return c;
+  for (double t = p.preparation_time - p.preparation_time_step; t >= p.min_preparation_time - 1e-9;
+       t -= p.preparation_time_step) {
+    CellCost quicker = evaluate_cell(in, true, j, 0.0, t);
+    if (quicker.feasible) return quicker;
+  }
+  return c;
+}
+
 // `beside`: evaluate_target_beside(in), which is the same in both directions (computed once per side).
 ManeuverPlan plan_direction(const DirectionInput& in, bool side_usable, const CellCost& beside) {
   const LcmParams& p = *in.params;
@@ -280,7 +309,7 @@ ManeuverPlan plan_direction(const DirectionInput& in, bool side_usable, const Ce
   }
   for (int j = 1; j <= n; ++j) {
     const CellCost ego_cell = in.ego_lane_costs ? (*in.ego_lane_costs)[j] : evaluate_cell(in, false, j);
-    const CellCost target_cell = evaluate_cell(in, true, j);
+    const CellCost target_cell = evaluate_target_cell(in, j);
     if (!ego_cell.available || !target_cell.available) break;
     plan.cells[0][j] = ego_cell;
     plan.cells[1][j] = target_cell;

@@ -11,6 +11,10 @@ struct LcmParams {
   double spatial_cost_gain = 100.0;    // K of Eq. 7.9 (dimensionless)
   int search_cells = 5;                // cells probed ahead and behind the ego: 5 x 5 m = 25 m
   double preparation_time = 5.0;       // [s] t of Eq. 7.10: the 4-6 s a driver takes to change lanes
+  // A target-lane cell infeasible in preparation_time is tried in preparation_time - step, - 2 step,
+  // ... down to min_preparation_time (the oracle times its manoeuvres 0-5 s). 0 = off.
+  double preparation_time_step = 0.0;  // [s]
+  double min_preparation_time = 2.0;   // [s]
   double ttc_threshold = 5.0;          // [s] tau of Eq. 7.12: only vehicles closing faster matter
   double safe_time_gap = 1.0;          // [s] t_s of Eq. 7.12: headway kept after matching speeds
   double min_gap = 2.0;                // [m] bumper-to-bumper gap below which a cell is infeasible
