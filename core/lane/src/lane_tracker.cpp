@@ -33,6 +33,7 @@ constexpr double kMaxDt = 5.0;          // [s] a longer gap starts the tracks af
 constexpr double kGateChi2 = 30.0;      // squared Mahalanobis gate of an ego measurement (5 dof, generous)
 constexpr int kVanishingPointFrames = 15;
 constexpr int kInitialHypotheses = 8;
+constexpr double kMaxCompletionHeading = 0.1;  // [-] |dX/dZ| of a boundary a one-sided first fit is completed from
 constexpr double kBendGain = 1.2;       // a first fit keeps its curvature only with this much more inlier weight
 constexpr double kVpConsensus = 0.02;   // [-] vanishing points closer than this share of the width agree
 constexpr double kMinSlopeSpan = 12.0;  // [m] z extent of an outer boundary's inliers that measures its slope
@@ -344,6 +345,10 @@ void LaneTrackerImpl::gate_candidates(std::vector<MarkingPoint>& pts, const std:
 void LaneTrackerImpl::complete_lane(RoadFit& fit, double prior_width) {
   const int known = fit.boundaries[0].valid ? 0 : 1, missing = 1 - known;
   const BoundaryFit& k = fit.boundaries[known];
+  // Only from a boundary the vehicle drives along: steeper than a lane change's heading (lateral speed
+  // ~1 m/s at >= 10 m/s), the found side is more likely a car's edge or another road's marking, and a lane
+  // width laid off from it doubles the error.
+  if (std::abs(k.b) > kMaxCompletionHeading) return;
   const double sign = missing == 1 ? 1.0 : -1.0;  // the missing side's direction from the known one
   const double bin = 0.1;                        // [m]
   const double w0 = p_.track.min_lane_width, w1 = p_.track.max_lane_width;
