@@ -71,6 +71,7 @@ fusion:
   duplicate_max_iou: 0.5        # [-] a confirmed track overlapping an older reported one by IoU above this is not reported (track NMS); [0, 1], 1 = off
   duplicate_max_inside_fraction: 0.8  # [-] ... nor one with more than this share of its area inside an older reported one (parts of a vehicle); [0, 1], 1 = off
   duplicate_sticky: false       # true: a track once suppressed is never reported again while it lives (measured: docs/image_tracking.md)
+  duplicate_containing: true    # the inside rule also the other way: nor one whose box holds more than that share of an older reported track detected this frame (a box over a tracked vehicle plus road or a second car)
   nominal_lane_width: 3.7       # [m] lane width when only one boundary is tracked; [2, 6]
   max_extrapolated_lanes: 1     # [lanes] indexed beyond the outermost tracked boundary; [0, 2]
   max_lane_range: 80.0          # [m] farther vehicles get no lane index; [1, 300]

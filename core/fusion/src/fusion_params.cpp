@@ -23,6 +23,7 @@ void visit(FusionParams& p, ParamCheck& c) {
   c.real("duplicate_max_iou", p.duplicate_max_iou, 0.0, 1.0);
   c.real("duplicate_max_inside_fraction", p.duplicate_max_inside_fraction, 0.0, 1.0);
   c.flag("duplicate_sticky", p.duplicate_sticky);
+  c.flag("duplicate_containing", p.duplicate_containing);
   c.real("nominal_lane_width", p.nominal_lane_width, 2.0, 6.0);
   c.whole("max_extrapolated_lanes", p.max_extrapolated_lanes, 0, 2);
   c.real("max_lane_range", p.max_lane_range, 1.0, 300.0);

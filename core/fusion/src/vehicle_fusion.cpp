@@ -186,8 +186,12 @@ class VehicleFusionImpl final : public VehicleFusion {
         if (duplicate) break;
         const double iou =
             track::box_iou(t.left_px, t.top_px, t.width_px, t.height_px, k->left_px, k->top_px, k->width_px, k->height_px);
-        const double inside = track::box_inside_fraction(t.left_px, t.top_px, t.width_px, t.height_px, k->left_px,
-                                                         k->top_px, k->width_px, k->height_px);
+        double inside = track::box_inside_fraction(t.left_px, t.top_px, t.width_px, t.height_px, k->left_px,
+                                                   k->top_px, k->width_px, k->height_px);
+        if (params_.duplicate_containing && k->missed_frames == 0) {
+          inside = std::max(inside, track::box_inside_fraction(k->left_px, k->top_px, k->width_px, k->height_px,
+                                                               t.left_px, t.top_px, t.width_px, t.height_px));
+        }
         if ((by_iou && iou > params_.duplicate_max_iou) || (by_inside && inside > params_.duplicate_max_inside_fraction)) {
           duplicate = true;
           break;

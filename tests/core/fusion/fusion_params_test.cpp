@@ -60,12 +60,15 @@ TEST(FusionParams, LoadsFromConfigAndNamesBadOrUnknownKeys) {
   EXPECT_EQ(q.status().code(), StatusCode::kInvalidArgument);
   EXPECT_NE(q.status().message().find("fusion.lane_hold_frames"), std::string::npos) << q.status().message();
 
-  auto sticky = ConfigReader::from_string("fusion:\n  duplicate_sticky: true\n  duplicate_max_iou: 0.4\n");
+  auto sticky = ConfigReader::from_string(
+      "fusion:\n  duplicate_sticky: true\n  duplicate_max_iou: 0.4\n  duplicate_containing: false\n");
   ASSERT_TRUE(sticky.ok());
   auto st = load_fusion_params(sticky->section("fusion"));
   ASSERT_TRUE(st.ok()) << st.status().to_string();
   EXPECT_TRUE(st->duplicate_sticky);
   EXPECT_DOUBLE_EQ(st->duplicate_max_iou, 0.4);
+  EXPECT_FALSE(st->duplicate_containing);
+  EXPECT_TRUE(FusionParams{}.duplicate_containing);
 
   auto dup = ConfigReader::from_string("fusion:\n  duplicate_max_iou: 0.5\n  duplicate_max_inside_fraction: 2\n");
   ASSERT_TRUE(dup.ok());

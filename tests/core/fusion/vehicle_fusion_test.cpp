@@ -337,6 +337,47 @@ TEST(VehicleFusion, APartOfAnOlderVehicleIsSuppressedButTheVehicleNextToItKept) 
   EXPECT_EQ(iou_only->vehicles.size(), 3u);
 }
 
+TEST(VehicleFusion, AYoungerBoxAroundADetectedVehicleIsSuppressedButNotAroundACoastingOne) {
+  const camera::PinholeCamera cam;
+  const BoxPx car = box_of_vehicle(cam, 0.0, 15.0);
+  track::ImageTrack vehicle = image_track(1, car);
+  vehicle.age_frames = 40;
+  // A younger box around the car and road beside and above it (1.6 x as wide, 1.5 x as tall, same
+  // bottom edge, 2.9 m wide on the ground: it passes the size gate): IoU 0.42, the car 100 % inside it.
+  BoxPx around{car.left_px - 0.3 * car.width_px, car.top_px - 0.5 * car.height_px, 1.6 * car.width_px,
+               1.5 * car.height_px};
+  track::ImageTrack container = image_track(2, around);
+  container.age_frames = 6;
+  ASSERT_LT(track::box_iou(around.left_px, around.top_px, around.width_px, around.height_px, car.left_px, car.top_px,
+                           car.width_px, car.height_px), 0.5);
+
+  std::vector<TrackedObject> tracks;
+  auto out = make()->process(frame(0, {container, vehicle}), tracks);  // the defaults
+  ASSERT_TRUE(out.ok()) << out.status().to_string();
+  EXPECT_NE(find(*out, 1), nullptr);
+  EXPECT_EQ(find(*out, 2), nullptr);
+  EXPECT_EQ(out->rejected_duplicate, 1) << "size " << out->rejected_by_size << " horizon " << out->rejected_above_horizon;
+
+  // The rule switched off: the inside rule only looks at the younger box's own area (58 % outside).
+  FusionParams one_way;
+  one_way.duplicate_containing = false;
+  std::vector<TrackedObject> tracks2;
+  auto off = make(one_way)->process(frame(0, {container, vehicle}), tracks2);
+  ASSERT_TRUE(off.ok());
+  EXPECT_NE(find(*off, 1), nullptr);
+  EXPECT_NE(find(*off, 2), nullptr);
+
+  // The older track coasting (not detected this frame, e.g. hidden by a nearer vehicle whose box
+  // is the younger one): it does not suppress the box around it.
+  vehicle.missed_frames = 2;
+  std::vector<TrackedObject> tracks3;
+  auto coasting = make()->process(frame(0, {container, vehicle}), tracks3);
+  ASSERT_TRUE(coasting.ok());
+  EXPECT_NE(find(*coasting, 1), nullptr);
+  EXPECT_NE(find(*coasting, 2), nullptr);
+  EXPECT_EQ(coasting->rejected_duplicate, 0);
+}
+
 TEST(VehicleFusion, ASuppressedTrackDoesNotSuppressOthersAndIsReportedWhenAlone) {
   const camera::PinholeCamera cam;
   // A (oldest) suppresses B; C overlaps only B, so it stays.

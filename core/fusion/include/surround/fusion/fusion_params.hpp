@@ -35,6 +35,13 @@ struct FusionParams {
   // 0.3 / 0.6 dropped true vehicles at low detection thresholds.
   double duplicate_max_iou = 0.5;              // [-] in [0, 1]; 1 = off
   double duplicate_max_inside_fraction = 0.8;  // [-] in [0, 1]; 1 = off
+  // true: the inside rule also works the other way (intersection over the smaller box, as in
+  // "IoMin" NMS): a track is not reported either when more than duplicate_max_inside_fraction of an
+  // already reported track's box lies inside its own box, provided that reported track was detected
+  // this frame (missed_frames 0). Such a box holds a vehicle that is already tracked plus road or a
+  // second vehicle (one box over two cars side by side). A coasting track never suppresses a box
+  // around it: it may be a vehicle the nearer one now hides.
+  bool duplicate_containing = true;
   // true: a track once suppressed by either rule is never reported again while it lives (a part of
   // a vehicle stays a part after the whole-vehicle track ends). Off: measured, see docs/image_tracking.md.
   bool duplicate_sticky = false;
