@@ -4,7 +4,7 @@ lcm:
   spatial_cost_gain: 100.0     # K of Eq. 7.9, [0, 1e4]
   search_cells: 5              # cells probed ahead and behind: 5 x 5 m = 25 m, [0, 50]
   preparation_time: 5.0        # [s] t of Eq. 7.10, the 4-6 s lane-change time, [0.5, 20]
-  preparation_time_step: 0.0   # [s] a target cell infeasible in preparation_time is tried this much quicker, repeatedly; 0 = off, [0, 20]
+  preparation_time_step: 1.5   # [s] a target cell infeasible in preparation_time is tried this much quicker, repeatedly (5, 3.5, 2 s); 0 = off, [0, 20]
   min_preparation_time: 2.0    # [s] ... down to this, [0.5, 20]
   ttc_threshold: 5.0           # [s] tau of Eq. 7.12: vehicles with a smaller TTC are pertinent, [0, 60]
   safe_time_gap: 1.0           # [s] t_s of Eq. 7.12: headway kept after matching speeds, [0, 5]

@@ -116,7 +116,8 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
   c.safe_acceleration = strongest_up > 0.0 ? strongest_up : strongest_down;
   c.safe_time = strongest_up > 0.0 ? up_time : down_time;
   // RSS, for the manoeuvre this cell would recommend: a_j + a_safe for max(t_j, t_safe), then the change.
-  if (in_target_lane && p.rss_enabled && feasible) {  // (an infeasible cell stays so)
+  const bool rss_checked = in_target_lane && p.rss_enabled && feasible;
+  if (rss_checked) {  // (an infeasible cell stays so)
     const double acceleration = c.preparation_acceleration + c.safe_acceleration;  // [m/s^2]
     const double time = std::max(c.preparation_time, c.safe_time);                 // [s]
     // Within a lane vehicles keep their order, so the nearest ones ahead and behind when the change
@@ -243,6 +244,7 @@ CellCost evaluate_cell(const DirectionInput& in, bool in_target_lane, int j, dou
       }
     }
   }
+  c.rss_rejected = rss_checked && !feasible;
   c.feasible = feasible;
   c.dynamics = feasible ? dynamics : p.infeasible_cost;
   c.local = c.spatial + c.distance + c.dynamics;
@@ -267,13 +269,14 @@ CellCost evaluate_target_beside(const DirectionInput& in) {
   return now;
 }
 
-// Target-lane cell j > 0: reached in preparation_time, or, when that is infeasible, in the first of
-// preparation_time - preparation_time_step, - 2 steps, ... >= min_preparation_time that is feasible
-// (a shorter manoeuvre leaves less time for the other vehicles' drift). An extension of Algorithm 2.
+// Target-lane cell j > 0: reached in preparation_time, or, when only the RSS check rejects that, in
+// the first of preparation_time - preparation_time_step, - 2 steps, ... >= min_preparation_time that
+// is feasible (a shorter manoeuvre leaves less time for the other vehicles' drift). An extension of
+// Algorithm 2.
 CellCost evaluate_target_cell(const DirectionInput& in, int j) {
   const LcmParams& p = *in.params;
   CellCost c = evaluate_cell(in, true, j);
-  if (c.feasible || !c.available || p.preparation_time_step <= 0.0) return c;
+  if (!c.rss_rejected || p.preparation_time_step <= 0.0) return c;
   for (double t = p.preparation_time - p.preparation_time_step; t >= p.min_preparation_time - 1e-9;
        t -= p.preparation_time_step) {
     CellCost quicker = evaluate_cell(in, true, j, 0.0, t);

@@ -239,6 +239,7 @@ LcmParams recorded_defaults() {
   p.rss_leader_change_above = 0.0;
   p.rss_passed_accel = 0.0;
   p.lane_entry_time = 0.0;
+  p.preparation_time_step = 0.0;  // session 7's quicker preparations (on by default) are not in the recording
   return p;
 }
 

@@ -30,7 +30,8 @@ TEST(QuickerPreparation, OnlyInfeasibleTargetCellsChangeAndOnlyToQuickerFeasible
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> z(-120.0, 120.0), dv(-4.0, 4.0);
   std::uniform_int_distribution<int> lane(-1, 1), count(1, 6);
-  const LcmParams off;
+  LcmParams off;
+  off.preparation_time_step = 0.0;
   LcmParams on = off;
   on.preparation_time_step = 1.5;
   on.min_preparation_time = 2.0;

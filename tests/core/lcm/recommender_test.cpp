@@ -64,6 +64,7 @@ LcmParams nominal() {
   p.rss_ego_idm = false;  // the ego at constant speed (its IDM has tests of its own)
   p.rss_passed_accel = 0.0;  // passed cars keep rss_other_accel (the rule has a test of its own)
   p.lane_entry_time = 0.0;   // intent by the speed and margin rules only (lane_entry_time has tests of its own)
+  p.preparation_time_step = 0.0;  // Algorithm 2's one preparation time (quicker_preparation_test.cpp)
   return p;
 }
 

@@ -12,8 +12,11 @@ struct LcmParams {
   int search_cells = 5;                // cells probed ahead and behind the ego: 5 x 5 m = 25 m
   double preparation_time = 5.0;       // [s] t of Eq. 7.10: the 4-6 s a driver takes to change lanes
   // A target-lane cell infeasible in preparation_time is tried in preparation_time - step, - 2 step,
-  // ... down to min_preparation_time (the oracle times its manoeuvres 0-5 s). 0 = off.
-  double preparation_time_step = 0.0;  // [s]
+  // ... down to min_preparation_time: 5, 3.5 and 2 s, the timing grid from 2 s on (a quicker
+  // manoeuvre leaves the other vehicles' drift less time). 0 = off. On by default since session 7:
+  // more recommendations, no added unsafe one, on development, held-out and 440-459 seeds
+  // (docs/lcm_eval.md, "Session 7").
+  double preparation_time_step = 1.5;  // [s]
   double min_preparation_time = 2.0;   // [s]
   double ttc_threshold = 5.0;          // [s] tau of Eq. 7.12: only vehicles closing faster matter
   double safe_time_gap = 1.0;          // [s] t_s of Eq. 7.12: headway kept after matching speeds

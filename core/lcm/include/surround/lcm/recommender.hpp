@@ -48,6 +48,7 @@ struct CellCost {
   double preparation_time = 0.0;          // [s] t of Eq. 7.10 (0 for the cell beside the ego)
   double safe_acceleration = 0.0;         // [m/s^2] a_safe of the dominant pertinent vehicle
   double safe_time = 0.0;                 // [s] t_safe of it
+  bool rss_rejected = false;              // infeasible by the RSS check alone (every earlier one passed)
 };
 
 struct PathCell {
