@@ -24,8 +24,9 @@ dpdm::DrivabilityMap settled(const std::vector<TrackedObject>& objects, double s
 }
 
 // Seeded random scenes, the default params with and without quicker preparations: a target cell
-// feasible in preparation_time is unchanged; an infeasible one may become feasible only with a
-// quicker preparation from the list, its acceleration then 2 D / t^2 within max_acceleration.
+// feasible in preparation_time is unchanged, and so is one infeasible before the RSS check; one that
+// only RSS rejects may become feasible, only with a quicker preparation from the list, its
+// acceleration then 2 D / t^2 within max_acceleration.
 TEST(QuickerPreparation, OnlyInfeasibleTargetCellsChangeAndOnlyToQuickerFeasibleOnes) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> z(-120.0, 120.0), dv(-4.0, 4.0);
@@ -54,6 +55,10 @@ TEST(QuickerPreparation, OnlyInfeasibleTargetCellsChangeAndOnlyToQuickerFeasible
           if (before.feasible) {
             EXPECT_TRUE(after.feasible);
             EXPECT_EQ(after.local, before.local) << scene;
+            EXPECT_EQ(after.preparation_time, before.preparation_time);
+          } else if (!before.rss_rejected) {
+            // Infeasible before the RSS check (Eq. 7.10-7.12, spatial): not retried.
+            EXPECT_FALSE(after.feasible);
             EXPECT_EQ(after.preparation_time, before.preparation_time);
           } else if (after.feasible) {
             ++became_feasible;
