@@ -27,6 +27,9 @@ lane:
     initial_max_curvature: 0.003  # [1/m] largest |C| of a fit without a track (radius >= 167 m), range [1e-5, 0.1]
     initial_search_length: 20.0   # [m] z extent from ipm.z_min of the candidates whose x-histograms seed a fit without
                                   # a track, range [1, 150]
+    initial_heading_sigma: 0.1    # [-] Gaussian prior on a first fit's lane heading dX/dZ against the vanishing point's
+                                  # road direction (lane changes reach ~0.05-0.1), weighing its hypotheses; 0: none,
+                                  # range [0, 1]
     complete_lane: true           # a fit without a track that found one ego boundary looks for the other one parallel
                                   # to it, a lane width away, over the whole IPM (worn or partly hidden paint)
   # Kalman tracking of the lane state (Eq. 5.6); process noise per sqrt(second)

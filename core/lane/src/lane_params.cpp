@@ -25,6 +25,7 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   fit.read("seed", p.fit.seed, 0, 2147483647);
   fit.read("initial_max_curvature", p.fit.initial_max_curvature, 1e-5, 0.1);
   fit.read("complete_lane", p.fit.complete_lane);
+  fit.read("initial_heading_sigma", p.fit.initial_heading_sigma, 0.0, 1.0);
   fit.read("initial_search_length", p.fit.initial_search_length, 1.0, 150.0);
   ConfigReader track = section.section("track");
   track.read("sigma_phi", p.track.sigma_phi, 1e-4, 10.0);

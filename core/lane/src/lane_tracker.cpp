@@ -495,8 +495,15 @@ bool LaneTrackerImpl::initialise_ego(double now) {
     // A side must lie on its side of the camera.
     if (l.valid && l.x(camera_z_, fit.C) >= camera_x_) l.valid = false;
     if (r.valid && r.x(camera_z_, fit.C) <= camera_x_) r.valid = false;
-    const double quality = (l.valid && r.valid) ? l.inlier_weight + r.inlier_weight
-                                                : 0.6 * (l.valid ? l.inlier_weight : r.valid ? r.inlier_weight : 0.0);
+    double quality = (l.valid && r.valid) ? l.inlier_weight + r.inlier_weight
+                                          : 0.6 * (l.valid ? l.inlier_weight : r.valid ? r.inlier_weight : 0.0);
+    // The vehicle drives along its lane: the lane's heading against the vanishing point's road direction
+    // (b = 0) is small, a lane change reaching ~0.05-0.1. A Gaussian prior on it ranks a pair of car edges
+    // turned across the view below a lane seen along it.
+    if (const double sigma = p_.fit.initial_heading_sigma; sigma > 0.0 && (l.valid || r.valid)) {
+      const double h = (l.valid && r.valid) ? 0.5 * (l.b + r.b) : (l.valid ? l.b : r.b);
+      quality *= std::exp(-0.5 * (h / sigma) * (h / sigma));
+    }
     if (quality > best_quality) {
       best_quality = quality;
       best_fit = fit;

@@ -64,5 +64,36 @@ TEST(LaneCompletion, NoBoundaryIsInventedWhereTheRoadShowsNoPaint) {
   EXPECT_EQ(find(out, BoundaryPosition::kEgoRight), nullptr);
 }
 
+// A first fit prefers a lane seen along the vanishing point's road direction (lane.fit.initial_heading_sigma)
+// over a brighter pair of stripes turned 0.12 across the view (as a car's edges in a jam).
+TEST(LaneHeadingPrior, FirstFitPrefersTheLaneAlongTheRoadOverABrighterTurnedPair) {
+  const cv::Mat img = render_ground(
+      road_camera(),
+      [](double x, double z) {
+        const double turn = 0.12 * (z - 6.0);
+        if (std::abs(x - (-0.6 + turn)) < 0.1 || std::abs(x - (3.0 + turn)) < 0.1) return 230;  // turned, bright
+        if (std::abs(x - kLeftX) < 0.075 || std::abs(x - kRightX) < 0.075) return 190;            // the lane, fainter
+        return 100;
+      },
+      9);
+  LaneParams p;
+  ASSERT_GT(p.fit.initial_heading_sigma, 0.0) << "on by default";
+  const LaneFrameOutput out = first_frame(p, img);
+  const LaneEstimate* l = find(out, BoundaryPosition::kEgoLeft);
+  const LaneEstimate* r = find(out, BoundaryPosition::kEgoRight);
+  ASSERT_NE(l, nullptr);
+  ASSERT_NE(r, nullptr);
+  EXPECT_NEAR(l->boundary.lateral_offset, kLeftX, 0.1);
+  EXPECT_NEAR(r->boundary.lateral_offset, kRightX, 0.1);
+  EXPECT_NEAR(std::tan(l->boundary.heading), 0.0, 0.02);
+
+  // Without the prior the brighter turned pair wins.
+  p.fit.initial_heading_sigma = 0.0;
+  const LaneFrameOutput without = first_frame(p, img);
+  const LaneEstimate* lw = find(without, BoundaryPosition::kEgoLeft);
+  ASSERT_NE(lw, nullptr);
+  EXPECT_GT(std::abs(std::tan(lw->boundary.heading)), 0.08);
+}
+
 }  // namespace
 }  // namespace surround::lane

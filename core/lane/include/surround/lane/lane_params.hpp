@@ -36,6 +36,9 @@ struct FitParams {
                                          // a car's edge stretched by the IPM bends far more
   double initial_search_length = 20.0;   // [m] z extent from ipm.z_min of the candidates whose histograms seed a
                                          // fit without a track
+  double initial_heading_sigma = 0.1;    // [-] Gaussian prior on the lane heading dX/dZ of a fit without a track
+                                         // (against the vanishing point's road direction; lane changes reach
+                                         // ~0.05-0.1) that weighs the hypotheses' inlier weight; 0: none
   bool complete_lane = true;             // a fit without a track that found one ego boundary looks for the other
                                          // one parallel to it, a lane width away, over the whole IPM
 };
