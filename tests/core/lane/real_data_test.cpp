@@ -91,8 +91,8 @@ TEST(LaneRealData, CulaneSampleDetectsLanes) {
   auto tracker = LaneTracker::create(LaneParams{}, std::nullopt);
   ASSERT_TRUE(tracker.ok());
   const DetectionCounts ego = score_ego(**tracker, images);
-  // A regression floor below the measured 0.382 (docs/lanes.md); the target is 0.70.
-  EXPECT_GT(ego.f1(), 0.34) << "TP " << ego.true_positives << " FP " << ego.false_positives << " FN "
+  // A regression floor below the measured 0.414 (docs/lanes.md, sixth round); the target is 0.70.
+  EXPECT_GT(ego.f1(), 0.38) << "TP " << ego.true_positives << " FP " << ego.false_positives << " FN "
                             << ego.false_negatives;
 }
 
@@ -111,8 +111,8 @@ TEST(LaneRealData, CulaneSampleSelfCalibratedDetectsMoreLanes) {
   auto tracker = LaneTracker::create(LaneParams{}, camera);
   ASSERT_TRUE(tracker.ok());
   const DetectionCounts ego = score_ego(**tracker, images);
-  // Measured 0.459 (docs/lanes.md); a floor with margin, and above the per-image estimate.
-  EXPECT_GT(ego.f1(), 0.42) << "TP " << ego.true_positives << " FP " << ego.false_positives << " FN "
+  // Measured 0.478 (docs/lanes.md, sixth round); a floor with margin, and above the per-image estimate.
+  EXPECT_GT(ego.f1(), 0.45) << "TP " << ego.true_positives << " FP " << ego.false_positives << " FN "
                             << ego.false_negatives;
   EXPECT_GT(ego.f1(), per_image.f1());
 }
@@ -133,8 +133,8 @@ TEST(LaneRealData, CulaneSampleWithVehicleDetectorMasksFindsMoreEgoLanes) {
   ASSERT_TRUE(plain.ok() && masked.ok());
   const DetectionCounts without = score_ego(**plain, images);
   const DetectionCounts with = score_ego(**masked, images, detector->get());
-  // Measured 0.450 with the boxes, 0.382 without (docs/lanes.md).
-  EXPECT_GT(with.f1(), 0.41) << "TP " << with.true_positives << " FP " << with.false_positives << " FN "
+  // Measured 0.477 with the boxes, 0.414 without (docs/lanes.md, sixth round).
+  EXPECT_GT(with.f1(), 0.44) << "TP " << with.true_positives << " FP " << with.false_positives << " FN "
                              << with.false_negatives;
   EXPECT_GT(with.f1(), without.f1());
 }
