@@ -86,6 +86,8 @@ constexpr const char* kUsage =
     "                        width - 1 (95 px for the 96 px window)\n"
     "  --small-rows A:B      the small model searches only image rows [A, B) [px] (within --horizon);\n"
     "                        default: the whole search region\n"
+    "  --small-max-x PX      the small model searches only image columns [0, PX) [px] (the oncoming\n"
+    "                        carriageway with right-hand traffic), default 0 = every column\n"
     "  --small-min-score S   the small model's detections need score >= max(S, --score-threshold),\n"
     "                        in [0, 1], default 0\n"
     "  --help                this text\n";
@@ -162,6 +164,11 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
       }
       o.combined.small_region = cv::Rect(0, static_cast<int>(*top), 1, static_cast<int>(*bottom - *top));
     }
+    else if (a == "--small-max-x") {
+      const auto x = parse_long(v);
+      if (!(x && *x > 0 && *x <= 1000000)) return fail("--small-max-x: '" + v + "' must be a column > 0 [px]");
+      o.combined.small_max_x_px = static_cast<int>(*x);
+    }
     else if (a == "--max-width") ok = integer(o.detect.max_width_px);
     else if (a == "--scale-factor") ok = number(o.detect.scale_factor);
     else if (a == "--min-neighbors") ok = integer(o.detect.min_neighbors);
@@ -188,9 +195,9 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
   if (o.video.empty() == o.images.empty()) return fail("give exactly one of --video FILE or --images DIR");
   if (o.mot_out.empty() && o.gt.empty()) return fail("nothing to do: give --mot-out OUT and/or --gt FILE");
   if (!o.curve_out.empty() && o.gt.empty()) return fail("--curve-out needs --gt FILE");
-  if (o.small_model.empty() && (o.combined.small_max_width_px != 0 || o.combined.small_region.height > 0 ||
+  if (o.small_model.empty() && (o.combined.small_max_width_px != 0 || o.combined.small_region.height > 0 || o.combined.small_max_x_px != 0 ||
                                  o.combined.small_min_score > 0)) {
-    return fail("--small-max-width, --small-rows and --small-min-score need --small-model FILE");
+    return fail("--small-max-width, --small-rows, --small-max-x and --small-min-score need --small-model FILE");
   }
   if (const Status st = detect::validate(o.detect); !st.ok()) return fail(st.message());
   return std::nullopt;

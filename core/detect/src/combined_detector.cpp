@@ -35,6 +35,7 @@ class CombinedDetector final : public VehicleDetector {
     if (params_.small_region.height > 0) {
       region &= cv::Rect(0, params_.small_region.y, bgr.cols, params_.small_region.height);
     }
+    if (params_.small_max_x_px > 0) region &= cv::Rect(0, 0, params_.small_max_x_px, bgr.rows);
     // A small model that cannot run here (region too small, or min_width_px above its limit) adds nothing.
     if (region.area() > 0 && small_options.min_width_px <= small_options.max_width_px) {
       small_options.search_region = region;
@@ -80,6 +81,12 @@ Status validate(const CombinedDetectorParams& p, cv::Size big_window_px, cv::Siz
     m << "CombinedDetectorParams.small_region rows must have y >= 0 and height >= 0 (empty = the whole search "
          "region), got y "
       << p.small_region.y << ", height " << p.small_region.height;
+    return invalid_argument(m.str());
+  }
+  if (p.small_max_x_px < 0) {
+    std::ostringstream m;
+    m << "CombinedDetectorParams.small_max_x_px = " << p.small_max_x_px
+      << " is out of range; it must be >= 0 (0 = every column)";
     return invalid_argument(m.str());
   }
   return {};

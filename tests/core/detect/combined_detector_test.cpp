@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
@@ -123,6 +124,27 @@ TEST(CombinedDetector, SmallModelSearchesOnlyItsRows) {
   ASSERT_EQ(found->size(), 3u);  // the 40 px car (rows 420-439) is not found
   for (const auto& f : *found) EXPECT_NE(f.width_px, 40);
   EXPECT_EQ(small_seen.search_region, cv::Rect(0, 410, 1280, 29));
+}
+
+TEST(CombinedDetector, SmallModelSearchesOnlyColumnsLeftOfSmallMaxX) {
+  CombinedDetectorParams p;
+  p.small_max_x_px = 160;  // the 40 px car (columns 100-139) only, not the 50 px one (200-249)
+  DetectOptions small_seen;
+  auto d = make(nullptr, &small_seen, p);
+  DetectOptions o;
+  o.search_region = below_horizon(360, kImage.size());
+  auto found = d->detect(kImage, o);
+  ASSERT_TRUE(found.ok());
+  ASSERT_EQ(found->size(), 3u);
+  for (const auto& f : *found) EXPECT_NE(f.width_px, 50);
+  EXPECT_EQ(small_seen.search_region, cv::Rect(0, 360, 160, 360));
+  // The big model still searches every column: the 200 px and 100 px cars right of 160 are found.
+  EXPECT_EQ(std::count_if(found->begin(), found->end(), [](const ImageDetection& f) { return f.width_px >= 96; }), 2);
+  p.small_max_x_px = -1;
+  auto bad = create_combined_detector(std::make_unique<FakeWindowDetector>("big", cv::Size(96, 72), scene(), nullptr),
+                                      std::make_unique<FakeWindowDetector>("small", cv::Size(32, 24), scene(), nullptr), p);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("small_max_x_px"), std::string::npos) << bad.status().message();
 }
 
 TEST(CombinedDetector, CallerMaxWidthAndUpsamplingAreRespected) {

@@ -23,6 +23,10 @@ struct CombinedDetectorParams {
   // [px] rows the small model searches (intersected with DetectOptions::search_region); an empty
   // rectangle = the whole search region. Only y and height are used (every column is searched).
   cv::Rect small_region;
+  // [px] the small model searches only image columns [0, small_max_x_px) (with right-hand traffic
+  // the oncoming carriageway, where the small distant vehicles beyond the median barrier are, lies
+  // left of the ego lane); 0 = every column. >= 0.
+  int small_max_x_px = 0;
   // The small model's detections need score >= max(DetectOptions::score_threshold, this), in [0, 1]:
   // a second threshold for a model whose scores are calibrated differently. 0 = the common one only.
   double small_min_score = 0.0;
@@ -33,7 +37,8 @@ Status validate(const CombinedDetectorParams& params, cv::Size big_window_px, cv
 
 // The big detector gets the DetectOptions unchanged except max_inside_fraction (applied after the
 // merge). The small one gets max_width_px = min(small_max_width_px, options.max_width_px if set),
-// min_width_px unchanged, no upsample_region, search_region restricted to small_region's rows.
+// min_width_px unchanged, no upsample_region, search_region restricted to small_region's rows
+// and to the columns left of small_max_x_px when set.
 // name() = "<big>+<small>", window_size() = the big model's. Errors: kInvalidArgument (null
 // detector or bad params, naming the field).
 Result<std::unique_ptr<VehicleDetector>> create_combined_detector(std::unique_ptr<VehicleDetector> big,
