@@ -114,6 +114,31 @@ TEST(LaneParams, TaperAndOcclusionKeysAreReadAndRangeChecked) {
   }
 }
 
+TEST(LaneParams, FirstFitKeysAreReadAndRangeChecked) {
+  auto cfg = ConfigReader::from_string(
+      "lane:\n  fit:\n    initial_search_length: 25\n    initial_heading_sigma: 0\n    complete_lane: false\n");
+  ASSERT_TRUE(cfg.ok());
+  auto p = load_lane_params(cfg->section("lane"));
+  ASSERT_TRUE(p.ok()) << p.status().to_string();
+  EXPECT_TRUE(cfg->finish().ok());
+  EXPECT_DOUBLE_EQ(p->fit.initial_search_length, 25.0);
+  EXPECT_DOUBLE_EQ(p->fit.initial_heading_sigma, 0.0);
+  EXPECT_FALSE(p->fit.complete_lane);
+  const LaneParams d;
+  EXPECT_TRUE(d.fit.complete_lane);
+  EXPECT_DOUBLE_EQ(d.fit.initial_heading_sigma, 0.1);
+  for (const auto& [yaml, key] : std::vector<std::pair<std::string, std::string>>{
+           {"lane:\n  fit:\n    initial_search_length: 0.5\n", "lane.fit.initial_search_length"},
+           {"lane:\n  fit:\n    initial_heading_sigma: -0.1\n", "lane.fit.initial_heading_sigma"},
+           {"lane:\n  fit:\n    complete_lane: 3\n", "lane.fit.complete_lane"}}) {
+    auto bad = ConfigReader::from_string(yaml);
+    ASSERT_TRUE(bad.ok());
+    auto q = load_lane_params(bad->section("lane"));
+    ASSERT_FALSE(q.ok()) << yaml;
+    EXPECT_NE(q.status().message().find(key), std::string::npos) << q.status().message();
+  }
+}
+
 TEST(LaneParams, TrackerRejectsATrackedWidthAboveTheNewLaneWidth) {
   LaneParams p;
   p.track.min_tracked_lane_width = p.track.min_lane_width + 0.1;
