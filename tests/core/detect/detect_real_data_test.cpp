@@ -6,7 +6,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 
+#include "surround/detect/combined_detector.hpp"
 #include "surround/detect/detection_metrics.hpp"
 #include "surround/detect/training_samples.hpp"
 #include "surround/detect/vehicle_detector.hpp"
@@ -41,6 +43,9 @@ constexpr double kSmall1HorizonRow = 423;  // [px]
 
 // With ground_gate_on, extra.ground_gate is enabled with the clip's horizon row. model / threshold:
 // another shipped model and its operating point (default: the default model at kScoreThreshold).
+std::vector<EvalFrame> detector_frames(VehicleDetector& detector, const DetectOptions& extra, bool ground_gate_on,
+                                       double threshold);
+
 std::vector<EvalFrame> shipped_model_frames(const DetectOptions& extra, std::string* skip, bool ground_gate_on = false,
                                             const fs::path& model = shipped_model(), double threshold = kScoreThreshold) {
   const fs::path u = data_dir() / "udacity-clips";
@@ -53,6 +58,14 @@ std::vector<EvalFrame> shipped_model_frames(const DetectOptions& extra, std::str
   auto detector = load_detector(model.string());
   EXPECT_TRUE(detector.ok()) << detector.status().message();
   if (!detector.ok()) return frames;
+  return detector_frames(**detector, extra, ground_gate_on, threshold);
+}
+
+// Any detector on the 25 annotated frames (the data must be there: callers check first).
+std::vector<EvalFrame> detector_frames(VehicleDetector& detector, const DetectOptions& extra, bool ground_gate_on,
+                                       double threshold) {
+  const fs::path u = data_dir() / "udacity-clips";
+  std::vector<EvalFrame> frames;
   for (const auto& [clip, video] : std::vector<std::pair<std::string, std::string>>{
            {"shadow", "project_video_shadow.mp4"}, {"small1", "test_small1.mp4"}}) {
     auto gt = load_mot_annotations((u / "gt" / clip / "gt.txt").string());
@@ -68,7 +81,7 @@ std::vector<EvalFrame> shipped_model_frames(const DetectOptions& extra, std::str
         o.ground_gate.horizon_row_px = clip == "shadow" ? kShadowHorizonRow : kSmall1HorizonRow;
       }
       o.score_threshold = threshold;
-      auto dets = (*detector)->detect(image, o);
+      auto dets = detector.detect(image, o);
       if (!dets.ok()) return dets.status();
       EvalFrame e;
       e.detections = *dets;
@@ -189,6 +202,46 @@ TEST(ShippedViewMixture, UdacityGtNoWorseThanMeasured) {
   EXPECT_GE(c.true_positives, 36);
   EXPECT_LE(c.false_positives, 7);
   std::cout << "view mixture on udacity gt, gated: TP " << c.true_positives << ", FP " << c.false_positives << "\n";
+}
+
+// models/hog_svm_vehicle_v3.yml + models/hog_svm_vehicle_small_front.yml (session 7) as chosen on the
+// validation frames: small model in rows 380-500 and columns < 640, no floor, the gate with the
+// camera's width band (1.08-2.8) and 5 px tolerance, p >= 0.7207 (the curve's point 0.720709):
+// measured 41 TP / 9 FP on the 25 frames (models/hog_svm_vehicle_small_front.md). Bounds with a
+// margin of two vehicles and four false positives; and the column limit must matter: without it the
+// same combination has more false positives.
+TEST(ShippedSmallFrontModel, WithV3OnTheOncomingSideNoWorseThanMeasured) {
+  const fs::path u = data_dir() / "udacity-clips";
+  if (!fs::is_directory(u / "gt")) GTEST_SKIP() << "no " << (u / "gt").string() << " (set SURROUND_DATA)";
+  const fs::path models = fs::path(SURROUND_SOURCE_DIR) / "models";
+  auto make = [&](int max_x) -> std::unique_ptr<VehicleDetector> {
+    auto big = load_detector((models / "hog_svm_vehicle_v3.yml").string());
+    auto small = load_detector((models / "hog_svm_vehicle_small_front.yml").string());
+    EXPECT_TRUE(big.ok() && small.ok());
+    if (!big.ok() || !small.ok()) return nullptr;
+    CombinedDetectorParams p;
+    p.small_region = cv::Rect(0, 380, 1, 120);
+    p.small_max_x_px = max_x;
+    auto c = create_combined_detector(std::move(*big), std::move(*small), p);
+    EXPECT_TRUE(c.ok()) << c.status().message();
+    return c.ok() ? std::move(*c) : nullptr;
+  };
+  constexpr double kThreshold = 0.7207;
+  DetectOptions o;
+  o.ground_gate.min_width_per_row = 1.08;
+  o.ground_gate.horizon_tolerance_px = 5.0;
+  auto left_only = make(640);
+  auto everywhere = make(0);
+  ASSERT_TRUE(left_only && everywhere);
+  const DetectionCounts c = count_frames(detector_frames(*left_only, o, true, kThreshold), kThreshold);
+  const DetectionCounts all = count_frames(detector_frames(*everywhere, o, true, kThreshold), kThreshold);
+  ASSERT_EQ(c.frames, 25);
+  ASSERT_EQ(c.vehicles, 48);
+  EXPECT_GE(c.true_positives, 39);
+  EXPECT_LE(c.false_positives, 13);
+  EXPECT_GT(all.false_positives, c.false_positives);
+  std::cout << "v3 + small front model, columns < 640, gated: TP " << c.true_positives << ", FP " << c.false_positives
+            << " (every column: " << all.true_positives << " / " << all.false_positives << ")\n";
 }
 
 }  // namespace
