@@ -75,6 +75,8 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   mask.read("marking_size_px", p.vehicle_mask.marking_size_px, 1.0, 100.0);
   mask.read("box_margin_px", p.vehicle_mask.box_margin_px, 0.0, 200.0);
   mask.read("mask_ridge", p.vehicle_mask.mask_ridge);
+  mask.read("ground_contact", p.vehicle_mask.ground_contact);
+  mask.read("vehicle_width", p.vehicle_mask.vehicle_width, 0.0, 5.0);
   if (section.status().ok()) {
     if (p.ipm.z_max <= p.ipm.z_min) section.fail("ipm.z_max", "must exceed ipm.z_min");
     if (p.track.max_lane_width <= p.track.min_lane_width) {

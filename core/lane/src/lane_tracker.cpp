@@ -120,7 +120,7 @@ class LaneTrackerImpl final : public LaneTracker {
  private:
   Status update_camera(const cv::Mat& bgr);
   void find_candidates();
-  int remove_vehicle_candidates(const VehicleMask& mask);
+  int remove_vehicle_candidates(const VehicleMask& mask, const std::vector<VehicleBox>& boxes, LaneFrameOutput& out);
   bool alive(int slot, double now) const { return now - slots_[slot].last_seen <= p_.track.max_coast; }
   bool initialise_ego(double now);
   void complete_lane(RoadFit& fit, double prior_width);
@@ -279,8 +279,22 @@ void LaneTrackerImpl::find_candidates() {
 // rectangle overlaps a vehicle box (Eq. 5.8). With mask_ridge, candidates on IPM cells whose pixel lies
 // in a box go too, and the ridge there is zeroed for the marking stage. Candidates are taken from the
 // unmasked ridge first, so the mask's border makes no new local maxima. Returns the number removed.
-int LaneTrackerImpl::remove_vehicle_candidates(const VehicleMask& mask) {
+int LaneTrackerImpl::remove_vehicle_candidates(const VehicleMask& mask, const std::vector<VehicleBox>& boxes,
+                                               LaneFrameOutput& out) {
   if (mask.empty()) return 0;
+  // The ground-contact geometry for the diagnosis (and the mask itself when vehicle_mask.ground_contact is on).
+  VehicleMaskParams contact_params = p_.vehicle_mask;
+  contact_params.ground_contact = true;
+  auto contact_mask =
+      VehicleMask::create(boxes, contact_params, GroundContact{vp_used_, camera_->extrinsics().height});
+  if (contact_mask.ok()) {
+    for (const Candidate& c : cands_) {
+      const std::optional<Eigen::Vector2d> uv = mapper_->image_of_ground(c.x, c.z);
+      if (uv && contact_mask->in_contact_triangle(*uv)) out.beside_vehicle_points.emplace_back(c.x, c.z);
+    }
+    out.candidates_beside_vehicles = static_cast<int>(out.beside_vehicle_points.size());
+  }
+  const VehicleMask& used = p_.vehicle_mask.ground_contact && contact_mask.ok() ? *contact_mask : mask;
   cv::Mat ipm_mask;
   if (p_.vehicle_mask.mask_ridge) {
     const cv::Mat image_mask = mask.image_mask(cv::Size(camera_->intrinsics().width_px, camera_->intrinsics().height_px));
@@ -295,7 +309,7 @@ int LaneTrackerImpl::remove_vehicle_candidates(const VehicleMask& mask) {
       if (ipm_mask.at<std::uint8_t>(j, i)) return true;
     }
     const std::optional<Eigen::Vector2d> uv = mapper_->image_of_ground(c.x, c.z);  // Eq. 5.7
-    return uv && mask.covers_marking(*uv);                                           // Eq. 5.8
+    return uv && used.covers_marking(*uv);                                           // Eq. 5.8
   });
   if (!ipm_mask.empty()) ridge_.setTo(0.0f, ipm_mask);
   return static_cast<int>(before - cands_.size());
@@ -974,7 +988,7 @@ Result<LaneFrameOutput> LaneTrackerImpl::process(const cv::Mat& bgr, TimestampNs
   out.candidates = static_cast<int>(cands_.size());
   lap("candidates");
 
-  out.candidates_on_vehicles = remove_vehicle_candidates(*mask);
+  out.candidates_on_vehicles = remove_vehicle_candidates(*mask, vehicle_boxes, out);
   lap("vehicle_mask");
 
   const double now = ns_to_seconds(t);

@@ -122,6 +122,17 @@ Result<SyntheticEvaluation> evaluate_synthetic_drive(const drive::Drive& drive, 
     eval.candidates += out->candidates;
     eval.candidates_on_vehicles += out->candidates_on_vehicles;
     eval.vehicle_boxes += static_cast<std::int64_t>(boxes.size());
+    eval.candidates_beside_vehicles += out->candidates_beside_vehicles;
+    if (truth) {
+      for (const Eigen::Vector2d& c : out->beside_vehicle_points) {
+        for (const LaneBoundary& gt : truth->boundaries) {
+          if (std::abs(c.x() - lane_boundary_x(gt, c.y())) < SyntheticEvaluation::kPaintTolerance) {
+            ++eval.beside_vehicles_on_paint;
+            break;
+          }
+        }
+      }
+    }
 
     if (abs_seconds(frame.timestamp_ns, t0) < options.warm_up) continue;
     if (!truth) continue;

@@ -27,32 +27,85 @@ Status check_box(const VehicleBox& b, std::size_t index) {
 
 }  // namespace
 
-Result<VehicleMask> VehicleMask::create(const std::vector<VehicleBox>& boxes, const VehicleMaskParams& params) {
+Result<VehicleMask> VehicleMask::create(const std::vector<VehicleBox>& boxes, const VehicleMaskParams& params,
+                                        const std::optional<GroundContact>& contact) {
   if (!(params.marking_size_px >= 1.0 && params.marking_size_px <= 100.0)) {
     return invalid_argument("lane.vehicle_mask.marking_size_px must lie in [1, 100] px");
   }
   if (!(params.box_margin_px >= 0.0 && params.box_margin_px <= 200.0)) {
     return invalid_argument("lane.vehicle_mask.box_margin_px must lie in [0, 200] px");
   }
+  if (!(params.vehicle_width >= 0.0 && params.vehicle_width <= 5.0)) {
+    return invalid_argument("lane.vehicle_mask.vehicle_width must lie in [0, 5] m");
+  }
+  const bool use_contact = params.ground_contact && contact.has_value();
+  if (use_contact) {
+    if (!(contact->camera_height > 0.0) || !std::isfinite(contact->camera_height)) {
+      return invalid_argument("lane: vehicle mask ground contact: camera height " +
+                              std::to_string(contact->camera_height) + " m must be finite and > 0");
+    }
+    if (!contact->vanishing_point_px.allFinite()) {
+      return invalid_argument("lane: vehicle mask ground contact: the vanishing point must be finite");
+    }
+  }
   VehicleMask mask;
   mask.half_marking_px_ = 0.5 * params.marking_size_px;
+  if (use_contact) {
+    mask.vp_ = contact->vanishing_point_px;
+    mask.height_ = contact->camera_height;
+  }
   mask.boxes_.reserve(boxes.size());
   const double m = params.box_margin_px;
   for (std::size_t k = 0; k < boxes.size(); ++k) {
     const VehicleBox& b = boxes[k];
     SURROUND_RETURN_IF_ERROR(check_box(b, k));
-    mask.boxes_.push_back({b.left_px - m, b.top_px - m, b.left_px + b.width_px + m, b.top_px + b.height_px + m});
+    Rect r{b.left_px - m, b.top_px - m, b.left_px + b.width_px + m, b.top_px + b.height_px + m};
+    const double below_vp = r.bottom - mask.vp_.y();  // [px] the bottom row's distance below the horizon
+    if (use_contact && below_vp > 0.0) {
+      // The bottom corner away from the vanishing point is the vehicle's outer rear corner on the ground; its
+      // lateral offset is height * du / dv. The near side runs vehicle_width towards the image centre.
+      if (r.left >= mask.vp_.x()) {
+        r.side = 1;
+        r.near_x = mask.height_ * (r.right - mask.vp_.x()) / below_vp - params.vehicle_width;
+      } else if (r.right <= mask.vp_.x()) {
+        r.side = -1;
+        r.near_x = mask.height_ * (r.left - mask.vp_.x()) / below_vp + params.vehicle_width;
+      }
+    }
+    mask.boxes_.push_back(r);
   }
   return mask;
 }
 
-bool VehicleMask::covers_marking(const Eigen::Vector2d& p) const {
+bool VehicleMask::overlaps(const Rect& r, const Eigen::Vector2d& p) const {
   // Two axis-aligned rectangles share a positive area when their open intervals overlap on both axes.
   const double h = half_marking_px_;
+  return p.x() + h > r.left && p.x() - h < r.right && p.y() + h > r.top && p.y() - h < r.bottom;
+}
+
+bool VehicleMask::beside_vehicle(const Rect& r, const Eigen::Vector2d& p) const {
+  if (r.side == 0) return false;
+  const double dv = p.y() - vp_.y();
+  if (dv <= 0.0) return false;  // at or above the horizon: not road
+  const double x = height_ * (p.x() - vp_.x()) / dv;  // [m] lateral offset of the ground point
+  return r.side > 0 ? x < r.near_x : x > r.near_x;
+}
+
+bool VehicleMask::covers_marking(const Eigen::Vector2d& p) const {
   for (const Rect& r : boxes_) {
-    if (p.x() + h > r.left && p.x() - h < r.right && p.y() + h > r.top && p.y() - h < r.bottom) return true;
+    if (overlaps(r, p) && !beside_vehicle(r, p)) return true;
   }
   return false;
+}
+
+bool VehicleMask::in_contact_triangle(const Eigen::Vector2d& p) const {
+  bool in_triangle = false;
+  for (const Rect& r : boxes_) {
+    if (!overlaps(r, p)) continue;
+    if (!beside_vehicle(r, p)) return false;  // another box covers it
+    in_triangle = true;
+  }
+  return in_triangle;
 }
 
 bool VehicleMask::covers_pixel(const Eigen::Vector2d& p) const {

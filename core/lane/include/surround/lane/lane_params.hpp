@@ -129,6 +129,14 @@ struct VehicleMaskParams {
   double box_margin_px = 0.0;    // [px] each vehicle box grows by this on every side first
   bool mask_ridge = false;       // also zero the ridge image under the boxes (and drop candidates on those IPM
                                  // cells); the marking stage treats samples under a box as unknown either way
+  // Session 7 (issue 6): a box beside the vanishing point also covers the road beside the vehicle's side face.
+  // With ground_contact a candidate in such a box is removed only if it lies on the vehicle's side of its
+  // ground-contact line: the ground line along the road direction (towards the vanishing point) at
+  // vehicle_width from the box's bottom corner away from the image centre. A box straddling the vanishing
+  // point's column keeps the full rectangle.
+  bool ground_contact = false;
+  double vehicle_width = 2.0;    // [m] lateral distance from the box's outer bottom corner to the vehicle's near
+                                 // side (cars 1.75-1.95 m, trucks 2.5 m); range [0, 5]
 };
 
 struct LaneParams {

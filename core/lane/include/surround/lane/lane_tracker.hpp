@@ -37,6 +37,11 @@ struct LaneFrameOutput {
   Eigen::Vector2d vanishing_point_px{0, 0};  // [px] of the camera used for this frame
   int candidates = 0;                        // marking candidates found in the IPM image (before the vehicle mask)
   int candidates_on_vehicles = 0;            // ... of which were removed as falling on a vehicle box (Eq. 5.8)
+  // Candidates whose n x n rectangle overlaps a box but that lie below its ground-contact line (road beside the
+  // vehicle's side face; vehicle_mask.ground_contact's geometry): kept with ground_contact on, among the removed
+  // ones with it off (then counted for the diagnosis). Their ground points [m] (x, z).
+  int candidates_beside_vehicles = 0;
+  std::vector<Eigen::Vector2d> beside_vehicle_points;
 };
 
 class LaneTracker {

@@ -69,6 +69,11 @@ struct SyntheticEvaluation {
   std::int64_t candidates = 0;              // marking candidates found over all frames
   std::int64_t candidates_on_vehicles = 0;  // ... removed as falling on a vehicle box (Section 5.4.1)
   std::int64_t vehicle_boxes = 0;           // vehicle boxes given to the tracker over all frames
+  // Candidates in a box's corner triangle below its ground-contact line (LaneFrameOutput::
+  // candidates_beside_vehicles), and of those the ones within kPaintTolerance of a true boundary (paint).
+  std::int64_t candidates_beside_vehicles = 0;
+  std::int64_t beside_vehicles_on_paint = 0;
+  static constexpr double kPaintTolerance = 0.15;  // [m] lateral, at the candidate's z
   int frames_scored = 0;                    // ... with ground truth within max_truth_skew, after the warm-up
   int frames_without_can = 0;               // processed without a CAN speed (none within max_can_skew)
   // Left to right: left of the left lane, ego left, ego right, right of the right lane; a
