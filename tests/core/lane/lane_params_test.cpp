@@ -59,6 +59,26 @@ TEST(LaneParams, VehicleMaskKeysAreReadAndRangeChecked) {
   EXPECT_NE(q.status().message().find("lane.vehicle_mask.marking_size_px"), std::string::npos) << q.status().message();
 }
 
+TEST(LaneParams, GroundContactKeysAreReadAndRangeChecked) {
+  auto cfg = ConfigReader::from_string("lane:\n  vehicle_mask:\n    ground_contact: true\n    vehicle_width: 1.7\n");
+  ASSERT_TRUE(cfg.ok());
+  auto p = load_lane_params(cfg->section("lane"));
+  ASSERT_TRUE(p.ok()) << p.status().to_string();
+  EXPECT_TRUE(cfg->finish().ok());
+  EXPECT_TRUE(p->vehicle_mask.ground_contact);
+  EXPECT_DOUBLE_EQ(p->vehicle_mask.vehicle_width, 1.7);
+  auto bad = ConfigReader::from_string("lane:\n  vehicle_mask:\n    vehicle_width: 5.5\n");
+  ASSERT_TRUE(bad.ok());
+  auto q = load_lane_params(bad->section("lane"));
+  ASSERT_FALSE(q.ok());
+  EXPECT_NE(q.status().message().find("lane.vehicle_mask.vehicle_width"), std::string::npos) << q.status().message();
+  auto word = ConfigReader::from_string("lane:\n  vehicle_mask:\n    ground_contact: maybe\n");
+  ASSERT_TRUE(word.ok());
+  auto w = load_lane_params(word->section("lane"));
+  ASSERT_FALSE(w.ok());
+  EXPECT_NE(w.status().message().find("lane.vehicle_mask.ground_contact"), std::string::npos) << w.status().message();
+}
+
 TEST(LaneParams, InferredConfidenceIsReadAndRangeChecked) {
   auto cfg = ConfigReader::from_string("lane:\n  output:\n    inferred_confidence: 0.4\n");
   ASSERT_TRUE(cfg.ok());

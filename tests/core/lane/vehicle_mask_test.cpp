@@ -11,6 +11,7 @@
 
 #include "render_road.hpp"
 #include "surround/lane/lane_tracker.hpp"
+#include "surround/lane/vanishing_point.hpp"
 
 namespace surround::lane {
 namespace {
@@ -90,6 +91,154 @@ TEST(VehicleMask, OutOfRangeParametersNameTheKey) {
   LaneParams lp;
   lp.vehicle_mask.marking_size_px = std::nan("");
   EXPECT_FALSE(LaneTracker::create(lp, road_camera()).ok());
+}
+
+// --- Ground contact (issue 6): a box beside the vanishing point keeps the road beside the vehicle's side ---
+
+GroundContact contact_of(const camera::PinholeCamera& cam) {
+  return GroundContact{forward_vanishing_point(cam), cam.extrinsics().height};
+}
+
+// The image point of ground point (x, z) [m].
+Eigen::Vector2d ground_px(const camera::PinholeCamera& cam, double x, double z) {
+  auto p = cam.project(x, z, 0.0);
+  EXPECT_TRUE(p.has_value());
+  return p ? *p : Eigen::Vector2d(0, 0);
+}
+
+bool inside(const VehicleBox& b, const Eigen::Vector2d& p) {
+  return p.x() > b.left_px && p.x() < b.left_px + b.width_px && p.y() > b.top_px && p.y() < b.top_px + b.height_px;
+}
+
+TEST(VehicleMaskGroundContact, RoadBesideARightLaneVehicleIsKeptAndThePointsItHidesAreRemoved) {
+  const camera::PinholeCamera cam = road_camera();
+  // A 1.8 m wide car in the right lane: near side at x = 2.7 m, rear at 15 m, 1.5 m tall.
+  const VehicleBox box = box_over_ground(cam, 2.7, 4.5, 15.0, 19.5, 1.5);
+  const Eigen::Vector2d beside = ground_px(cam, 2.5, 16.0);  // road 0.2 m short of the car's side
+  const Eigen::Vector2d behind = ground_px(cam, 4.0, 25.0);  // road hidden behind the car
+  ASSERT_TRUE(inside(box, beside));
+  ASSERT_TRUE(inside(box, behind));
+  VehicleMaskParams p;
+  p.vehicle_width = 1.8;
+  auto rect = VehicleMask::create({box}, p, contact_of(cam));  // ground_contact off: the rectangle
+  ASSERT_TRUE(rect.ok()) << rect.status().to_string();
+  EXPECT_TRUE(rect->covers_marking(beside));
+  EXPECT_TRUE(rect->covers_marking(behind));
+  p.ground_contact = true;
+  auto contact = VehicleMask::create({box}, p, contact_of(cam));
+  ASSERT_TRUE(contact.ok()) << contact.status().to_string();
+  EXPECT_FALSE(contact->covers_marking(beside));
+  EXPECT_TRUE(contact->in_contact_triangle(beside));
+  EXPECT_TRUE(contact->covers_marking(behind));
+  EXPECT_FALSE(contact->in_contact_triangle(behind));
+  // Beyond the near side, even just 0.2 m: on the vehicle's side of the line, removed.
+  const Eigen::Vector2d under = ground_px(cam, 2.9, 16.0);
+  ASSERT_TRUE(inside(box, under));
+  EXPECT_TRUE(contact->covers_marking(under));
+  // Without a contact geometry the flag cannot apply: the rectangle.
+  auto no_geometry = VehicleMask::create({box}, p);
+  ASSERT_TRUE(no_geometry.ok());
+  EXPECT_TRUE(no_geometry->covers_marking(beside));
+}
+
+TEST(VehicleMaskGroundContact, LeftLaneVehicleIsTheMirrorImage) {
+  const camera::PinholeCamera cam = road_camera();
+  const VehicleBox box = box_over_ground(cam, -4.5, -2.7, 15.0, 19.5, 1.5);
+  const Eigen::Vector2d beside = ground_px(cam, -2.5, 16.0);
+  const Eigen::Vector2d behind = ground_px(cam, -4.0, 25.0);
+  ASSERT_TRUE(inside(box, beside) && inside(box, behind));
+  VehicleMaskParams p;
+  p.ground_contact = true;
+  p.vehicle_width = 1.8;
+  auto mask = VehicleMask::create({box}, p, contact_of(cam));
+  ASSERT_TRUE(mask.ok());
+  EXPECT_FALSE(mask->covers_marking(beside));
+  EXPECT_TRUE(mask->covers_marking(behind));
+}
+
+TEST(VehicleMaskGroundContact, WiderAssumedVehicleKeepsLess) {
+  const camera::PinholeCamera cam = road_camera();
+  const VehicleBox box = box_over_ground(cam, 2.7, 4.5, 15.0, 19.5, 1.5);
+  const Eigen::Vector2d beside = ground_px(cam, 2.5, 16.0);
+  VehicleMaskParams p;
+  p.ground_contact = true;
+  p.vehicle_width = 2.2;  // near side assumed at 2.3 m: the point at 2.5 m is on the vehicle's side
+  auto mask = VehicleMask::create({box}, p, contact_of(cam));
+  ASSERT_TRUE(mask.ok());
+  EXPECT_TRUE(mask->covers_marking(beside));
+}
+
+TEST(VehicleMaskGroundContact, BoxStraddlingTheVanishingPointKeepsTheFullRectangle) {
+  const camera::PinholeCamera cam = road_camera();
+  const VehicleBox box = box_over_ground(cam, -0.9, 0.9, 15.0, 19.5, 1.5);  // the car ahead in the ego lane
+  VehicleMaskParams p;
+  auto rect = VehicleMask::create({box}, p);
+  p.ground_contact = true;
+  auto contact = VehicleMask::create({box}, p, contact_of(cam));
+  ASSERT_TRUE(rect.ok() && contact.ok());
+  int covered = 0;
+  for (double u = box.left_px - 5; u < box.left_px + box.width_px + 5; u += 1.0) {
+    for (double v = box.top_px - 5; v < box.top_px + box.height_px + 5; v += 1.0) {
+      EXPECT_EQ(contact->covers_marking({u, v}), rect->covers_marking({u, v})) << u << ", " << v;
+      EXPECT_FALSE(contact->in_contact_triangle({u, v}));
+      covered += rect->covers_marking({u, v});
+    }
+  }
+  EXPECT_GT(covered, 100);
+}
+
+TEST(VehicleMaskGroundContact, BadGeometryOrWidthIsRejectedNamingIt) {
+  VehicleMaskParams p;
+  p.ground_contact = true;
+  auto a = VehicleMask::create({{0, 0, 10, 10}}, p, GroundContact{{352, 240}, 0.0});
+  ASSERT_FALSE(a.ok());
+  EXPECT_NE(a.status().message().find("camera height"), std::string::npos) << a.status().message();
+  auto b = VehicleMask::create({{0, 0, 10, 10}}, p, GroundContact{{std::nan(""), 240}, 1.3});
+  ASSERT_FALSE(b.ok());
+  EXPECT_NE(b.status().message().find("vanishing point"), std::string::npos) << b.status().message();
+  p.vehicle_width = 6.0;
+  auto c = VehicleMask::create({}, p);
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.status().message().find("lane.vehicle_mask.vehicle_width"), std::string::npos) << c.status().message();
+}
+
+TEST(LaneTrackerVehicleMask, GroundContactKeepsTheEgoLineBesideATruckAndRemovesNoMoreThanTheRectangle) {
+  const camera::PinholeCamera cam = road_camera();
+  const std::vector<PaintedBoundary> road = {{-1.8, MarkingType::kSolid}, {1.8, MarkingType::kSolid}};
+  // A 2.5 m wide truck in the right lane, near side at 2.5 m, 10-22 m ahead (the road under it is painted here,
+  // so only the box decides). Its box covers the ego right line from 10 m to about 15.8 m.
+  const VehicleBox box = box_over_ground(cam, 2.5, 5.0, 10.0, 22.0, 3.0);
+  LaneParams rect_params;
+  rect_params.vehicle_mask.vehicle_width = 2.5;
+  LaneParams contact_params = rect_params;
+  contact_params.vehicle_mask.ground_contact = true;
+  auto rect = LaneTracker::create(rect_params, cam);
+  auto contact = LaneTracker::create(contact_params, cam);
+  ASSERT_TRUE(rect.ok() && contact.ok());
+  LaneFrameOutput r, c;
+  for (int k = 0; k < 10; ++k) {
+    const TimestampNs t = seconds_to_ns(k / 25.0);
+    const cv::Mat img = render_road(cam, road, 0.8 * k, 10 + k);
+    auto orr = (*rect)->process(img, t, 20.0, 0.0, {box});
+    auto oc = (*contact)->process(img, t, 20.0, 0.0, {box});
+    ASSERT_TRUE(orr.ok() && oc.ok());
+    r = *orr;
+    c = *oc;
+  }
+  EXPECT_EQ(r.candidates, c.candidates);
+  // About one candidate per 0.1 m IPM row of the right line in the box: counted in the corner triangle by both,
+  // removed by the rectangle only.
+  EXPECT_GE(r.candidates_beside_vehicles, 30);
+  EXPECT_EQ(c.candidates_beside_vehicles, r.candidates_beside_vehicles);
+  EXPECT_GE(r.candidates_on_vehicles, r.candidates_beside_vehicles);
+  EXPECT_EQ(c.candidates_on_vehicles, r.candidates_on_vehicles - r.candidates_beside_vehicles);
+  for (const Eigen::Vector2d& xz : c.beside_vehicle_points) {
+    EXPECT_NEAR(xz.x(), 1.8, 0.3) << "z " << xz.y();  // the ego right line, nothing under the truck
+    EXPECT_LT(xz.y(), 17.0);
+  }
+  const LaneEstimate* cr = find(c, BoundaryPosition::kEgoRight);
+  ASSERT_NE(cr, nullptr);
+  EXPECT_NEAR(lane_boundary_x(cr->boundary, 12.0), 1.8, 0.1);
 }
 
 // --- LaneTracker with vehicle boxes ---
