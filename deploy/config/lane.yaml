@@ -99,3 +99,10 @@ lane:
     box_margin_px: 0.0         # [px] vehicle boxes grow by this on every side first, range [0, 200]
     mask_ridge: false          # also zero the ridge image under the boxes and drop candidates on those IPM cells (the
                                # marking stage treats samples under a box as unknown with or without it)
+    ground_contact: false      # session 7 (issue 6): a box wholly left or right of the vanishing point removes a candidate only
+                               # on the vehicle's side of its ground-contact line (the road line towards the vanishing point at
+                               # vehicle_width from the box's outer bottom corner); the corner triangle below it, road beside
+                               # the vehicle's side face, is kept. false: every box is a full rectangle (mask_ridge and the
+                               # marking stage use the rectangle either way)
+    vehicle_width: 2.0         # [m] lateral distance from the box's outer bottom corner to the vehicle's near side
+                               # (cars 1.75-1.95 m, trucks 2.5 m in the simulator), range [0, 5]
