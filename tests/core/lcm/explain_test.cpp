@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "core/dpdm/dpdm_scene.hpp"
+#include "core/lcm/scene_params.hpp"
 #include "surround/lcm/recommender.hpp"
 
 namespace surround::lcm {
@@ -24,20 +25,7 @@ dpdm::DrivabilityMap settled_map(const std::vector<LaneBoundary>& lanes, const s
 }
 
 // Fully observed, constant-speed predictions, no optional vehicle rule: each test turns on one.
-LcmParams plain() {
-  LcmParams p;
-  p.observed_range_ahead = 1000.0;
-  p.observed_range_behind = 1000.0;
-  p.rss_other_accel = 0.0;
-  p.rss_ego_change_accel = 0.0;
-  p.rss_ego_return_decel = 0.0;
-  p.rss_follower_may_pass = false;
-  p.rss_leader_may_change = false;
-  p.rss_ego_idm = false;
-  p.rss_passed_accel = 0.0;
-  p.lane_entry_time = 0.0;
-  return p;
-}
+LcmParams plain() { return testing::fully_observed_constant_speed(); }
 
 const auto kDashed = three_lanes(MarkingType::kDashed, MarkingType::kDashed);
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/dpdm/dpdm_scene.hpp"
+#include "core/lcm/scene_params.hpp"
 
 namespace surround::lcm {
 namespace {
@@ -53,17 +54,7 @@ std::string describe(const ManeuverPlan& plan) {
 // pulling out). The margins have
 // tests of their own below and in cost_terms_test.cpp.
 LcmParams nominal() {
-  LcmParams p;
-  p.observed_range_ahead = 1000.0;
-  p.observed_range_behind = 1000.0;
-  p.rss_other_accel = 0.0;
-  p.rss_ego_change_accel = 0.0;
-  p.rss_ego_return_decel = 0.0;
-  p.rss_follower_may_pass = false;
-  p.rss_leader_may_change = false;
-  p.rss_ego_idm = false;  // the ego at constant speed (its IDM has tests of its own)
-  p.rss_passed_accel = 0.0;  // passed cars keep rss_other_accel (the rule has a test of its own)
-  p.lane_entry_time = 0.0;   // intent by the speed and margin rules only (lane_entry_time has tests of its own)
+  LcmParams p = testing::fully_observed_constant_speed();
   p.preparation_time_step = 0.0;  // Algorithm 2's one preparation time (quicker_preparation_test.cpp)
   return p;
 }

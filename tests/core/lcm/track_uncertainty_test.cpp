@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/dpdm/dpdm_scene.hpp"
+#include "core/lcm/scene_params.hpp"
 #include "surround/lcm/recommender.hpp"
 
 namespace surround::lcm {
@@ -15,20 +16,7 @@ constexpr TimestampNs kStep = 100'000'000;  // [ns] 10 Hz
 constexpr double kSpeed = 25.0;             // [m/s]
 
 // Constant speeds, no drift, fully observed: only what the test sets moves the prediction.
-LcmParams exact() {
-  LcmParams p;
-  p.observed_range_ahead = 1000.0;
-  p.observed_range_behind = 1000.0;
-  p.rss_other_accel = 0.0;
-  p.rss_ego_change_accel = 0.0;
-  p.rss_ego_return_decel = 0.0;
-  p.rss_follower_may_pass = false;
-  p.rss_leader_may_change = false;
-  p.rss_ego_idm = false;
-  p.rss_passed_accel = 0.0;
-  p.lane_entry_time = 0.0;
-  return p;
-}
+LcmParams exact() { return testing::fully_observed_constant_speed(); }
 
 // A right-lane follower 100 m behind at the ego's speed: the RSS distance at 25 m/s is 89 m, so a
 // change now is feasible with the track taken as exact.
