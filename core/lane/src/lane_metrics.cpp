@@ -152,44 +152,9 @@ double lane_x_at_row(const ImageLane& lane, double y) {
   return a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
 }
 
-std::vector<ImageLane> ego_lanes(const std::vector<ImageLane>& lanes, int width, int height) {
-  const double centre = 0.5 * width, bottom = height - 1.0;
-  int left = -1, right = -1;
-  double lx = -1e18, rx = 1e18;
-  for (int i = 0; i < static_cast<int>(lanes.size()); ++i) {
-    const double x = lane_x_at_row(lanes[i], bottom);
-    if (!std::isfinite(x)) continue;
-    if (x < centre && x > lx) {
-      lx = x;
-      left = i;
-    }
-    if (x >= centre && x < rx) {
-      rx = x;
-      right = i;
-    }
-  }
-  std::vector<ImageLane> out;
-  if (left >= 0) out.push_back(lanes[left]);
-  if (right >= 0) out.push_back(lanes[right]);
-  return out;
-}
-
-const char* ego_loss_cause_name(EgoLossCause c) {
-  switch (c) {
-    case EgoLossCause::kMatched: return "matched";
-    case EgoLossCause::kNoPrediction: return "no_prediction";
-    case EgoLossCause::kWrongSide: return "wrong_side";
-    case EgoLossCause::kExtent: return "extent";
-    case EgoLossCause::kLateralOffset: return "lateral_offset";
-    case EgoLossCause::kFarShape: return "far_shape";
-    case EgoLossCause::kWrongMarking: return "wrong_marking";
-    case EgoLossCause::kSpurious: return "spurious";
-  }
-  return "?";
-}
-
 namespace {
-// Index of the ego lane on each side (-1 when none), chosen as ego_lanes() does.
+// Index of the ego lane on each side (-1 when none): the lane crossing the bottom row nearest the
+// image centre on its left, and on its right.
 std::array<int, 2> ego_indices(const std::vector<ImageLane>& lanes, int width, int height) {
   const double centre = 0.5 * width, bottom = height - 1.0;
   std::array<int, 2> idx = {-1, -1};
@@ -208,6 +173,31 @@ std::array<int, 2> ego_indices(const std::vector<ImageLane>& lanes, int width, i
   }
   return idx;
 }
+}  // namespace
+
+std::vector<ImageLane> ego_lanes(const std::vector<ImageLane>& lanes, int width, int height) {
+  std::vector<ImageLane> out;
+  for (const int i : ego_indices(lanes, width, height)) {
+    if (i >= 0) out.push_back(lanes[static_cast<std::size_t>(i)]);
+  }
+  return out;
+}
+
+const char* ego_loss_cause_name(EgoLossCause c) {
+  switch (c) {
+    case EgoLossCause::kMatched: return "matched";
+    case EgoLossCause::kNoPrediction: return "no_prediction";
+    case EgoLossCause::kWrongSide: return "wrong_side";
+    case EgoLossCause::kExtent: return "extent";
+    case EgoLossCause::kLateralOffset: return "lateral_offset";
+    case EgoLossCause::kFarShape: return "far_shape";
+    case EgoLossCause::kWrongMarking: return "wrong_marking";
+    case EgoLossCause::kSpurious: return "spurious";
+  }
+  return "?";
+}
+
+namespace {
 
 std::pair<double, double> row_range(const ImageLane& l) {
   double lo = 1e18, hi = -1e18;
