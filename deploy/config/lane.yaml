@@ -104,5 +104,6 @@ lane:
                                # vehicle_width from the box's outer bottom corner); the corner triangle below it, road beside
                                # the vehicle's side face, is kept. false: every box is a full rectangle (mask_ridge and the
                                # marking stage use the rectangle either way)
-    vehicle_width: 2.0         # [m] lateral distance from the box's outer bottom corner to the vehicle's near side
-                               # (cars 1.75-1.95 m, trucks 2.5 m in the simulator), range [0, 5]
+    vehicle_width: 3.0         # [m] lateral distance from the box's outer bottom corner to the vehicle's near side
+                               # (cars 1.75-1.95 m, trucks 2.5 m in the simulator), range [0, 5]; 2.0 and 2.4 (nearer
+                               # the true widths) raised the lane error on the development drives, 3.0 did not

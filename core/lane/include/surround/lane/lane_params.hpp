@@ -132,11 +132,13 @@ struct VehicleMaskParams {
   // Session 7 (issue 6): a box beside the vanishing point also covers the road beside the vehicle's side face.
   // With ground_contact a candidate in such a box is removed only if it lies on the vehicle's side of its
   // ground-contact line: the ground line along the road direction (towards the vanishing point) at
-  // vehicle_width from the box's bottom corner away from the image centre. A box straddling the vanishing
+  // vehicle_width (towards the image centre) from the box's bottom corner away from it. A box straddling the vanishing
   // point's column keeps the full rectangle.
   bool ground_contact = false;
-  double vehicle_width = 2.0;    // [m] lateral distance from the box's outer bottom corner to the vehicle's near
-                                 // side (cars 1.75-1.95 m, trucks 2.5 m); range [0, 5]
+  double vehicle_width = 3.0;    // [m] lateral distance from the box's outer bottom corner to the vehicle's near
+                                 // side (cars 1.75-1.95 m, trucks 2.5 m in the simulator); range [0, 5]. 3.0: the
+                                 // value measured best on the development drives (smaller values kept more road
+                                 // beside cars and raised the lane error; docs/lanes_integration.md, session 7)
 };
 
 struct LaneParams {
