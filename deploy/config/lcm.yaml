@@ -28,6 +28,7 @@ lcm:
   rss_max_brake: 8.0           # [m/s^2] the hardest the front car might brake, [0.5, 15]
   rss_lane_change_duration: 6.0  # [s] change start to end (the simulator's 4-6 s, longest), [0, 20]
   rss_check_period: 0.5        # [s] instants checked during the change, [0.01, 2]
+  rss_distance_margin: 1.0     # [m] asked beyond the RSS minimum of every gap checked (track and model errors), [0, 50]
   rss_other_accel: 0.3         # [m/s^2] others' adversarial acceleration toward the ego, [0, 5]
   rss_ego_change_accel: 1.0    # [m/s^2] the ego's own speed change during the change, toward the other, [0, 5]
   rss_ego_speed_margin: 50.0   # [m/s] speeding up, the ego stays below its earlier speed plus this; 50 = uncapped, [0, 50]

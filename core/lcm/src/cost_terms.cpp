@@ -143,7 +143,7 @@ bool keeps_rss_distance(double x_o, double v_o, double other_length, double v_eg
     const double gap = std::abs(offset) - half_lengths;
     const double d_min = ahead ? rss_min_safe_distance(ego_speed, other_speed, params)
                                : rss_min_safe_distance(other_speed, ego_speed, params);
-    if (gap < d_min) return false;
+    if (gap < d_min + params.rss_distance_margin) return false;
     if (k == steps) return true;
     if (idm) {
       // The ego's IDM behind the vehicle checked (when ahead) and the given leaders, off by the

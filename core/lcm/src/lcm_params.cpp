@@ -40,6 +40,7 @@ void visit(LcmParams& p, ParamCheck& c) {
   c.real("rss_max_brake", p.rss_max_brake, 0.5, 15.0);
   c.real("rss_lane_change_duration", p.rss_lane_change_duration, 0.0, 20.0);
   c.real("rss_check_period", p.rss_check_period, 0.01, 2.0);
+  c.real("rss_distance_margin", p.rss_distance_margin, 0.0, 50.0);
   c.real("rss_other_accel", p.rss_other_accel, 0.0, 5.0);
   c.real("rss_ego_change_accel", p.rss_ego_change_accel, 0.0, 5.0);
   c.real("rss_ego_return_decel", p.rss_ego_return_decel, 0.0, 10.0);

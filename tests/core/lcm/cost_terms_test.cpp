@@ -124,6 +124,24 @@ TEST(KeepsRssDistance, ChecksEveryInstantOfTheChange) {
   EXPECT_EQ(rss_min_safe_distance(25.0, 25.0, off), rss_min_safe_distance(25.0, 25.0, p));
 }
 
+TEST(KeepsRssDistance, TheDistanceMarginIsAskedBeyondTheRssMinimum) {
+  LcmParams p;
+  p.rss_other_accel = 0.0;  // constant speeds: the gap stays what it is now
+  p.rss_ego_change_accel = 0.0;
+  // Equal speeds 25 m/s: RSS wants 89.22 m bumper to bumper; this car leaves 89.72 m.
+  const double offset = 89.21875 + 0.5 + 0.5 * (p.ego_length + 4.5);  // [m] centre to centre
+  p.rss_distance_margin = 0.0;
+  EXPECT_TRUE(keeps_rss_distance(offset, 25.0, 4.5, 25.0, 0.0, 0.0, p));
+  p.rss_distance_margin = 0.4;
+  EXPECT_TRUE(keeps_rss_distance(offset, 25.0, 4.5, 25.0, 0.0, 0.0, p));
+  p.rss_distance_margin = 0.6;  // 0.5 m spare is less than the margin
+  EXPECT_FALSE(keeps_rss_distance(offset, 25.0, 4.5, 25.0, 0.0, 0.0, p));
+  // The same behind: a follower at equal speed 89.72 m back.
+  EXPECT_FALSE(keeps_rss_distance(-offset, 25.0, 4.5, 25.0, 0.0, 0.0, p));
+  p.rss_distance_margin = 0.0;
+  EXPECT_TRUE(keeps_rss_distance(-offset, 25.0, 4.5, 25.0, 0.0, 0.0, p));
+}
+
 TEST(KeepsRssDistance, AnEgoThatSpedUpFallsBackToItsCruiseSpeed) {
   // 2 m/s^2 for 5 s from 20 m/s puts a 20 m/s car that was 30 m behind 55 m behind (50.35 m gap)
   // at 30 m/s, where RSS wants 34.5 m; holding 30 m/s the gap only grows. Braking back to 20 m/s

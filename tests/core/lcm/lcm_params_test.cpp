@@ -29,6 +29,7 @@ TEST(LcmParams, DeployedConfigHoldsEveryKeyWithTheDefaults) {
   EXPECT_EQ(params->rss_min_brake, d.rss_min_brake);
   EXPECT_EQ(params->rss_max_brake, d.rss_max_brake);
   EXPECT_EQ(params->rss_lane_change_duration, d.rss_lane_change_duration);
+  EXPECT_EQ(params->rss_distance_margin, d.rss_distance_margin);
   EXPECT_EQ(params->lane_entry_time, d.lane_entry_time);
   EXPECT_EQ(params->rss_beyond_lane_may_enter, d.rss_beyond_lane_may_enter);
   EXPECT_EQ(params->rss_passed_accel, d.rss_passed_accel);
@@ -61,7 +62,8 @@ TEST(LcmParams, LaneEntryTimeOutOfRangeIsRejectedNamingTheKey) {
   const std::pair<const char*, const char*> cases[] = {
       {"lcm:\n  lane_entry_time: -1\n", "lcm.lane_entry_time "},
       {"lcm:\n  lane_entry_time_min_speed: 0\n", "lcm.lane_entry_time_min_speed"},
-      {"lcm:\n  rss_passed_accel: -1\n", "lcm.rss_passed_accel"}};
+      {"lcm:\n  rss_passed_accel: -1\n", "lcm.rss_passed_accel"},
+      {"lcm:\n  rss_distance_margin: -0.5\n", "lcm.rss_distance_margin"}};
   for (const auto& [text, key] : cases) {
     auto cfg = ConfigReader::from_string(text);
     ASSERT_TRUE(cfg.ok());

@@ -240,6 +240,7 @@ LcmParams recorded_defaults() {
   p.rss_passed_accel = 0.0;
   p.lane_entry_time = 0.0;
   p.preparation_time_step = 0.0;  // session 7's quicker preparations (on by default) are not in the recording
+  p.rss_distance_margin = 0.0;    // nor session 7's distance margin
   return p;
 }
 

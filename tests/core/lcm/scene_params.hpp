@@ -1,6 +1,6 @@
 #pragma once
 // Recommender parameters for hand-made test scenes: fully observed (no unseen vehicle assumed at the
-// edge of the sensors' reach), every vehicle predicted at constant speed (no drift margins) and no
+// edge of the sensors' reach), every vehicle predicted at constant speed (no drift or distance margins) and no
 // optional vehicle rule (follower pulling out, leader changing, the ego's IDM, passed cars, intent by
 // time to line crossing). Only what a test sets moves the plan; each rule has tests of its own.
 
@@ -20,6 +20,7 @@ inline LcmParams fully_observed_constant_speed() {
   p.rss_ego_idm = false;
   p.rss_passed_accel = 0.0;  // [m/s^2]
   p.lane_entry_time = 0.0;   // [s]
+  p.rss_distance_margin = 0.0;  // [m] the bare RSS distance
   return p;
 }
 

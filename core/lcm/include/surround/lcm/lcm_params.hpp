@@ -46,6 +46,11 @@ struct LcmParams {
   double rss_max_brake = 8.0;             // a_max,brake [m/s^2] the front vehicle might brake with
   double rss_lane_change_duration = 6.0;  // [s] start to end of the change (the simulator's 4-6 s, longest)
   double rss_check_period = 0.5;          // [s] spacing of the instants checked during the change
+  // [m] the planner asks this much more than the RSS minimum of every gap it checks: a buffer for what
+  // the prediction does not model (track position and length errors of a few decimetres, the ego's
+  // real speed profile against the planned one). 0 = the bare RSS distance. Session 7: 1 m cut the
+  // unsafe recommendations on new seeds 2000-2099 from 294 to 247 for 4.6 % fewer recommendations.
+  double rss_distance_margin = 1.0;
   double rss_other_accel = 0.3;           // [m/s^2] others: ahead brake, behind speed up, by this much
   double rss_ego_change_accel = 1.0;      // [m/s^2] the ego during the change: toward ahead / behind
   double rss_ego_return_decel = 4.0;      // [m/s^2] ... and back to its speed before the manoeuvre
