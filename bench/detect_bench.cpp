@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
                    "         [--size WxH] [--repeat N] [--horizon ROW] [--max-width PX] [--scale-factor F] [--score-threshold S]\n"
                    "         [--min-width PX] [--upsample-rows A:B] [--max-inside F] [--ground-gate ROW]\n"
                    "         [--min-detections F] [--max-detections F] [--small-model FILE [--small-max-width PX]\n"
-                   "         [--small-rows A:B] [--small-min-score S]]\n"
+                   "         [--small-rows A:B] [--small-min-score S] [--small-max-x PX]]\n"
                    "  --video FILE        default $SURROUND_DATA/udacity-clips/project_video_shadow.mp4\n"
                    "  --model FILE        default models/hog_svm_vehicle.yml ($SURROUND_MODELS overrides)\n"
                    "  --peer FILE|none    the comparison cascade, default $SURROUND_DATA/peer-haar/cars.xml\n"
@@ -133,6 +133,8 @@ int main(int argc, char** argv) {
                    "  --small-max-width PX its widest window [px], default 0 = the big window - 1\n"
                    "  --small-rows A:B    [px] rows of the resized frame it searches, default all\n"
                    "  --small-min-score S its detections need score >= max(S, --score-threshold), default 0\n"
+                   "  --small-max-x PX    [px] it searches only columns left of PX of the resized frame (the oncoming\n"
+                   "                      carriageway), default 0 = every column\n"
                    "  --min-detections F  least mean HOG-SVM detections (p >= 0.5) per frame, default 0.5\n"
                    "  --max-detections F  most, default 10\n";
       return 0;
@@ -164,6 +166,10 @@ int main(int argc, char** argv) {
     else if (a == "--small-min-score") {
       combined.small_min_score = std::atof(v.c_str());
       if (!(combined.small_min_score >= 0 && combined.small_min_score <= 1)) return fail("--small-min-score needs a score in [0, 1]");
+    }
+    else if (a == "--small-max-x") {
+      combined.small_max_x_px = std::atoi(v.c_str());
+      if (combined.small_max_x_px < 0) return fail("--small-max-x needs a column >= 0 [px] (0 = every column)");
     }
     else if (a == "--small-rows") {
       int top = 0, bottom = 0;
