@@ -287,13 +287,6 @@ int LaneTrackerImpl::remove_vehicle_candidates(const VehicleMask& mask, const st
   contact_params.ground_contact = true;
   auto contact_mask =
       VehicleMask::create(boxes, contact_params, GroundContact{vp_used_, camera_->extrinsics().height});
-  if (contact_mask.ok()) {
-    for (const Candidate& c : cands_) {
-      const std::optional<Eigen::Vector2d> uv = mapper_->image_of_ground(c.x, c.z);
-      if (uv && contact_mask->in_contact_triangle(*uv)) out.beside_vehicle_points.emplace_back(c.x, c.z);
-    }
-    out.candidates_beside_vehicles = static_cast<int>(out.beside_vehicle_points.size());
-  }
   const VehicleMask& used = p_.vehicle_mask.ground_contact && contact_mask.ok() ? *contact_mask : mask;
   cv::Mat ipm_mask;
   if (p_.vehicle_mask.mask_ridge) {
@@ -303,14 +296,19 @@ int LaneTrackerImpl::remove_vehicle_candidates(const VehicleMask& mask, const st
   }
   const std::size_t before = cands_.size();
   std::erase_if(cands_, [&](const Candidate& c) {
+    // One projection per candidate serves the diagnosis (every candidate) and the mask.
+    const std::optional<Eigen::Vector2d> uv = mapper_->image_of_ground(c.x, c.z);  // Eq. 5.7
+    if (uv && contact_mask.ok() && contact_mask->in_contact_triangle(*uv)) {
+      out.beside_vehicle_points.emplace_back(c.x, c.z);
+    }
     if (!ipm_mask.empty()) {
       const int i = std::clamp(static_cast<int>(std::lround(mapper_->col_of_x(c.x))), 0, ipm_mask.cols - 1);
       const int j = std::clamp(static_cast<int>(std::lround(mapper_->row_of_z(c.z))), 0, ipm_mask.rows - 1);
       if (ipm_mask.at<std::uint8_t>(j, i)) return true;
     }
-    const std::optional<Eigen::Vector2d> uv = mapper_->image_of_ground(c.x, c.z);  // Eq. 5.7
-    return uv && used.covers_marking(*uv);                                           // Eq. 5.8
+    return uv && used.covers_marking(*uv);  // Eq. 5.8
   });
+  if (contact_mask.ok()) out.candidates_beside_vehicles = static_cast<int>(out.beside_vehicle_points.size());
   if (!ipm_mask.empty()) ridge_.setTo(0.0f, ipm_mask);
   return static_cast<int>(before - cands_.size());
 }
