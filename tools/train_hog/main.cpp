@@ -552,13 +552,9 @@ Status add_extra_positives(Dataset& train, const Options& o, const fs::path& dat
     // Its annotated frames: a frames.txt beside the file when there is one, else the frames with lines.
     auto a = load_mot_annotations(gt.string());
     if (!a.ok()) return Status(a.status().code(), "--extra-positives: " + a.status().message());
+    if (o.extra_every_frame) *a = with_interpolated_frames(*a);
     std::vector<int> frames;
     for (const auto& [f, boxes] : a->frames) frames.push_back(f);
-    if (o.extra_every_frame) {
-      *a = with_interpolated_frames(*a);
-      frames.clear();
-      for (const auto& [f, boxes] : a->frames) frames.push_back(f);
-    }
     PositiveCropOptions pc;
     pc.window_px = o.hog.window_px;
     pc.min_height_px = o.extra_min_height_px;
@@ -584,10 +580,12 @@ Status add_extra_positives(Dataset& train, const Options& o, const fs::path& dat
           }
           cv::Mat crop = crop_window(image, j);
           if (crop.empty()) continue;
-          cv::Mat flipped;
-          cv::flip(crop, flipped, 1);
           add(train, crop, 1, copy == 0 ? "extra" : "extra-jitter", group);
-          if (o.flip) add(train, flipped, 1, copy == 0 ? "extra-flip" : "extra-jitter", group);
+          if (o.flip) {
+            cv::Mat flipped;
+            cv::flip(crop, flipped, 1);
+            add(train, flipped, 1, copy == 0 ? "extra-flip" : "extra-jitter", group);
+          }
           n += o.flip ? 2 : 1;
         }
       }
