@@ -27,7 +27,7 @@ pipeline:
   lcm_config: lcm.yaml          # recommender parameters, relative to this file (section `lcm`)
   enable_detection: true        # camera vehicle detection (core/detect) on frames with an image
   detection_model: ../../models/hog_svm_vehicle.yml  # relative to this file; any OpenCV Haar cascade works too
-  detection_score_threshold: 0.86  # [0, 1] below this not reported; 0.86 is the HOG-SVM card's operating point
+  detection_score_threshold: 0.5   # [0, 1] below this not reported; Platt's even odds, the point where the integrated track-score curve meets its FP target (docs/image_tracking.md, session 7; 0.86, detection alone's operating point, capped the integrated recall at 0.667)
   detection_min_width_px: 48    # [px] narrowest window searched; [8, 4096]
   detection_max_inside_fraction: 1.0  # a box inside a larger one by more than this share of its area is dropped; [0.01, 1], 1 = off
   # Seed 5.4: a raw window must fit a vehicle standing on the road below the horizon the pipeline
