@@ -295,22 +295,7 @@ class KalmanImageTracker final : public ImageTracker {
   }
 
   static ImageTrack to_image_track(const KalmanTrack& track) {
-    ImageTrack out;
-    const internal::Box box = box_of_state(track.V);
-    out.id = track.lifecycle.id;
-    out.left_px = box.left_px;
-    out.top_px = box.top_px;
-    out.width_px = box.width_px;
-    out.height_px = box.height_px;
-    out.velocity_u_px_per_s = track.V(4);
-    out.velocity_v_px_per_s = track.V(5);
-    out.confirmed = track.lifecycle.confirmed;
-    out.age_frames = track.lifecycle.age_frames;
-    out.missed_frames = track.lifecycle.missed_frames;
-    out.score = track.lifecycle.track_score;
-    out.detection_score = track.lifecycle.detection_score;
-    out.part_frames = track.lifecycle.part_frames;
-    return out;
+    return internal::image_track_of(track.lifecycle, box_of_state(track.V), track.V(4), track.V(5));
   }
 
   ImageTrackerParams params_;

@@ -273,21 +273,8 @@ class CondensationImageTracker final : public ParticleImageTracker {
   }
 
   static ImageTrack to_image_track(const VehicleEstimate& vehicle) {
-    ImageTrack out;
-    const internal::Box box = box_of_particle(vehicle.mean);
-    out.id = vehicle.lifecycle.id;
-    out.left_px = box.left_px;
-    out.top_px = box.top_px;
-    out.width_px = box.width_px;
-    out.height_px = box.height_px;
-    out.velocity_u_px_per_s = vehicle.mean.velocity_u_px_per_s;
-    out.velocity_v_px_per_s = vehicle.mean.velocity_v_px_per_s;
-    out.confirmed = vehicle.lifecycle.confirmed;
-    out.age_frames = vehicle.lifecycle.age_frames;
-    out.missed_frames = vehicle.lifecycle.missed_frames;
-    out.score = vehicle.lifecycle.track_score;
-    out.detection_score = vehicle.lifecycle.detection_score;
-    return out;
+    return internal::image_track_of(vehicle.lifecycle, box_of_particle(vehicle.mean), vehicle.mean.velocity_u_px_per_s,
+                                    vehicle.mean.velocity_v_px_per_s);
   }
 
   ImageTrackerParams params_;

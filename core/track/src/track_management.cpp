@@ -165,5 +165,24 @@ Box box_of(const ImageDetection& detection) {
   return {detection.left_px, detection.top_px, detection.width_px, detection.height_px};
 }
 
+ImageTrack image_track_of(const TrackLifecycle& lifecycle, const Box& box, double velocity_u_px_per_s,
+                          double velocity_v_px_per_s) {
+  ImageTrack out;
+  out.id = lifecycle.id;
+  out.left_px = box.left_px;
+  out.top_px = box.top_px;
+  out.width_px = box.width_px;
+  out.height_px = box.height_px;
+  out.velocity_u_px_per_s = velocity_u_px_per_s;
+  out.velocity_v_px_per_s = velocity_v_px_per_s;
+  out.confirmed = lifecycle.confirmed;
+  out.age_frames = lifecycle.age_frames;
+  out.missed_frames = lifecycle.missed_frames;
+  out.score = lifecycle.track_score;
+  out.detection_score = lifecycle.detection_score;
+  out.part_frames = lifecycle.part_frames;
+  return out;
+}
+
 }  // namespace internal
 }  // namespace surround::track

@@ -77,4 +77,9 @@ class FrameClock {
 
 Box box_of(const ImageDetection& detection);
 
+// The reported track: its lifecycle's id, state and scores, the box and the image velocity
+// [px/s] of the tracker's estimate.
+ImageTrack image_track_of(const TrackLifecycle& lifecycle, const Box& box, double velocity_u_px_per_s,
+                          double velocity_v_px_per_s);
+
 }  // namespace surround::track::internal
