@@ -32,6 +32,12 @@ lane:
                                   # range [0, 1]
     complete_lane: true           # a fit without a track that found one ego boundary looks for the other one parallel
                                   # to it, a lane width away, over the whole IPM (worn or partly hidden paint)
+    lead_vehicle_centring: true   # with vehicle boxes: a fit without a track whose lane puts the lead vehicle (widest box
+                                  # on the camera's path) off its centre has its farther side mirrored about the vehicle
+                                  # (a boundary hidden under a neighbouring car, found as the car's edge)
+    lead_vehicle_max_offset: 0.5  # [m] lead vehicle's distance from the fitted lane's centre that is tolerated, range [0, 5]
+    lead_vehicle_max_range: 25.0  # [m] farthest lead vehicle (its box's bottom on the ground), range [1, 200]
+    lead_vehicle_min_width: 1.2   # [m] narrowest lead vehicle box (narrower: a fragment of a car), range [0, 10]
   # Kalman tracking of the lane state (Eq. 5.6); process noise per sqrt(second)
   track:
     sigma_phi: 0.25            # [m/sqrt(s)] lateral position in the lane, range [1e-4, 10]

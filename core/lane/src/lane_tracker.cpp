@@ -122,7 +122,8 @@ class LaneTrackerImpl final : public LaneTracker {
   void find_candidates();
   int remove_vehicle_candidates(const VehicleMask& mask, const std::vector<VehicleBox>& boxes, LaneFrameOutput& out);
   bool alive(int slot, double now) const { return now - slots_[slot].last_seen <= p_.track.max_coast; }
-  bool initialise_ego(double now);
+  bool initialise_ego(double now, const std::vector<VehicleBox>& boxes);
+  bool centre_on_lead_vehicle(RoadFit& fit, const std::vector<VehicleBox>& boxes) const;
   void complete_lane(RoadFit& fit, double prior_width);
   void track_ego(double now);
   void track_outer(double now);
@@ -153,6 +154,7 @@ class LaneTrackerImpl final : public LaneTracker {
   int vp_frames_ = 0;
   int frame_ = 0;
   int tracked_frames_ = 0;  // consecutive frames with an ego track
+  bool ego_inferred_ = false;  // this frame's first fit placed an ego side from the lead vehicle, not from paint
 
   bool has_time_ = false;
   TimestampNs last_t_ = 0;
@@ -407,7 +409,54 @@ void LaneTrackerImpl::complete_lane(RoadFit& fit, double prior_width) {
 // discounted) are ranked, and the best few are each gated and fitted (Eq. 5.5). The fit with the most
 // inlier weight wins, so one wrong top hypothesis (a car's edge paired with a marking) does not leave
 // the frame without lanes.
-bool LaneTrackerImpl::initialise_ego(double now) {
+// A first fit with both ego boundaries and a vehicle ahead in the ego lane: vehicles drive near the middle of
+// their lane, so the lead vehicle's centre tells which side is off when the fitted lane is much wider on one
+// side of it. In slow traffic the boundary beside a neighbouring car is hidden under it, and what the fit found
+// is the car's body or sill, ~0.8 m too far out (CULane jam, docs/lanes.md); laid off from the paint on the
+// other side, mirrored about the lead vehicle, it lands at the lane's own width, which no width measured on
+// other roads gives. The lead vehicle is the widest box below the horizon whose bottom edge, as a ground line
+// at that row (Eq. 5.7 inverted), covers the camera's lateral position, lies within fit.lead_vehicle_max_range
+// and is at least fit.lead_vehicle_min_width wide (not a fragment of a car). Only its centre column is used:
+// a detector's box often ends above the wheels, which puts it too far away, but the lane's centre line runs
+// nearly along an image column ahead of the camera, so the column still gives the centre, and the sides are
+// compared at the same row. Returns whether a side was replaced.
+bool LaneTrackerImpl::centre_on_lead_vehicle(RoadFit& fit, const std::vector<VehicleBox>& boxes) const {
+  BoundaryFit& l = fit.boundaries[0];
+  BoundaryFit& r = fit.boundaries[1];
+  if (!l.valid || !r.valid || boxes.empty()) return false;
+  const double horizon = camera_->horizon_row_px();
+  double lead_width_px = 0, lead_x = 0, lead_z = 0;  // [px], [m], [m]
+  for (const VehicleBox& b : boxes) {
+    const double v = b.top_px + b.height_px;  // [px] bottom row
+    if (v <= horizon + 2.0 || b.width_px <= lead_width_px) continue;
+    const auto gl = camera_->ground_point(b.left_px, v), gr = camera_->ground_point(b.left_px + b.width_px, v);
+    const auto gc = camera_->ground_point(b.left_px + 0.5 * b.width_px, v);
+    if (!gl || !gr || !gc) continue;
+    if (gc->y() < p_.ipm.z_min || gc->y() > p_.fit.lead_vehicle_max_range) continue;
+    if (gl->x() > camera_x_ || gr->x() < camera_x_) continue;  // not on the camera's path
+    if (gr->x() - gl->x() < p_.fit.lead_vehicle_min_width) continue;
+    lead_width_px = b.width_px;
+    lead_x = gc->x();
+    lead_z = gc->y();
+  }
+  if (lead_width_px <= 0) return false;
+  const double xl = l.x(lead_z, fit.C), xr = r.x(lead_z, fit.C);
+  if (lead_x <= xl || lead_x >= xr) return false;  // the vehicle is not inside this lane
+  const double offset = lead_x - 0.5 * (xl + xr);  // [m] of the vehicle from the fitted lane's centre
+  if (std::abs(offset) <= p_.fit.lead_vehicle_max_offset) return false;
+  // The side farther from the vehicle is replaced by the nearer one mirrored about the vehicle (parallel,
+  // same curvature): the lane is 2 |lead_x - keep| wide.
+  const bool replace_right = offset < 0;
+  const BoundaryFit& keep = replace_right ? l : r;
+  BoundaryFit mirrored = keep;
+  mirrored.a = keep.a + 2.0 * (lead_x - keep.x(lead_z, fit.C));
+  const double width = std::abs(mirrored.a - keep.a);
+  if (width < p_.track.min_lane_width || width > p_.track.max_lane_width) return false;
+  (replace_right ? r : l) = mirrored;
+  return true;
+}
+
+bool LaneTrackerImpl::initialise_ego(double now, const std::vector<VehicleBox>& boxes) {
   struct Hypothesis {
     double score, h, xl, xr;  // [-], [-] heading dx/dz, [m] x at z0 of each side (NaN: none)
   };
@@ -525,6 +574,8 @@ bool LaneTrackerImpl::initialise_ego(double now) {
   if (p_.fit.complete_lane && best_fit.boundaries[0].valid != best_fit.boundaries[1].valid) {
     complete_lane(best_fit, prior_width);
   }
+  // After completing: a side completed from the paint of the other may still be a car's edge.
+  ego_inferred_ = p_.fit.lead_vehicle_centring && centre_on_lead_vehicle(best_fit, boxes);
   const RoadFit& fit = best_fit;
   const bool hl = fit.boundaries[0].valid, hr = fit.boundaries[1].valid;
   LaneMeasurement y;
@@ -1000,13 +1051,14 @@ Result<LaneFrameOutput> LaneTrackerImpl::process(const cv::Mat& bgr, TimestampNs
   evidence_.advance(p_.marking.accumulate && ego_speed && dt_ > 0 ? std::optional<double>(*ego_speed * dt_)
                                                                   : std::nullopt);
   for (auto& s : slots_) s.seen_this_frame = false;
+  ego_inferred_ = false;
   if (kf_.initialised()) {
     kf_.predict(dt_, speed_, yaw_rate_);
     track_ego(now);
   } else {
-    initialise_ego(now);
+    initialise_ego(now, vehicle_boxes);
   }
-  if (slots_[kLeft].seen_this_frame && slots_[kRight].seen_this_frame) add_lane_width();
+  if (slots_[kLeft].seen_this_frame && slots_[kRight].seen_this_frame && !ego_inferred_) add_lane_width();
   lap("fit");
 
   if (kf_.initialised()) {

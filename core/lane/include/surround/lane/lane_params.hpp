@@ -41,6 +41,16 @@ struct FitParams {
                                          // ~0.05-0.1) that weighs the hypotheses' inlier weight; 0: none
   bool complete_lane = true;             // a fit without a track that found one ego boundary looks for the other
                                          // one parallel to it, a lane width away, over the whole IPM
+  // With vehicle boxes: a fit without a track whose two ego sides put the lead vehicle (the widest box on the
+  // camera's path within lead_vehicle_max_range) more than lead_vehicle_max_offset from the lane's centre
+  // replaces the side farther from it by the nearer side mirrored about the vehicle (a side hidden under a
+  // neighbouring car, where the fit found the car's edge). Without boxes nothing changes.
+  bool lead_vehicle_centring = true;
+  double lead_vehicle_max_offset = 0.5;  // [m] a vehicle's lateral freedom in its lane (half of a 3.5 m lane less
+                                         // a 1.8 m car is 0.85 m; drivers keep within ~0.3 m) plus its box's error
+  double lead_vehicle_max_range = 25.0;  // [m] z of the lead vehicle's box bottom; farther, a box's centre
+                                         // column misplaces it by more than ~0.3 m
+  double lead_vehicle_min_width = 1.2;   // [m] narrowest lead vehicle box (narrower: a fragment of a car)
 };
 
 struct TrackParams {
