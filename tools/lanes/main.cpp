@@ -1,7 +1,7 @@
 // surround-lanes: runs the lane tracker (core/lane) over images or a video and writes the lanes in
 // CULane or TuSimple form, the marking types per frame, overlays and per-stage timings.
 //
-//   surround-lanes --images ../shared/data/culane-sample --culane-out /tmp/culane-pred
+//   surround-lanes --images ../shared/data/culane-sample --self-calibrate --culane-out /tmp/culane-pred
 //   surround-lanes --video solidWhiteRight.mp4 --types-out /tmp/types.csv --timing
 #include <algorithm>
 #include <cerrno>
@@ -58,8 +58,11 @@ constexpr const char* kUsage =
     "  --fps F             frame rate for timestamps of --images --sequence, default 10\n"
     "  --speed V           ego speed [m/s] given to the tracker (default: none)\n"
     "  --max-frames N      stop after N frames\n"
-    "  --mask-vehicles detector  run the vehicle detector on each frame and pass its boxes to the tracker,\n"
-    "                      which drops marking candidates on them (seed 5.4.1; core/lane vehicle_mask)\n"
+    "  --mask-vehicles M   detector | none: run the vehicle detector on each frame and pass its boxes to the\n"
+    "                      tracker, which drops marking candidates on them (seed 5.4.1; core/lane vehicle_mask)\n"
+    "                      and centres a first fit on the lead vehicle (lane.fit.lead_vehicle_centring), or\n"
+    "                      not. Default: detector with --images (independent images have no track, and the\n"
+    "                      boxes are their only evidence of a boundary hidden under a car), none with --video\n"
     "  --model FILE        detector model for --mask-vehicles (default: hog_svm_vehicle.yml from\n"
     "                      $SURROUND_MODELS or models/)\n"
     "  --detect-threshold S  detections scoring below S in [0, 1] are not used (default 0.5)\n"
@@ -148,8 +151,8 @@ int main(int argc, char** argv) {
     } else if (a == "--config") {
       if (!value(o.config)) return fail("--config needs a file (see --help)");
     } else if (a == "--mask-vehicles") {
-      if (!value(o.mask_vehicles) || o.mask_vehicles != "detector") {
-        return fail("--mask-vehicles needs 'detector' (the only source of boxes here; see --help)");
+      if (!value(o.mask_vehicles) || (o.mask_vehicles != "detector" && o.mask_vehicles != "none")) {
+        return fail("--mask-vehicles needs 'detector' or 'none' (see --help)");
       }
     } else if (a == "--model") {
       if (!value(o.model)) return fail("--model needs a file (see --help)");
@@ -186,6 +189,8 @@ int main(int argc, char** argv) {
     }
   }
   if (o.images.empty() == o.video.empty()) return fail("give exactly one of --images DIR or --video FILE (see --help)");
+  if (o.mask_vehicles.empty()) o.mask_vehicles = o.images.empty() ? "none" : "detector";
+  const bool use_detector = o.mask_vehicles == "detector";
 
   lane::LaneParams params;
   if (!o.config.empty()) {
@@ -205,20 +210,23 @@ int main(int argc, char** argv) {
   }
   auto tracker = lane::LaneTracker::create(params, cam);
   if (!tracker.ok()) return fail(tracker.status().message());
-  if (!o.model.empty() && o.mask_vehicles.empty()) return fail("--model is used only with --mask-vehicles detector");
+  if (!o.model.empty() && !use_detector) return fail("--model is used only with --mask-vehicles detector");
   std::unique_ptr<detect::VehicleDetector> detector;
-  if (!o.mask_vehicles.empty()) {
+  if (use_detector) {
     std::string model = o.model;
     if (model.empty()) {
       auto path = tools::default_model_path(argv[0]);
-      if (!path.ok()) return fail(path.status().message());
+      if (!path.ok()) return fail(path.status().message() + " (--mask-vehicles none runs without the detector)");
       model = *path;
     }
     auto d = detect::load_detector(model);
-    if (!d.ok()) return fail("--model '" + model + "': " + d.status().message());
+    if (!d.ok()) {
+      return fail("--model '" + model + "': " + d.status().message() +
+                  (o.model.empty() ? " (the default --mask-vehicles detector of --images; --mask-vehicles none runs without)" : ""));
+    }
     detector = std::move(d).value();
   }
-  // This frame's vehicle boxes (none without --mask-vehicles): the detector below the horizon of the
+  // This frame's vehicle boxes (none with --mask-vehicles none): the detector below the horizon of the
   // tracker's current camera, as the pipeline's detection stage searches.
   auto vehicle_boxes = [&](const cv::Mat& img, std::vector<lane::VehicleBox>& boxes) -> Status {
     boxes.clear();
