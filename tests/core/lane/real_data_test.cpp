@@ -133,10 +133,40 @@ TEST(LaneRealData, CulaneSampleWithVehicleDetectorMasksFindsMoreEgoLanes) {
   ASSERT_TRUE(plain.ok() && masked.ok());
   const DetectionCounts without = score_ego(**plain, images);
   const DetectionCounts with = score_ego(**masked, images, detector->get());
-  // Measured 0.477 with the boxes, 0.414 without (docs/lanes.md, sixth round).
-  EXPECT_GT(with.f1(), 0.44) << "TP " << with.true_positives << " FP " << with.false_positives << " FN "
+  // Measured 0.578 with the boxes (the lead-vehicle centring acts only with them), 0.414 without
+  // (docs/lanes.md, seventh round).
+  EXPECT_GT(with.f1(), 0.53) << "TP " << with.true_positives << " FP " << with.false_positives << " FN "
                              << with.false_negatives;
   EXPECT_GT(with.f1(), without.f1());
+}
+
+// The documented command (surround-lanes --images --self-calibrate, which runs the detector by default for
+// images): the camera estimated over the images with the detector's boxes, then each image with it fixed.
+TEST(LaneRealData, CulaneSampleSelfCalibratedWithVehicleDetectorCentresOnTheLeadVehicle) {
+  const fs::path dir = data_dir() / "culane-sample";
+  if (!fs::is_directory(dir)) GTEST_SKIP() << "no CULane sample at " << dir << " (set SURROUND_DATA)";
+  const std::string model = std::string(SURROUND_SOURCE_DIR) + "/models/hog_svm_vehicle.yml";
+  if (!fs::is_regular_file(model)) GTEST_SKIP() << "no detector model at " << model;
+  auto detector = detect::load_detector(model);
+  ASSERT_TRUE(detector.ok()) << detector.status().to_string();
+  const auto images = culane_images(dir);
+  ASSERT_FALSE(images.empty());
+  auto first = LaneTracker::create(LaneParams{}, std::nullopt);
+  ASSERT_TRUE(first.ok());
+  score_ego(**first, images, detector->get());
+  const auto camera = (*first)->camera();
+  ASSERT_TRUE(camera.has_value());
+  LaneParams off;
+  off.fit.lead_vehicle_centring = false;
+  auto centred = LaneTracker::create(LaneParams{}, camera);
+  auto plain = LaneTracker::create(off, camera);
+  ASSERT_TRUE(centred.ok() && plain.ok());
+  const DetectionCounts with = score_ego(**centred, images, detector->get());
+  const DetectionCounts without = score_ego(**plain, images, detector->get());
+  // Measured 0.652 (73 / 37 / 41), 0.511 without the centring (docs/lanes.md, seventh round); target 0.70.
+  EXPECT_GT(with.f1(), 0.61) << "TP " << with.true_positives << " FP " << with.false_positives << " FN "
+                             << with.false_negatives;
+  EXPECT_GT(with.true_positives, without.true_positives + 8);
 }
 
 TEST(LaneRealData, SolidWhiteRightIsDashedLeftSolidRight) {
