@@ -404,11 +404,6 @@ void LaneTrackerImpl::complete_lane(RoadFit& fit, double prior_width) {
   fit.boundaries[missing] = m;
 }
 
-// Finds the ego boundaries without a track: histograms of the candidates over x, sheared by a range of
-// headings, give peaks; pairs of peaks straddling the camera with a plausible width (and single peaks,
-// discounted) are ranked, and the best few are each gated and fitted (Eq. 5.5). The fit with the most
-// inlier weight wins, so one wrong top hypothesis (a car's edge paired with a marking) does not leave
-// the frame without lanes.
 // A first fit with both ego boundaries and a vehicle ahead in the ego lane: vehicles drive near the middle of
 // their lane, so the lead vehicle's centre tells which side is off when the fitted lane is much wider on one
 // side of it. In slow traffic the boundary beside a neighbouring car is hidden under it, and what the fit found
@@ -456,6 +451,11 @@ bool LaneTrackerImpl::centre_on_lead_vehicle(RoadFit& fit, const std::vector<Veh
   return true;
 }
 
+// Finds the ego boundaries without a track: histograms of the candidates over x, sheared by a range of
+// headings, give peaks; pairs of peaks straddling the camera with a plausible width (and single peaks,
+// discounted) are ranked, and the best few are each gated and fitted (Eq. 5.5). The fit with the most
+// inlier weight wins, so one wrong top hypothesis (a car's edge paired with a marking) does not leave
+// the frame without lanes.
 bool LaneTrackerImpl::initialise_ego(double now, const std::vector<VehicleBox>& boxes) {
   struct Hypothesis {
     double score, h, xl, xr;  // [-], [-] heading dx/dz, [m] x at z0 of each side (NaN: none)

@@ -64,6 +64,22 @@ TEST(LeadVehicleCentring, HiddenBoundaryBesideACarIsMirroredAboutTheLeadVehicle)
   EXPECT_TRUE(LaneParams{}.fit.lead_vehicle_centring) << "on by default (docs/lanes.md, seventh round)";
 }
 
+TEST(LeadVehicleCentring, MirroredWidthIsNotAMeasuredWidth) {
+  // Independent images of the hidden-right road: the lane widths the mirrored fits give are not measurements.
+  const camera::PinholeCamera cam = road_camera();
+  for (const bool on : {false, true}) {
+    auto tracker = LaneTracker::create(centring(on), cam);
+    ASSERT_TRUE(tracker.ok());
+    for (int k = 0; k < 6; ++k) {
+      (*tracker)->reset_tracks();
+      auto out = (*tracker)->process(render_road(cam, kHiddenRight, 0.0, 40 + k), seconds_to_ns(10.0 * k), std::nullopt,
+                                     std::nullopt, {car_at(cam, 0.0, 12.0)});
+      ASSERT_TRUE(out.ok()) << out.status().to_string();
+    }
+    EXPECT_EQ((*tracker)->measured_lane_width().has_value(), !on) << (on ? "centring on" : "centring off");
+  }
+}
+
 TEST(LeadVehicleCentring, NothingChangesWithoutALeadVehicleOnTheCameraPath) {
   // No boxes; a car in the neighbouring lane (off the camera's path); a car beyond lead_vehicle_max_range.
   for (const std::vector<VehicleBox>& boxes :
