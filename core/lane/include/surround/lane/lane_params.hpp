@@ -48,8 +48,9 @@ struct FitParams {
   bool lead_vehicle_centring = true;
   double lead_vehicle_max_offset = 0.5;  // [m] a vehicle's lateral freedom in its lane (half of a 3.5 m lane less
                                          // a 1.8 m car is 0.85 m; drivers keep within ~0.3 m) plus its box's error
-  double lead_vehicle_max_range = 25.0;  // [m] z of the lead vehicle's box bottom; farther, a box's centre
-                                         // column misplaces it by more than ~0.3 m
+  double lead_vehicle_max_range = 25.0;  // [m] z of the lead vehicle's box bottom; a few pixels of a far box's
+                                         // centre are decimetres (CULane: cars at 35 m moved correct lines; the
+                                         // jam's lead car reads 20 m, so 20 m drops it; docs/lanes.md)
   double lead_vehicle_min_width = 1.2;   // [m] narrowest lead vehicle box (narrower: a fragment of a car)
 };
 
