@@ -70,6 +70,9 @@ constexpr const char* kUsage =
     "  --max-inside F        drop a detection lying more than F of its area inside a larger one\n"
     "                        (after NMS), in (0, 1], default 1 = off; --curve-out applies it at\n"
     "                        every threshold\n"
+    "  --edge-pad F          HOG-SVM: windows may reach F of the window width past the left/right image\n"
+    "                        edge (edge pixels repeated; boxes clipped to the image), in [0, 1],\n"
+    "                        default 0.35\n"
     "  --ground-gate ROW     drop (before NMS) boxes that cannot be a whole vehicle on flat ground with\n"
     "                        the horizon at image row ROW [px]: width / (bottom row - ROW) outside\n"
     "                        --gate-width-per-row, or the bottom above the horizon (ground_gate.hpp);\n"
@@ -175,6 +178,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     else if (a == "--nms-iou") ok = number(o.detect.nms_iou);
     else if (a == "--score-threshold") ok = number(o.detect.score_threshold);
     else if (a == "--max-inside") ok = number(o.detect.max_inside_fraction);
+    else if (a == "--edge-pad") ok = number(o.detect.edge_pad_fraction);
     else if (a == "--ground-gate") {
       ok = number(o.detect.ground_gate.horizon_row_px);
       o.detect.ground_gate.enabled = true;

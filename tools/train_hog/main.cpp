@@ -116,6 +116,11 @@ constexpr const char* kUsage =
     "                         linearly (flag 1 in both); default: the annotated frames only\n"
     "  --extra-copies N       jittered copies of every extra positive and of its mirror (window shifted\n"
     "                         by up to 6 % of its size, scaled by 0.94-1.06), default 8\n"
+    "  --uiuc-side-parts      more positives: near side views cut by the image edge, from the 550\n"
+    "                         uiuc-cars/TrainImages/pos-* side views: each image's left end and (mirrored)\n"
+    "                         right end in a window of the image's height, the columns past a random\n"
+    "                         55-100 % of its width repeated (side_part_crop()), and their mirrors; all on\n"
+    "                         the training side; default: off\n"
     "  --seed S               default 1\n"
     "Synthetic drives (instead of every real set above; --data is then not needed):\n"
     "  --synthetic-drives DIR[,DIR...]  drives written by surround-sim (a drive directory, or a folder of\n"
@@ -163,6 +168,7 @@ struct Options {
   double extra_min_height_px = 16.0;  // [px]
   int extra_copies = 8;               // jittered copies of every extra positive
   bool extra_every_frame = false;     // also the frames between annotated ones (interpolated boxes)
+  bool uiuc_side_parts = false;       // side views cut by the image edge from uiuc-cars positives
   cv::Rect2d mining_exclude;          // [px] no negative centred here; empty = none
   std::optional<BoxCalibration> extra_box_in_window;  // box inside the window (width, height unused: aspect)
   int synthetic_frame_step = 5, synthetic_mining_step = 25;
@@ -191,6 +197,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     if (a == "--no-box-calibration") { o.box_calibration = false; continue; }
     if (a == "--component-platt-on-all") { o.component_platt_on_all = true; continue; }
     if (a == "--extra-every-frame") { o.extra_every_frame = true; continue; }
+    if (a == "--uiuc-side-parts") { o.uiuc_side_parts = true; continue; }
     if (i + 1 >= argc) return fail("unknown flag or missing value for '" + a + "' (see --help)");
     const std::string v = argv[++i];
     char* end = nullptr;
@@ -296,6 +303,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
                 std::to_string(o.hog.window_px.width) + " px window: it must be 0 (no limit) or >= the window width");
   }
   if (o.extra_every_frame && o.extra_positives.empty()) return fail("--extra-every-frame needs --extra-positives");
+  if (o.uiuc_side_parts && !o.synthetic_drives.empty()) return fail("--uiuc-side-parts needs the real data sets (not --synthetic-drives)");
   if (!o.synthetic_drives.empty() && !o.extra_positives.empty()) return fail("--extra-positives needs the real data sets (not --synthetic-drives)");
   if (!o.synthetic_drives.empty()) {
     if (!o.mining_horizon_given) o.mining_horizon = 0;  // rendered vehicles reach above the horizon: whole image
@@ -487,6 +495,38 @@ void add_truncated_positives(Dataset& train, const Options& o) {
     ++added;
   }
   std::cerr << "positives cut by an image edge: " << added << "\n";
+}
+
+// Near side views cut by the left or right image edge (the car beside the ego car that the
+// positive sets lack): two side_part_crop()s of every uiuc-cars side-view positive (its left end and
+// its mirrored right end, cut at a random 55-100 % of the window) and their mirrors. Drawn after the
+// other augmentations from their own stream, so those are unchanged with or without it.
+Status add_side_part_positives(Dataset& train, const Options& o, const fs::path& data) {
+  if (!o.uiuc_side_parts) return {};
+  FolderOptions pos_only;
+  pos_only.name_prefix = "pos-";
+  auto side = load_image_folder((data / "uiuc-cars" / "TrainImages").string(), 1, pos_only);
+  if (!side.ok()) return Status(side.status().code(), "--uiuc-side-parts: " + side.status().message());
+  std::mt19937 rng(o.seed + 505);
+  std::uniform_real_distribution<double> cut(0.55, 1.0);
+  long n = 0;
+  for (const LabelledCrop& lc : *side) {
+    for (const bool right_end : {false, true}) {
+      cv::Mat crop = side_part_crop(lc.image, o.hog.window_px, right_end, cut(rng));
+      if (crop.empty()) continue;
+      add(train, crop, 1, "side-part", "uiuc-pos");
+      ++n;
+      if (o.flip) {
+        cv::Mat flipped;
+        cv::flip(crop, flipped, 1);
+        add(train, flipped, 1, "side-part", "uiuc-pos");
+        ++n;
+      }
+    }
+  }
+  std::cerr << "side views cut by an image edge (uiuc-cars positives): " << n << " crops\n";
+  if (n == 0) return failed_precondition("--uiuc-side-parts: no uiuc-cars/TrainImages/pos-* image gave a crop");
+  return {};
 }
 
 // Vehicles whose lower part is hidden (oncoming cars behind the median barrier, a car behind the
@@ -876,6 +916,7 @@ int main(int argc, char** argv) {
   add_truncated_positives(train, o);
   add_bottom_occluded_positives(train, o);
   add_low_resolution_positives(train, o);
+  if (const Status st = add_side_part_positives(train, o, data); !st.ok()) return fail(st.message());
   for (int i : split->validation) add(validation, crops[static_cast<std::size_t>(i)].image, crops[static_cast<std::size_t>(i)].label, "crop");
 
   // 2. Mining frames from the udacity clips: never an annotated frame, >= mining_gap away from one.
@@ -1087,6 +1128,7 @@ int main(int argc, char** argv) {
        << "; " << train.labels.size() << " training samples, " << validation.labels.size() << " held out";
   if (o.occlude_share > 0) prov << "; bottom-hidden positives share " << o.occlude_share;
   if (o.lowres_share > 0) prov << "; low-resolution positives share " << o.lowres_share;
+  if (o.uiuc_side_parts) prov << "; uiuc-cars side views cut by an image edge";
   if (o.mining_exclude.area() > 0) {
     prov << "; no negative centred in x " << o.mining_exclude.x << "-" << o.mining_exclude.x + o.mining_exclude.width << ", y "
          << o.mining_exclude.y << "-" << o.mining_exclude.y + o.mining_exclude.height << " of the mining frames";

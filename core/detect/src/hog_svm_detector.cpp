@@ -18,10 +18,6 @@ constexpr const char* kFormat = "surround-hog-svm";
 constexpr int kFormatVersion = 1;         // one linear model
 constexpr int kMixtureFormatVersion = 2;  // a view mixture: a sequence of components
 constexpr double kMinReportedProbability = 0.01;  // windows below this are never reported
-// Where the search region touches the left or right image edge, every level is padded (edge pixels
-// repeated) by this share of the window width, so a vehicle cut by the image edge still fits a
-// window; boxes are clipped to the image afterwards.
-constexpr double kEdgePadFraction = 0.35;
 // Upsampled levels (DetectOptions::upsample_region) enlarge the region at most this much.
 constexpr int kMaxUpsampling = 4;
 
@@ -600,7 +596,7 @@ Result<std::vector<ScoredWindow>> scan(const HogSvmModel& model, const cv::Mat& 
       }
       const double sx = static_cast<double>(src.cols) / size.width, sy = static_cast<double>(src.rows) / size.height;
       // Pad by whole cells so the cell grid stays aligned with the unpadded level.
-      const int pad_px = p.cell_size_px * static_cast<int>(std::lround(kEdgePadFraction * p.window_px.width / p.cell_size_px));
+      const int pad_px = p.cell_size_px * static_cast<int>(std::lround(options.edge_pad_fraction * p.window_px.width / p.cell_size_px));
       const int pad_left = src_rect.x == 0 ? pad_px : 0;
       const int pad_right = src_rect.x + src_rect.width == image.cols ? pad_px : 0;
       if (pad_left > 0 || pad_right > 0) {

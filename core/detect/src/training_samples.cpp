@@ -382,6 +382,17 @@ cv::Rect2d window_holding_box(const cv::Rect2d& box, cv::Size window_px, double 
   return {box.x - left * ww, box.y - top * wh, ww, wh};
 }
 
+cv::Mat side_part_crop(const cv::Mat& image, cv::Size window_px, bool right_end, double cut_share) {
+  if (image.empty() || window_px.width <= 0 || window_px.height <= 0 || !(cut_share > 0 && cut_share <= 1)) return {};
+  const int w = static_cast<int>(std::lround(static_cast<double>(image.rows) * window_px.width / window_px.height));
+  if (w < 2 || w > image.cols) return {};
+  cv::Mat crop = image(cv::Rect(right_end ? image.cols - w : 0, 0, w, image.rows)).clone();
+  if (right_end) cv::flip(crop, crop, 1);
+  const int keep = std::clamp(static_cast<int>(std::lround(cut_share * w)), 1, w);  // first replaced column
+  for (int x = keep; x < w; ++x) crop.col(keep - 1).copyTo(crop.col(x));
+  return crop;
+}
+
 Annotations with_interpolated_frames(const Annotations& a) {
   Annotations out = a;
   for (auto it = a.frames.begin(); it != a.frames.end() && std::next(it) != a.frames.end(); ++it) {

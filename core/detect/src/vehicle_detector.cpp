@@ -40,6 +40,9 @@ Status validate(const DetectOptions& o) {
   if (!(o.max_inside_fraction > 0.0 && o.max_inside_fraction <= 1.0)) {
     return bad("max_inside_fraction", "in (0, 1] (1 = off)", o.max_inside_fraction);
   }
+  if (!(o.edge_pad_fraction >= 0.0 && o.edge_pad_fraction <= 1.0)) {
+    return bad("edge_pad_fraction", "in [0, 1] (0 = no padding)", o.edge_pad_fraction);
+  }
   if (const Status st = validate(o.ground_gate); !st.ok()) return invalid_argument("DetectOptions." + st.message());
   return {};
 }

@@ -253,6 +253,36 @@ TEST(HogSvmDetector, ScanScoreEqualsTheCropDescriptorScore) {
   EXPECT_TRUE(seen);
 }
 
+TEST(HogSvmDetector, EdgePadFractionSetsHowFarWindowsReachPastTheImageEdges) {
+  // Every window the scan reports at p >= 1e-9 (all of them): the leftmost reaches
+  // round(F * 96 / 8) cells of the 96 px window past the left edge, the rightmost as far past the
+  // right edge; F = 0 keeps every window inside the image.
+  HogSvmModel m = train_synthetic_model(4);
+  std::mt19937 rng(3);
+  const cv::Mat image = background({200, 72}, rng);
+  for (const double f : {0.0, 0.35, 0.7}) {
+    DetectOptions o;
+    o.edge_pad_fraction = f;
+    o.max_width_px = 96;  // one pyramid level: the model's own window size
+    auto windows = scan_windows(m, image, o, 1e-9);
+    ASSERT_TRUE(windows.ok());
+    ASSERT_FALSE(windows->empty());
+    double min_x = 1e9, max_right = -1e9;
+    for (const auto& w : *windows) {
+      min_x = std::min(min_x, w.window_px.x);
+      max_right = std::max(max_right, w.window_px.x + w.window_px.width);
+    }
+    const double pad = 8.0 * std::lround(f * 96 / 8);
+    EXPECT_NEAR(min_x, -pad, 1e-9) << f;
+    EXPECT_GE(max_right, 200 + pad - 8 - 1e-9) << f;  // the last full cell step
+    EXPECT_LE(max_right, 200 + pad + 1e-9) << f;
+  }
+  DetectOptions bad;
+  bad.edge_pad_fraction = 1.5;
+  EXPECT_FALSE(scan_windows(m, image, bad, 0.5).ok());
+  EXPECT_NE(validate(bad).message().find("edge_pad_fraction"), std::string::npos);
+}
+
 TEST(HogSvmModelFile, RoundTripGivesIdenticalScores) {
   const HogSvmModel m = train_synthetic_model(5);
   const fs::path p = temp_path("round_trip.yml");

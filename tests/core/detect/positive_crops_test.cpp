@@ -91,6 +91,30 @@ TEST(WindowHoldingBox, IsTheWindowWhoseCalibratedBoxHasTheBoxsLeftTopAndWidth) {
   EXPECT_NEAR(100.0 - centred.y, centred.y + centred.height - 120.0, 1e-9);
 }
 
+TEST(SidePartCrop, IsTheImagesEndAtItsHeightWithTheColumnsPastTheCutRepeated) {
+  // A 100x40 "side view" whose every column has its own grey level (column x = 2 x + 10).
+  cv::Mat image(40, 100, CV_8UC1);
+  for (int x = 0; x < image.cols; ++x) image.col(x).setTo(2 * x + 10);
+  const cv::Size window(96, 72);  // 4:3: the crop is 53 x 40
+  const cv::Mat left = side_part_crop(image, window, false, 1.0);
+  ASSERT_EQ(left.size(), cv::Size(53, 40));
+  EXPECT_EQ(left.at<uchar>(5, 0), 10);    // the image's first column
+  EXPECT_EQ(left.at<uchar>(5, 52), 114);  // column 52, nothing repeated at cut share 1
+  // The right end comes mirrored: the vehicle's end at the crop's left, its middle cut on the right.
+  const cv::Mat right = side_part_crop(image, window, true, 1.0);
+  ASSERT_EQ(right.size(), cv::Size(53, 40));
+  EXPECT_EQ(right.at<uchar>(5, 0), 2 * 99 + 10);
+  EXPECT_EQ(right.at<uchar>(5, 52), 2 * 47 + 10);
+  // Cut at 60 %: columns from round(0.6 * 53) = 32 on repeat column 31, as the scan's edge padding.
+  const cv::Mat cut = side_part_crop(image, window, false, 0.6);
+  for (int x = 0; x < 32; ++x) EXPECT_EQ(cut.at<uchar>(7, x), 2 * x + 10) << x;
+  for (int x = 32; x < 53; ++x) EXPECT_EQ(cut.at<uchar>(7, x), 2 * 31 + 10) << x;
+  // An image narrower than the window at its height, or a cut share outside (0, 1]: nothing.
+  EXPECT_TRUE(side_part_crop(cv::Mat(40, 50, CV_8UC1, cv::Scalar(0)), window, false, 1.0).empty());
+  EXPECT_TRUE(side_part_crop(image, window, false, 0.0).empty());
+  EXPECT_TRUE(side_part_crop(image, window, false, 1.5).empty());
+}
+
 TEST(WithInterpolatedFrames, FillsTheFramesBetweenWithIdsMustDetectInBothNeighbours) {
   Annotations a;
   a.frames[10] = {{1, cv::Rect2d(100, 50, 40, 20), true}, {2, cv::Rect2d(300, 60, 30, 15), true},

@@ -123,8 +123,8 @@ struct ScoredWindow {
 // model width / scale_factor^k down to min_width_px on upsampled copies of that region (bilinear;
 // kInvalidArgument naming min_width_px if that needs more than 4x). Features once per pyramid level, levels in
 // parallel (cv::parallel_for_). Windows step one cell on every level. Where the region touches the
-// left or right image edge, windows may reach 35 % of the window width past it (edge pixels repeated),
-// so a vehicle cut by the image edge can still be found.
+// left or right image edge, windows may reach DetectOptions::edge_pad_fraction (default 35 %) of the
+// window width past it (edge pixels repeated), so a vehicle cut by the image edge can still be found.
 Result<std::vector<ScoredWindow>> scan_windows(const HogSvmModel& model, const cv::Mat& image,
                                                const DetectOptions& options, double min_probability);
 

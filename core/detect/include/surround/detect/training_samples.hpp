@@ -159,6 +159,16 @@ cv::Rect2d positive_window(const cv::Rect2d& box_px, cv::Size window_px, double 
 // ratio, so only the box's left, top and width are matched). `width` must be > 0.
 cv::Rect2d window_holding_box(const cv::Rect2d& box_px, cv::Size window_px, double left, double top, double width);
 
+// A near vehicle seen from the side and cut by the image edge, as a window at its scale sees it,
+// made from a side-view image the vehicle fills (e.g. uiuc-cars pos-*.pgm, 100x40): the window of
+// the image's full height and window_px's aspect ratio at the image's left end (right_end = false),
+// or at its right end mirrored, so the vehicle always continues past the window's right side; then
+// the columns from cut_share of the crop's width on are replaced by the column there, as the scan
+// repeats the edge pixels of a window reaching past the image edge (cut_share 1 = no column
+// replaced: the window ends at the edge). cut_share in (0, 1]; empty when the image is narrower than
+// that window.
+cv::Mat side_part_crop(const cv::Mat& image, cv::Size window_px, bool right_end, double cut_share);
+
 // The annotations plus every frame strictly between two consecutive annotated frames that has an
 // id with a must-detect box in both: those boxes, interpolated linearly (ids in one frame only, or
 // don't care in either, are left out there). Annotated frames are returned unchanged.

@@ -38,6 +38,11 @@ struct DetectOptions {
   // or too wide for its bottom row, or above the horizon; see ground_gate.hpp) is dropped, so a
   // part of a near vehicle cannot suppress the vehicle itself. Off by default (enabled = false).
   GroundGateParams ground_gate;
+  // HOG-SVM only: where the search region touches the left or right image edge, every pyramid level
+  // is padded (edge pixels repeated) by this share of the model's window width, so a window may reach
+  // that far past the edge and a vehicle cut by the edge can still fill one; boxes are clipped to the
+  // image afterwards. In [0, 1]; 0 = no window leaves the image. Haar cascades ignore it.
+  double edge_pad_fraction = 0.35;  // [window widths]
 };
 
 // The region of the rows from horizon_row_px to the bottom of an image of that size.
