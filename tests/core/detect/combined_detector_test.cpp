@@ -147,6 +147,24 @@ TEST(CombinedDetector, SmallModelSearchesOnlyColumnsLeftOfSmallMaxX) {
   EXPECT_NE(bad.status().message().find("small_max_x_px"), std::string::npos) << bad.status().message();
 }
 
+TEST(CombinedDetector, SmallGroundGateOffLeavesTheGateToTheBigModel) {
+  DetectOptions o;
+  o.ground_gate.enabled = true;
+  o.ground_gate.horizon_row_px = 448;
+  DetectOptions big_seen, small_seen;
+  auto as_before = make(&big_seen, &small_seen);
+  ASSERT_TRUE(as_before->detect(kImage, o).ok());
+  EXPECT_TRUE(big_seen.ground_gate.enabled);
+  EXPECT_TRUE(small_seen.ground_gate.enabled);  // the default: both models gated
+  CombinedDetectorParams p;
+  p.small_ground_gate = false;
+  auto d = make(&big_seen, &small_seen, p);
+  ASSERT_TRUE(d->detect(kImage, o).ok());
+  EXPECT_TRUE(big_seen.ground_gate.enabled);
+  EXPECT_DOUBLE_EQ(big_seen.ground_gate.horizon_row_px, 448);
+  EXPECT_FALSE(small_seen.ground_gate.enabled);
+}
+
 TEST(CombinedDetector, CallerMaxWidthAndUpsamplingAreRespected) {
   DetectOptions big_seen, small_seen;
   auto d = make(&big_seen, &small_seen);
