@@ -93,9 +93,10 @@ constexpr const char* kUsage =
     "                        carriageway with right-hand traffic), default 0 = every column\n"
     "  --small-min-score S   the small model's detections need score >= max(S, --score-threshold),\n"
     "                        in [0, 1], default 0\n"
-    "  --small-ground-gate 0|1  whether --ground-gate also applies to the small model's detections,\n"
-    "                        default 1 (0: distant oncoming cars behind a median barrier, whose box\n"
-    "                        bottom is the barrier's top, not the road)\n"
+    "  --small-ground-gate full|horizon|off  how --ground-gate applies to the small model's\n"
+    "                        detections: all of it (default), only 'bottom below the horizon' (the\n"
+    "                        box bottom of a distant oncoming car behind a median barrier is the\n"
+    "                        barrier's top, not the road), or not at all\n"
     "  --help                this text\n";
 
 int fail(const std::string& m) {
@@ -171,8 +172,11 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
       o.combined.small_region = cv::Rect(0, static_cast<int>(*top), 1, static_cast<int>(*bottom - *top));
     }
     else if (a == "--small-ground-gate") {
-      if (v != "0" && v != "1") return fail("--small-ground-gate: '" + v + "' must be 0 or 1");
-      o.combined.small_ground_gate = v == "1";
+      using Gate = detect::CombinedDetectorParams::SmallGate;
+      if (v == "full") o.combined.small_ground_gate = Gate::kFull;
+      else if (v == "horizon") o.combined.small_ground_gate = Gate::kHorizonOnly;
+      else if (v == "off") o.combined.small_ground_gate = Gate::kOff;
+      else return fail("--small-ground-gate: '" + v + "' must be full, horizon or off");
     }
     else if (a == "--small-max-x") {
       const auto x = parse_long(v);
@@ -207,7 +211,8 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
   if (o.mot_out.empty() && o.gt.empty()) return fail("nothing to do: give --mot-out OUT and/or --gt FILE");
   if (!o.curve_out.empty() && o.gt.empty()) return fail("--curve-out needs --gt FILE");
   if (o.small_model.empty() && (o.combined.small_max_width_px != 0 || o.combined.small_region.height > 0 || o.combined.small_max_x_px != 0 ||
-                                 o.combined.small_min_score > 0 || !o.combined.small_ground_gate)) {
+                                 o.combined.small_min_score > 0 ||
+                                 o.combined.small_ground_gate != detect::CombinedDetectorParams::SmallGate::kFull)) {
     return fail("--small-max-width, --small-rows, --small-max-x, --small-min-score and --small-ground-gate need --small-model FILE");
   }
   if (const Status st = detect::validate(o.detect); !st.ok()) return fail(st.message());

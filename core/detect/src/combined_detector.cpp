@@ -28,7 +28,8 @@ class CombinedDetector final : public VehicleDetector {
     small_options.max_inside_fraction = 1.0;
     small_options.score_threshold = std::max(options.score_threshold, params_.small_min_score);
     small_options.upsample_region = cv::Rect();
-    if (!params_.small_ground_gate) small_options.ground_gate.enabled = false;
+    if (params_.small_ground_gate == CombinedDetectorParams::SmallGate::kOff) small_options.ground_gate.enabled = false;
+    if (params_.small_ground_gate == CombinedDetectorParams::SmallGate::kHorizonOnly) small_options.ground_gate.horizon_only = true;
     small_options.max_width_px = options.max_width_px > 0 ? std::min(options.max_width_px, params_.small_max_width_px)
                                                           : params_.small_max_width_px;
     const cv::Rect whole(0, 0, bgr.cols, bgr.rows);

@@ -25,6 +25,7 @@ void visit(GroundGateParams& p, ParamCheck& c) {
   }
   c.real("min_height_per_row", p.min_height_per_row, 0.0, 100.0);
   c.real("border_margin_px", p.border_margin_px, 0.0, 1000.0);
+  c.flag("horizon_only", p.horizon_only);
 }
 
 }  // namespace
@@ -42,6 +43,7 @@ bool passes_ground_gate(const ImageDetection& d, const GroundGateParams& p, int 
   const double far = below + p.horizon_tolerance_px;                     // [px] largest v_b - v_h allowed
   const double near = below - p.horizon_tolerance_px;                    // [px] smallest v_b - v_h allowed
   if (far <= 0.0) return false;                                          // bottom above the horizon
+  if (p.horizon_only) return true;
   if (d.width_px > p.max_width_per_row * far) return false;              // too wide even if truncated
   const bool cut = d.left_px <= p.border_margin_px || d.left_px + d.width_px >= image_width_px - p.border_margin_px;
   if (cut) return d.height_px >= p.min_height_per_row * near;

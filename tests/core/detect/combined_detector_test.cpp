@@ -147,7 +147,7 @@ TEST(CombinedDetector, SmallModelSearchesOnlyColumnsLeftOfSmallMaxX) {
   EXPECT_NE(bad.status().message().find("small_max_x_px"), std::string::npos) << bad.status().message();
 }
 
-TEST(CombinedDetector, SmallGroundGateOffLeavesTheGateToTheBigModel) {
+TEST(CombinedDetector, SmallGroundGateOffOrHorizonOnlyLeavesTheWholeGateToTheBigModel) {
   DetectOptions o;
   o.ground_gate.enabled = true;
   o.ground_gate.horizon_row_px = 448;
@@ -156,13 +156,20 @@ TEST(CombinedDetector, SmallGroundGateOffLeavesTheGateToTheBigModel) {
   ASSERT_TRUE(as_before->detect(kImage, o).ok());
   EXPECT_TRUE(big_seen.ground_gate.enabled);
   EXPECT_TRUE(small_seen.ground_gate.enabled);  // the default: both models gated
+  EXPECT_FALSE(small_seen.ground_gate.horizon_only);
   CombinedDetectorParams p;
-  p.small_ground_gate = false;
+  p.small_ground_gate = CombinedDetectorParams::SmallGate::kOff;
   auto d = make(&big_seen, &small_seen, p);
   ASSERT_TRUE(d->detect(kImage, o).ok());
   EXPECT_TRUE(big_seen.ground_gate.enabled);
   EXPECT_DOUBLE_EQ(big_seen.ground_gate.horizon_row_px, 448);
   EXPECT_FALSE(small_seen.ground_gate.enabled);
+  p.small_ground_gate = CombinedDetectorParams::SmallGate::kHorizonOnly;
+  auto h = make(&big_seen, &small_seen, p);
+  ASSERT_TRUE(h->detect(kImage, o).ok());
+  EXPECT_FALSE(big_seen.ground_gate.horizon_only);  // the big model keeps the whole gate
+  EXPECT_TRUE(small_seen.ground_gate.enabled);
+  EXPECT_TRUE(small_seen.ground_gate.horizon_only);
 }
 
 TEST(CombinedDetector, CallerMaxWidthAndUpsamplingAreRespected) {

@@ -72,6 +72,26 @@ TEST(GroundGate, RejectsABoxAboveTheHorizon) {
   EXPECT_FALSE(passes_ground_gate(box(600, 398, 4, 6), p, kImageWidth));  // bottom 404 = v_h - tol
 }
 
+TEST(GroundGate, HorizonOnlyKeepsAnyWidthBelowTheHorizonAndStillRejectsAboveIt) {
+  GroundGateParams p = gate_at(448);
+  p.horizon_tolerance_px = 5;
+  p.min_width_per_row = 1.08;
+  // The upper part of an oncoming car over a median barrier (challenge_video_cut frame 96): 84x32,
+  // bottom row 462, 14 px below the horizon: wider than 2.8 * (14 + 5) = 53 px, so the whole gate
+  // rejects it; a headlamp-sized box at the same row passes either way.
+  const ImageDetection car = box(154, 430, 84, 32);
+  EXPECT_FALSE(passes_ground_gate(car, p, kImageWidth));
+  p.horizon_only = true;
+  EXPECT_TRUE(passes_ground_gate(car, p, kImageWidth));
+  EXPECT_TRUE(passes_ground_gate(box(157, 432, 45, 22), p, kImageWidth));
+  // Bottom at row 425, above the horizon less its tolerance: rejected, as by the whole gate.
+  EXPECT_FALSE(passes_ground_gate(box(42, 398, 55, 27), p, kImageWidth));
+  EXPECT_FALSE(passes_ground_gate(box(600, 400, 10, 43), p, kImageWidth));  // bottom 443 = v_h - tol
+  EXPECT_TRUE(passes_ground_gate(box(600, 400, 10, 44), p, kImageWidth));
+  p.enabled = false;
+  EXPECT_TRUE(passes_ground_gate(box(42, 398, 55, 27), p, kImageWidth));
+}
+
 TEST(GroundGate, JudgesABoxCutByTheImageBorderByItsHeight) {
   const GroundGateParams p = gate_at(414);
   // A car at the right edge with its bottom at row 600 (needs >= 0.7 * 176 = 123 px of width

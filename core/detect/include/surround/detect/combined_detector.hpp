@@ -30,12 +30,14 @@ struct CombinedDetectorParams {
   // The small model's detections need score >= max(DetectOptions::score_threshold, this), in [0, 1]:
   // a second threshold for a model whose scores are calibrated differently. 0 = the common one only.
   double small_min_score = 0.0;
-  // Whether the small model's detections pass DetectOptions::ground_gate (when it is on). A distant
-  // oncoming car beyond a median barrier shows only its upper part: its box's bottom is the barrier's
-  // top, a few pixels below the horizon, not its contact with the road, so the gate's width bound for
-  // that row rejects it (challenge_video_cut, horizon 448: 2 of 9 validation cars -> 0 of 9 at <= 1
-  // FP/frame). false = the gate applies to the big model only. Default true (as before).
-  bool small_ground_gate = true;
+  // How DetectOptions::ground_gate (when it is on) applies to the small model's detections. A
+  // distant oncoming car beyond a median barrier shows only its upper part: its box's bottom is the
+  // barrier's top, a few pixels below the horizon, not its contact with the road, so the gate's
+  // width bound for that row rejects it (challenge_video_cut, horizon 448: 2 of 9 validation cars ->
+  // 0 of 9 at <= 1 FP/frame). kFull: the whole gate (as before); kHorizonOnly: only "bottom below
+  // the horizon" (GroundGateParams::horizon_only; the barrier is lower than the camera); kOff: none.
+  enum class SmallGate { kFull, kHorizonOnly, kOff };
+  SmallGate small_ground_gate = SmallGate::kFull;
 };
 
 // Checks the params against the two window sizes; the message names the field.
@@ -44,8 +46,7 @@ Status validate(const CombinedDetectorParams& params, cv::Size big_window_px, cv
 // The big detector gets the DetectOptions unchanged except max_inside_fraction (applied after the
 // merge). The small one gets max_width_px = min(small_max_width_px, options.max_width_px if set),
 // min_width_px unchanged, no upsample_region, search_region restricted to small_region's rows
-// and to the columns left of small_max_x_px when set, and the ground gate off unless
-// small_ground_gate.
+// and to the columns left of small_max_x_px when set, and the ground gate as small_ground_gate says.
 // name() = "<big>+<small>", window_size() = the big model's. Errors: kInvalidArgument (null
 // detector or bad params, naming the field).
 Result<std::unique_ptr<VehicleDetector>> create_combined_detector(std::unique_ptr<VehicleDetector> big,

@@ -37,6 +37,10 @@ struct GroundGateParams {
   // [1] for boxes cut by the left/right image edge: lowest vehicle / highest camera, 1.0 m / 2.0 m.
   double min_height_per_row = 0.5;
   double border_margin_px = 1.0;  // [px] a box within this of the left/right image edge is cut by it
+  // Only the horizon test (bottom row > horizon_row_px - horizon_tolerance_px), no width or height
+  // bound: for boxes whose bottom is not the vehicle's contact with the road (the upper part of an
+  // oncoming car seen over a median barrier, which is lower than the camera). Default false.
+  bool horizon_only = false;
 };
 
 // OK, or kInvalidArgument naming the key (e.g. "ground_gate.max_width_per_row") and its range.
@@ -44,7 +48,7 @@ struct GroundGateParams {
 Status validate(const GroundGateParams& params);
 
 // Reads the keys of GroundGateParams (enabled, horizon_row_px, horizon_tolerance_px,
-// min_width_per_row, max_width_per_row, min_height_per_row, border_margin_px) from a config
+// min_width_per_row, max_width_per_row, min_height_per_row, border_margin_px, horizon_only) from a config
 // section; every error names the full dotted key.
 Result<GroundGateParams> load_ground_gate_params(ConfigReader section);
 
