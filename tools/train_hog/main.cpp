@@ -107,6 +107,9 @@ constexpr const char* kUsage =
     "                         side (hold other frames out in a second file, never given here); each is\n"
     "                         also mirrored, and both get --extra-copies jittered copies; default: none\n"
     "  --extra-min-height PX  [px] shortest extra positive box, default 16\n"
+    "  --extra-edge-cut       with --extra-positives: also the boxes cut by the left or right image edge\n"
+    "                         (their window is filled past the edge with the edge pixels, as the scan\n"
+    "                         pads); default: such boxes are left out\n"
     "  --extra-box-in-window L:T:W  cut each extra positive with the window that holds its box at\n"
     "                         left L, top T and width W (shares of the window, as a box calibration;\n"
     "                         the window's height from its aspect ratio), e.g. -0.10:0.01:1.06 frames\n"
@@ -169,6 +172,7 @@ struct Options {
   int extra_copies = 8;               // jittered copies of every extra positive
   bool extra_every_frame = false;     // also the frames between annotated ones (interpolated boxes)
   bool uiuc_side_parts = false;       // side views cut by the image edge from uiuc-cars positives
+  bool extra_edge_cut = false;        // extra positives may be boxes cut by the left/right image edge
   cv::Rect2d mining_exclude;          // [px] no negative centred here; empty = none
   std::optional<BoxCalibration> extra_box_in_window;  // box inside the window (width, height unused: aspect)
   int synthetic_frame_step = 5, synthetic_mining_step = 25;
@@ -198,6 +202,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     if (a == "--component-platt-on-all") { o.component_platt_on_all = true; continue; }
     if (a == "--extra-every-frame") { o.extra_every_frame = true; continue; }
     if (a == "--uiuc-side-parts") { o.uiuc_side_parts = true; continue; }
+    if (a == "--extra-edge-cut") { o.extra_edge_cut = true; continue; }
     if (i + 1 >= argc) return fail("unknown flag or missing value for '" + a + "' (see --help)");
     const std::string v = argv[++i];
     char* end = nullptr;
@@ -303,6 +308,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
                 std::to_string(o.hog.window_px.width) + " px window: it must be 0 (no limit) or >= the window width");
   }
   if (o.extra_every_frame && o.extra_positives.empty()) return fail("--extra-every-frame needs --extra-positives");
+  if (o.extra_edge_cut && o.extra_positives.empty()) return fail("--extra-edge-cut needs --extra-positives");
   if (o.uiuc_side_parts && !o.synthetic_drives.empty()) return fail("--uiuc-side-parts needs the real data sets (not --synthetic-drives)");
   if (!o.synthetic_drives.empty() && !o.extra_positives.empty()) return fail("--extra-positives needs the real data sets (not --synthetic-drives)");
   if (!o.synthetic_drives.empty()) {
@@ -605,8 +611,10 @@ Status add_extra_positives(Dataset& train, const Options& o, const fs::path& dat
       boxes_seen += std::count_if(boxes.begin(), boxes.end(), [](const AnnotatedBox& b) { return b.must_detect; });
       for (const AnnotatedBox& b : boxes) {
         if (!b.must_detect || b.box_px.height < o.extra_min_height_px) continue;
-        const auto kept = positive_crops(image, {b}, pc, video.string(), frame, group);
-        if (kept.empty()) continue;  // cut by an image edge or its window leaves the image
+        if (!(o.extra_edge_cut && cut_by_side_edge(b.box_px, image.size()))) {
+          const auto kept = positive_crops(image, {b}, pc, video.string(), frame, group);
+          if (kept.empty()) continue;  // cut by an image edge or its window leaves the image
+        }
         cv::Rect2d w = positive_window(b.box_px, o.hog.window_px);
         if (o.extra_box_in_window) {
           const BoxCalibration& k = *o.extra_box_in_window;
@@ -1137,6 +1145,7 @@ int main(int argc, char** argv) {
     prov << "; extra positives " << fs::path(g).filename().string() << " on " << fs::path(v).filename().string() << " (>= "
          << o.extra_min_height_px << " px, " << o.extra_copies << " jittered copies"
          << (o.extra_every_frame ? ", every frame between annotated ones interpolated" : "")
+         << (o.extra_edge_cut ? ", boxes cut by the image edge too" : "")
          << (o.extra_box_in_window ? ", box placed in the window as a calibration " + std::to_string(o.extra_box_in_window->left) + ":" +
                                          std::to_string(o.extra_box_in_window->top) + ":" + std::to_string(o.extra_box_in_window->width)
                                    : std::string()) << ")";

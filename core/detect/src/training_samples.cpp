@@ -382,6 +382,12 @@ cv::Rect2d window_holding_box(const cv::Rect2d& box, cv::Size window_px, double 
   return {box.x - left * ww, box.y - top * wh, ww, wh};
 }
 
+bool cut_by_side_edge(const cv::Rect2d& b, cv::Size image, double margin_px) {
+  if (b.width <= 0 || b.height <= 0 || b.y < 0 || b.y + b.height > image.height) return false;
+  if (b.x + b.width <= 0 || b.x >= image.width) return false;  // outside the image
+  return b.x <= margin_px || b.x + b.width >= image.width - margin_px;
+}
+
 cv::Mat side_part_crop(const cv::Mat& image, cv::Size window_px, bool right_end, double cut_share) {
   if (image.empty() || window_px.width <= 0 || window_px.height <= 0 || !(cut_share > 0 && cut_share <= 1)) return {};
   const int w = static_cast<int>(std::lround(static_cast<double>(image.rows) * window_px.width / window_px.height));

@@ -91,6 +91,25 @@ TEST(WindowHoldingBox, IsTheWindowWhoseCalibratedBoxHasTheBoxsLeftTopAndWidth) {
   EXPECT_NEAR(100.0 - centred.y, centred.y + centred.height - 120.0, 1e-9);
 }
 
+TEST(CutBySideEdge, IsABoxAtTheLeftOrRightEdgeWithItsRowsInside) {
+  const cv::Size image(960, 540);
+  EXPECT_TRUE(cut_by_side_edge(cv::Rect2d(0, 296, 80, 92), image));     // solidWhiteRight frame 96
+  EXPECT_TRUE(cut_by_side_edge(cv::Rect2d(1, 296, 80, 92), image));     // within the 1 px margin
+  EXPECT_TRUE(cut_by_side_edge(cv::Rect2d(860, 300, 100, 80), image));  // right edge
+  EXPECT_FALSE(cut_by_side_edge(cv::Rect2d(10, 300, 150, 79), image));  // frame 126: whole
+  EXPECT_FALSE(cut_by_side_edge(cv::Rect2d(0, 500, 80, 60), image));    // leaves the bottom
+  EXPECT_FALSE(cut_by_side_edge(cv::Rect2d(0, -5, 80, 60), image));     // leaves the top
+  EXPECT_FALSE(cut_by_side_edge(cv::Rect2d(960, 300, 50, 50), image));  // outside
+  // positive_crops() leaves such a box out; that is what --extra-edge-cut overrides.
+  cv::Mat frame(540, 960, CV_8UC3, cv::Scalar::all(90));
+  PositiveCropOptions pc;
+  pc.window_px = cv::Size(96, 72);
+  AnnotatedBox b;
+  b.box_px = cv::Rect2d(0, 296, 80, 92);
+  b.must_detect = true;
+  EXPECT_TRUE(positive_crops(frame, {b}, pc, "clip", 96, "g").empty());
+}
+
 TEST(SidePartCrop, IsTheImagesEndAtItsHeightWithTheColumnsPastTheCutRepeated) {
   // A 100x40 "side view" whose every column has its own grey level (column x = 2 x + 10).
   cv::Mat image(40, 100, CV_8UC1);

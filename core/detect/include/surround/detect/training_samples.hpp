@@ -159,6 +159,11 @@ cv::Rect2d positive_window(const cv::Rect2d& box_px, cv::Size window_px, double 
 // ratio, so only the box's left, top and width are matched). `width` must be > 0.
 cv::Rect2d window_holding_box(const cv::Rect2d& box_px, cv::Size window_px, double left, double top, double width);
 
+// Whether a box is cut by the left or right image edge (within margin_px of it) while its rows lie
+// inside the image: the boxes `surround-train-hog --extra-edge-cut` keeps as positives although
+// positive_crops() leaves them out (their window is filled past the edge with the edge pixels).
+bool cut_by_side_edge(const cv::Rect2d& box_px, cv::Size image_size, double margin_px = 1.0);
+
 // A near vehicle seen from the side and cut by the image edge, as a window at its scale sees it,
 // made from a side-view image the vehicle fills (e.g. uiuc-cars pos-*.pgm, 100x40): the window of
 // the image's full height and window_px's aspect ratio at the image's left end (right_end = false),
