@@ -70,6 +70,9 @@ constexpr const char* kUsage =
     "  --max-inside F        drop a detection lying more than F of its area inside a larger one\n"
     "                        (after NMS), in (0, 1], default 1 = off; --curve-out applies it at\n"
     "                        every threshold\n"
+    "  --edge-pad F          HOG-SVM: windows may reach F of the window width past the left/right image\n"
+    "                        edge (edge pixels repeated; boxes clipped to the image), in [0, 1],\n"
+    "                        default 0.35\n"
     "  --ground-gate ROW     drop (before NMS) boxes that cannot be a whole vehicle on flat ground with\n"
     "                        the horizon at image row ROW [px]: width / (bottom row - ROW) outside\n"
     "                        --gate-width-per-row, or the bottom above the horizon (ground_gate.hpp);\n"
@@ -90,6 +93,10 @@ constexpr const char* kUsage =
     "                        carriageway with right-hand traffic), default 0 = every column\n"
     "  --small-min-score S   the small model's detections need score >= max(S, --score-threshold),\n"
     "                        in [0, 1], default 0\n"
+    "  --small-ground-gate full|horizon|off  how --ground-gate applies to the small model's\n"
+    "                        detections: all of it (default), only 'bottom below the horizon' (the\n"
+    "                        box bottom of a distant oncoming car behind a median barrier is the\n"
+    "                        barrier's top, not the road), or not at all\n"
     "  --help                this text\n";
 
 int fail(const std::string& m) {
@@ -164,6 +171,13 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
       }
       o.combined.small_region = cv::Rect(0, static_cast<int>(*top), 1, static_cast<int>(*bottom - *top));
     }
+    else if (a == "--small-ground-gate") {
+      using Gate = detect::CombinedDetectorParams::SmallGate;
+      if (v == "full") o.combined.small_ground_gate = Gate::kFull;
+      else if (v == "horizon") o.combined.small_ground_gate = Gate::kHorizonOnly;
+      else if (v == "off") o.combined.small_ground_gate = Gate::kOff;
+      else return fail("--small-ground-gate: '" + v + "' must be full, horizon or off");
+    }
     else if (a == "--small-max-x") {
       const auto x = parse_long(v);
       if (!(x && *x > 0 && *x <= 1000000)) return fail("--small-max-x: '" + v + "' must be a column > 0 [px]");
@@ -175,6 +189,7 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
     else if (a == "--nms-iou") ok = number(o.detect.nms_iou);
     else if (a == "--score-threshold") ok = number(o.detect.score_threshold);
     else if (a == "--max-inside") ok = number(o.detect.max_inside_fraction);
+    else if (a == "--edge-pad") ok = number(o.detect.edge_pad_fraction);
     else if (a == "--ground-gate") {
       ok = number(o.detect.ground_gate.horizon_row_px);
       o.detect.ground_gate.enabled = true;
@@ -196,8 +211,9 @@ std::optional<int> parse_args(int argc, char** argv, Options& o) {
   if (o.mot_out.empty() && o.gt.empty()) return fail("nothing to do: give --mot-out OUT and/or --gt FILE");
   if (!o.curve_out.empty() && o.gt.empty()) return fail("--curve-out needs --gt FILE");
   if (o.small_model.empty() && (o.combined.small_max_width_px != 0 || o.combined.small_region.height > 0 || o.combined.small_max_x_px != 0 ||
-                                 o.combined.small_min_score > 0)) {
-    return fail("--small-max-width, --small-rows, --small-max-x and --small-min-score need --small-model FILE");
+                                 o.combined.small_min_score > 0 ||
+                                 o.combined.small_ground_gate != detect::CombinedDetectorParams::SmallGate::kFull)) {
+    return fail("--small-max-width, --small-rows, --small-max-x, --small-min-score and --small-ground-gate need --small-model FILE");
   }
   if (const Status st = detect::validate(o.detect); !st.ok()) return fail(st.message());
   return std::nullopt;
