@@ -164,30 +164,45 @@ cv::Mat CameraRenderer::render(const World& world, std::vector<RenderedVehicle>*
     painter.fill({ego_point(a, 0.0), ego_point(a, right_a), ego_point(b, right_b), ego_point(b, 0.0)}, asphalt);
   }
 
+  // Diagnostics: the road without its markings (occluder vehicles show it) and where the paint is
+  // (drawn again over the vehicles).
+  const bool occluders = params_.diagnostic_occluder_vehicles;
+  const bool paint_over = params_.diagnostic_paint_over_vehicles;
+  cv::Mat bare_road, paint_alpha, painted_road;
+  if (occluders) bare_road = image.clone();
+
   // Markings.
   const cv::Scalar paint = grey(params_.marking_grey);
   const cv::Scalar dots(params_.marking_grey - 15.0, params_.marking_grey, params_.marking_grey);
   const double half_width = 0.5 * road.params().marking_width;
   const int boundaries = road.lane_count() + (road.has_on_ramp() ? 1 : 0);
-  for (int boundary = 0; boundary <= boundaries; ++boundary) {
-    for (const PaintPiece& piece : road.paint(boundary, s_begin, s_end)) {
-      if (!road.lane_exists(std::max(boundary - 1, 0), piece.start) && boundary > 0) continue;
-      if (piece.type == MarkingType::kBottsDots) {
-        const double s = 0.5 * (piece.start + piece.end);
-        painter.dot(ego_point(s, road.boundary_offset(boundary, s)), road.params().botts_dot_diameter, dots, 0.7);
-        continue;
-      }
-      // Long solid pieces follow the curve in steps of at most 4 m.
-      const int parts = std::max(1, static_cast<int>(std::ceil((piece.end - piece.start) / 4.0)));
-      for (int k = 0; k < parts; ++k) {
-        const double a = piece.start + (piece.end - piece.start) * k / parts;
-        const double b = piece.start + (piece.end - piece.start) * (k + 1) / parts;
-        const double da = road.boundary_offset(boundary, a), db = road.boundary_offset(boundary, b);
-        painter.fill({ego_point(a, da - half_width), ego_point(a, da + half_width), ego_point(b, db + half_width),
-                      ego_point(b, db - half_width)},
-                     paint, cv::LINE_AA);
+  auto draw_markings = [&](Painter& on, const cv::Scalar& paint_colour, const cv::Scalar& dot_colour) {
+    for (int boundary = 0; boundary <= boundaries; ++boundary) {
+      for (const PaintPiece& piece : road.paint(boundary, s_begin, s_end)) {
+        if (!road.lane_exists(std::max(boundary - 1, 0), piece.start) && boundary > 0) continue;
+        if (piece.type == MarkingType::kBottsDots) {
+          const double s = 0.5 * (piece.start + piece.end);
+          on.dot(ego_point(s, road.boundary_offset(boundary, s)), road.params().botts_dot_diameter, dot_colour, 0.7);
+          continue;
+        }
+        // Long solid pieces follow the curve in steps of at most 4 m.
+        const int parts = std::max(1, static_cast<int>(std::ceil((piece.end - piece.start) / 4.0)));
+        for (int k = 0; k < parts; ++k) {
+          const double a = piece.start + (piece.end - piece.start) * k / parts;
+          const double b = piece.start + (piece.end - piece.start) * (k + 1) / parts;
+          const double da = road.boundary_offset(boundary, a), db = road.boundary_offset(boundary, b);
+          on.fill({ego_point(a, da - half_width), ego_point(a, da + half_width), ego_point(b, db + half_width),
+                   ego_point(b, db - half_width)},
+                  paint_colour, cv::LINE_AA);
+        }
       }
     }
+  };
+  draw_markings(painter, paint, dots);
+  if (paint_over) {
+    paint_alpha = cv::Mat::zeros(image.size(), CV_8UC1);
+    Painter alpha_painter(paint_alpha, camera_, z_near);
+    draw_markings(alpha_painter, cv::Scalar(255), cv::Scalar(255));
   }
 
   // Shadow bands across the road (e.g. overpasses, trees): darken what lies inside.
@@ -213,7 +228,12 @@ cv::Mat CameraRenderer::render(const World& world, std::vector<RenderedVehicle>*
     cv::Mat darker;
     image.convertTo(darker, -1, params_.shadow_strength);
     darker.copyTo(image, shadow_mask);
+    if (occluders) {
+      bare_road.convertTo(darker, -1, params_.shadow_strength);
+      darker.copyTo(bare_road, shadow_mask);
+    }
   }
+  if (paint_over) painted_road = image.clone();
 
   // Vehicles: shadow patch, then the visible faces of a box, far to near.
   std::vector<EgoFrameVehicle> vehicles = world.vehicles_in_ego_frame(params_.max_distance);
@@ -236,6 +256,12 @@ cv::Mat CameraRenderer::render(const World& world, std::vector<RenderedVehicle>*
     silhouette_painter.emplace(silhouette, camera_, z_near);
     boxes.resize(vehicles.size());
   }
+  cv::Mat occluder_mask;
+  std::optional<Painter> occluder_painter;
+  if (occluders) {
+    occluder_mask = cv::Mat::zeros(image.size(), CV_8UC1);
+    occluder_painter.emplace(occluder_mask, camera_, z_near);
+  }
   const cv::Rect image_rect(0, 0, image.cols, image.rows);
   for (std::size_t index = 0; index < vehicles.size(); ++index) {
     const EgoFrameVehicle& v = vehicles[index];
@@ -248,7 +274,7 @@ cv::Mat CameraRenderer::render(const World& world, std::vector<RenderedVehicle>*
     const double hl = 0.5 * v.length, hw = 0.5 * v.width, h = v.height;
     const std::vector<Point3> shadow_patch{corner(-hl - 0.3, -hw - 0.2, 0), corner(-hl - 0.3, hw + 0.2, 0),
                                            corner(hl + 0.3, hw + 0.2, 0), corner(hl + 0.3, -hw - 0.2, 0)};
-    painter.fill(shadow_patch, grey(35));
+    if (params_.diagnostic_vehicle_shadow && !occluders) painter.fill(shadow_patch, grey(35));
     if (rendered) label_painter->fill(shadow_patch, cv::Scalar(0));
     const bool truck = v.object_class == ObjectClass::kTruck;
     const cv::Scalar body = truck ? grey(unit(mix(v.id, 9)) < 0.5 ? 225 : 185)
@@ -272,12 +298,16 @@ cv::Mat CameraRenderer::render(const World& world, std::vector<RenderedVehicle>*
       for (const Point3& c : face.corners) centre += c;
       centre /= 4.0;
       if (face.normal.dot(camera_position - centre) <= 0.0) continue;  // faces away from the camera
-      painter.fill(face.corners, scaled(body, face.shade));
+      if (occluders) {
+        occluder_painter->fill(face.corners, cv::Scalar(255));
+      } else {
+        painter.fill(face.corners, scaled(body, face.shade));
+      }
       if (rendered) {
         label_painter->fill(face.corners, cv::Scalar(static_cast<double>(index + 1)));
         silhouette_painter->fill(face.corners, cv::Scalar(255));
       }
-      if (k != 0) continue;
+      if (k != 0 || occluders) continue;
       // Rear details: bumper, rear window (cars), tail lights.
       auto on_rear = [&](double u0, double u1, double t0, double t1) {
         // u across (0 = left, 1 = right), t up (0 = ground, 1 = roof).
@@ -341,6 +371,21 @@ cv::Mat CameraRenderer::render(const World& world, std::vector<RenderedVehicle>*
     const double inside_area = hull.size() >= 3 ? cv::intersectConvexConvex(hull, frame, inside, true) : 0.0;
     out.in_image_fraction = hull_area > 0.0 ? std::clamp(inside_area / hull_area, 0.0, 1.0) : 0.0;
     boxes[index] = out;
+  }
+
+  if (occluders) bare_road.copyTo(image, occluder_mask);
+  if (paint_over) {
+    // The painted road over whatever was drawn, weighted by the paint's (anti-aliased) coverage.
+    for (int row = 0; row < image.rows; ++row) {
+      const std::uint8_t* a = paint_alpha.ptr<std::uint8_t>(row);
+      const cv::Vec3b* road_px = painted_road.ptr<cv::Vec3b>(row);
+      cv::Vec3b* px = image.ptr<cv::Vec3b>(row);
+      for (int col = 0; col < image.cols; ++col) {
+        if (a[col] == 0) continue;
+        const double w = a[col] / 255.0;
+        for (int c = 0; c < 3; ++c) px[col][c] = cv::saturate_cast<std::uint8_t>(w * road_px[col][c] + (1.0 - w) * px[col][c]);
+      }
+    }
   }
 
   if (rendered) {

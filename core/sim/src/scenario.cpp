@@ -243,6 +243,9 @@ Status apply_config(ConfigReader& reader, ScenarioConfig& c) {
   render.read("pixel_noise", c.camera_render.pixel_noise, 0.0, 50.0);
   render.read("brightness_jitter", c.camera_render.brightness_jitter, 0.0, 50.0);
   render.read("shadow_probability", c.camera_render.shadow_probability, 0.0, 1.0);
+  render.read("diagnostic_occluder_vehicles", c.camera_render.diagnostic_occluder_vehicles);
+  render.read("diagnostic_paint_over_vehicles", c.camera_render.diagnostic_paint_over_vehicles);
+  render.read("diagnostic_vehicle_shadow", c.camera_render.diagnostic_vehicle_shadow);
 
   SURROUND_RETURN_IF_ERROR(reader.finish());
   return validate(c);

@@ -9,4 +9,5 @@ surround_test(sim_test
     drive_export_test.cpp
     image_box_test.cpp
     synthetic_crops_test.cpp
+    render_diagnostics_test.cpp
   DEPS surround::sim surround::detect)

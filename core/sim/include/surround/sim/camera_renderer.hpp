@@ -27,6 +27,13 @@ struct CameraRenderParams {
   double shadow_strength = 0.55;      // [-] brightness factor inside a shadow
   double asphalt_grey = 95.0;         // [grey level]
   double marking_grey = 225.0;        // [grey level]
+  // Diagnostics (issue 6): how vehicles are drawn, to tell the paint they hide from the false marking
+  // candidates they make. Off by default, and the default render is unchanged by them. The ground
+  // truth (image boxes, visible fractions) is the same in every mode.
+  bool diagnostic_occluder_vehicles = false;    // a vehicle's faces show the bare road behind them (no paint,
+                                                // no body, edges or shadow patch): it only hides the paint
+  bool diagnostic_paint_over_vehicles = false;  // the markings are drawn over the vehicles: nothing is hidden
+  bool diagnostic_vehicle_shadow = true;        // false: no dark patch on the ground around each vehicle
 };
 
 Status validate(const CameraRenderParams& params);
