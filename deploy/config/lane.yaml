@@ -107,3 +107,8 @@ lane:
     vehicle_width: 3.0         # [m] lateral distance from the box's outer bottom corner to the vehicle's near side
                                # (cars 1.75-1.95 m, trucks 2.5 m in the simulator), range [0, 5]; 2.0 and 2.4 (nearer
                                # the true widths) raised the lane error on the development drives, 3.0 did not
+    fringe_px: 0.0             # session 8 (issue 6): > 0: a candidate within this many px of a (grown) box, not removed by it,
+                               # stays only if it is brighter than the IPM on both sides (at 2.5 filter.sigma_px) by
+                               # fringe_side_contrast (paint beside a vehicle is a bright bar; the filter's lobe beside a dark
+                               # body's or shadow's edge is not); 0 = off, range [0, 50]
+    fringe_side_contrast: 60.0 # [grey levels] of the IPM image, range [0, 255]

@@ -288,6 +288,23 @@ int LaneTrackerImpl::remove_vehicle_candidates(const VehicleMask& mask, const st
   auto contact_mask =
       VehicleMask::create(boxes, contact_params, GroundContact{vp_used_, camera_->extrinsics().height});
   const VehicleMask& used = p_.vehicle_mask.ground_contact && contact_mask.ok() ? *contact_mask : mask;
+  // The fringe (session 8): the boxes grown by fringe_px, where a candidate must be a bright bar to stay.
+  std::optional<VehicleMask> fringe;
+  if (p_.vehicle_mask.fringe_px > 0.0) {
+    VehicleMaskParams fringe_params = p_.vehicle_mask;
+    fringe_params.ground_contact = false;
+    fringe_params.box_margin_px += p_.vehicle_mask.fringe_px;
+    auto grown = VehicleMask::create(boxes, fringe_params);
+    if (grown.ok()) fringe = std::move(*grown);
+  }
+  const int side = std::max(2, static_cast<int>(std::lround(2.5 * p_.filter.sigma_px)));  // [px] as find_candidates
+  auto is_bar = [&](const Candidate& c) {
+    const int i = static_cast<int>(std::lround(mapper_->col_of_x(c.x)));
+    const int j = std::clamp(static_cast<int>(std::lround(mapper_->row_of_z(c.z))), 0, ipm_smooth_.rows - 1);
+    if (i - side < 0 || i + side >= ipm_smooth_.cols) return false;
+    const std::uint8_t* g = ipm_smooth_.ptr<std::uint8_t>(j);
+    return g[i] >= std::max(g[i - side], g[i + side]) + p_.vehicle_mask.fringe_side_contrast;
+  };
   cv::Mat ipm_mask;
   if (p_.vehicle_mask.mask_ridge) {
     const cv::Mat image_mask = mask.image_mask(cv::Size(camera_->intrinsics().width_px, camera_->intrinsics().height_px));
@@ -306,7 +323,9 @@ int LaneTrackerImpl::remove_vehicle_candidates(const VehicleMask& mask, const st
       const int j = std::clamp(static_cast<int>(std::lround(mapper_->row_of_z(c.z))), 0, ipm_mask.rows - 1);
       if (ipm_mask.at<std::uint8_t>(j, i)) return true;
     }
-    return uv && used.covers_marking(*uv);  // Eq. 5.8
+    if (!uv) return false;
+    if (used.covers_marking(*uv)) return true;  // Eq. 5.8
+    return fringe && fringe->covers_marking(*uv) && !is_bar(c);
   });
   if (contact_mask.ok()) out.candidates_beside_vehicles = static_cast<int>(out.beside_vehicle_points.size());
   if (!ipm_mask.empty()) ridge_.setTo(0.0f, ipm_mask);

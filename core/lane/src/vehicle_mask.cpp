@@ -38,6 +38,12 @@ Result<VehicleMask> VehicleMask::create(const std::vector<VehicleBox>& boxes, co
   if (!(params.vehicle_width >= 0.0 && params.vehicle_width <= 5.0)) {
     return invalid_argument("lane.vehicle_mask.vehicle_width must lie in [0, 5] m");
   }
+  if (!(params.fringe_px >= 0.0 && params.fringe_px <= 50.0)) {
+    return invalid_argument("lane.vehicle_mask.fringe_px must lie in [0, 50] px");
+  }
+  if (!(params.fringe_side_contrast >= 0.0 && params.fringe_side_contrast <= 255.0)) {
+    return invalid_argument("lane.vehicle_mask.fringe_side_contrast must lie in [0, 255] grey levels");
+  }
   const bool use_contact = params.ground_contact && contact.has_value();
   if (use_contact) {
     if (!(contact->camera_height > 0.0) || !std::isfinite(contact->camera_height)) {

@@ -139,6 +139,14 @@ struct VehicleMaskParams {
                                  // side (cars 1.75-1.95 m, trucks 2.5 m in the simulator); range [0, 5]. 3.0: the
                                  // value measured best on the development drives (smaller values kept more road
                                  // beside cars and raised the lane error; docs/lanes_integration.md, session 7)
+  // Session 8 (issue 6): the false candidates a vehicle makes lie mostly just outside its box (the ridge
+  // filter's lobe on the road side of the dark body's or shadow's edge). A candidate within fringe_px of a box
+  // (but not removed by it) is kept only if it is brighter than the IPM on both sides (at the filter's
+  // 2.5 sigma_px) by fringe_side_contrast: paint beside a vehicle is a bright bar, an edge's lobe is not.
+  double fringe_px = 0.0;              // [px] width of the band around each (grown) box; 0 switches it off; [0, 50]
+  double fringe_side_contrast = 60.0;  // [grey levels] of the IPM image; [0, 255]; 60 is just below the rendered
+                                       // paint's contrast in a shadow band (0.55 x 130) and at the asphalt-to-shadow
+                                       // step (95 - 35): the value measured best on the development drives
 };
 
 struct LaneParams {
