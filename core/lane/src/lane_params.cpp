@@ -51,6 +51,7 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   marking.read("min_coverage", p.marking.min_coverage, 0.0, 1.0);
   marking.read("max_dot_length", p.marking.max_dot_length, 0.05, 5.0);
   marking.read("max_dot_gap", p.marking.max_dot_gap, 0.1, 20.0);
+  marking.read("max_dot_run", p.marking.max_dot_run, 0.1, 1000.0);
   marking.read("solid_min_run", p.marking.solid_min_run, 0.5, 150.0);
   marking.read("smoothing", p.marking.smoothing, 0.01, 1.0);
   marking.read("min_observed_length", p.marking.min_observed_length, 0.0, 150.0);
@@ -60,6 +61,10 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   marking.read("accumulate", p.marking.accumulate);
   marking.read("accumulate_length", p.marking.accumulate_length, 1.0, 1000.0);
   marking.read("accumulate_bin", p.marking.accumulate_bin, 0.01, 1.0);
+  marking.read("weak_threshold", p.marking.weak_threshold, 0.0, 1.0);
+  marking.read("hold_ego_travel", p.marking.hold_ego_travel, 0.0, 1000.0);
+  marking.read("hold_hidden_travel", p.marking.hold_hidden_travel, 0.0, 1000.0);
+  marking.read("max_dash_gap", p.marking.max_dash_gap, 0.5, 100.0);
   ConfigReader cal = section.section("calibration");
   cal.read("default_height", p.calibration.default_height, 0.2, 10.0);
   cal.read("default_focal_ratio", p.calibration.default_focal_ratio, 0.1, 10.0);
@@ -90,6 +95,9 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
     }
     if (p.marking.accumulate_length < p.marking.z_max - p.ipm.z_min) {
       section.fail("marking.accumulate_length", "must be at least marking.z_max - ipm.z_min (one frame's view)");
+    }
+    if (p.marking.weak_threshold > p.marking.relative_threshold) {
+      section.fail("marking.weak_threshold", "must not exceed marking.relative_threshold");
     }
     if (p.marking.min_coverage >= p.marking.solid_coverage) {
       section.fail("marking.min_coverage", "must be below marking.solid_coverage");

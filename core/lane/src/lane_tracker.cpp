@@ -86,7 +86,8 @@ struct OuterBoundary {
 
 struct SlotState {
   double confidence = 0;
-  double last_seen = -1e9;  // [s]
+  double last_seen = -1e9;  // [s] last fitted
+  double last_held = -1e9;  // [s] last held without a fit (marking.hold_ego_travel, marking.hold_hidden_travel)
   bool seen_this_frame = false;
   MarkingTypeFilter marking;
   BoundaryFit fit;  // this frame's fit (valid or not)
@@ -121,7 +122,10 @@ class LaneTrackerImpl final : public LaneTracker {
   Status update_camera(const cv::Mat& bgr);
   void find_candidates();
   int remove_vehicle_candidates(const VehicleMask& mask, const std::vector<VehicleBox>& boxes, LaneFrameOutput& out);
-  bool alive(int slot, double now) const { return now - slots_[slot].last_seen <= p_.track.max_coast; }
+  bool alive(int slot, double now) const {
+    return now - std::max(slots_[slot].last_seen, slots_[slot].last_held) <= p_.track.max_coast;
+  }
+  bool hold_ego_side(int slot, const MarkingProfileFeatures& f, double now);
   bool initialise_ego(double now);
   void complete_lane(RoadFit& fit, double prior_width);
   void track_ego(double now);
@@ -793,6 +797,8 @@ void LaneTrackerImpl::classify_markings(const VehicleMask& mask, double now) {
     // Rows run far to near; the classifier reads the profile in either order alike.
     const MarkingProfileFeatures f =
         marking_features(profile, observed, p_.ipm.resolution_z, p_.marking, p_.filter.min_ridge_response);
+    const bool ego = s == kLeft || s == kRight;
+    const bool held = ego && hold_ego_side(s, f, now);  // its confidence is then set
     if (f.observed_length <= 0) continue;
     const MarkingProfile& evidence =
         evidence_.vote_profile(s, frame_profile_, p_.marking, guard);
@@ -808,9 +814,11 @@ void LaneTrackerImpl::classify_markings(const VehicleMask& mask, double now) {
     // support, and while it is unseen for less than marking.max_hidden_travel, a frame that could observe only
     // part of it (out of the image, under vehicles) weighs only that share: what was not observable is no
     // evidence that it is gone. Not for the ego boundaries: in dense traffic (the vehicle ahead hides them for
-    // long) the frames this added were ~45 cm off at 20 m, four times the others (docs/lanes.md).
+    // long) the frames this added were ~45 cm off at 20 m, four times the others (docs/lanes.md); an ego side is
+    // held only while the other side is fitted (hold_ego_side).
+    if (held) continue;
     double q = 0, weight = 0.3;
-    const bool outer = s == kLeftLeft || s == kRightRight;
+    const bool outer = !ego;
     if (st.seen_this_frame) {
       const double span = (p_.ipm.z_max - p_.ipm.z_min);
       const double len = std::clamp((st.fit.z_max - st.fit.z_min) / (0.5 * span), 0.0, 1.0);
@@ -819,12 +827,49 @@ void LaneTrackerImpl::classify_markings(const VehicleMask& mask, double now) {
       if (f.peak_response >= p_.filter.min_ridge_response && f.longest_run >= p_.fit.min_length) {
         q = p_.marking.unseen_support;
       }
-      if ((now - st.last_seen) * speed_ <= p_.marking.max_hidden_travel) {
+      const double hidden_travel = (now - st.last_seen) * std::abs(speed_);  // [m]
+      if (hidden_travel <= std::max(p_.marking.max_hidden_travel, p_.marking.hold_hidden_travel)) {
         weight *= std::clamp(f.observed_length / (p_.ipm.resolution_z * static_cast<double>(profile.size())), 0.0, 1.0);
       }
     }
     st.confidence = st.confidence <= 0 ? q : (1.0 - weight) * st.confidence + weight * q;
+    // Held beyond track.max_coast while its confidence stays reportable: hidden behind a vehicle alongside.
+    if (outer && !st.seen_this_frame && st.confidence >= p_.output.min_confidence &&
+        (now - st.last_seen) * std::abs(speed_) <= p_.marking.hold_hidden_travel) {
+      st.last_held = now;
+    }
   }
+}
+
+// An ego side without a fit while the other side is fitted this frame: the lane is measured, so the side lies at
+// the tracked width from the seen one. Its confidence weighs what the frame shows of it: paint along the predicted
+// line supports it (marking.unseen_support), seen bare road longer than its type's gaps counts against it (as a
+// frame without it), anything else (hidden by vehicles, between dashes) leaves the confidence as it is. Held for
+// marking.hold_ego_travel metres travelled since its last fit while the confidence stays reportable. Returns
+// whether it set the slot's confidence.
+bool LaneTrackerImpl::hold_ego_side(int slot, const MarkingProfileFeatures& f, double now) {
+  SlotState& st = slots_[slot];
+  const int other = slot == kLeft ? kRight : kLeft;
+  if (!(p_.marking.hold_ego_travel > 0.0) || st.seen_this_frame || !slots_[other].seen_this_frame) return false;
+  if ((now - st.last_seen) * std::abs(speed_) > p_.marking.hold_ego_travel || st.confidence < p_.output.min_confidence) {
+    return false;
+  }
+  constexpr double kMinPaintRun = 1.0;  // [m] a piece of a dash or a line, not a vehicle's edge crossing it
+  double allowed_bare = 0.0;            // [m] bare road the boundary's type shows between its paint
+  switch (st.marking.current()) {
+    case MarkingType::kSolid: allowed_bare = p_.marking.min_gap_length; break;
+    case MarkingType::kDashed: allowed_bare = p_.marking.max_dash_gap; break;
+    case MarkingType::kBottsDots: allowed_bare = p_.marking.max_dot_gap; break;
+    case MarkingType::kNotDetected: break;
+  }
+  const double weight = 0.3;
+  if (f.observed_length > 0 && f.peak_response >= p_.filter.min_ridge_response && f.longest_run >= kMinPaintRun) {
+    st.confidence = (1.0 - weight) * st.confidence + weight * p_.marking.unseen_support;
+  } else if (f.longest_bare > allowed_bare) {
+    st.confidence = (1.0 - weight) * st.confidence;
+  }
+  if (st.confidence >= p_.output.min_confidence) st.last_held = now;
+  return true;
 }
 
 void LaneTrackerImpl::refine_vanishing_point() {

@@ -121,7 +121,8 @@ const MarkingProfile& MarkingEvidence::vote_profile(int slot, const MarkingProfi
 }
 
 MarkingProfileFeatures profile_features(const MarkingProfile& profile, const MarkingParams& p, double min_response) {
-  return marking_features(profile.responses, profile.observed, std::abs(profile.step), p, min_response);
+  return marking_features(profile.responses, profile.observed, std::abs(profile.step), p, min_response,
+                          p.weak_threshold);
 }
 
 }  // namespace surround::lane

@@ -10,7 +10,8 @@ MarkingProfileFeatures marking_features(const std::vector<float>& responses, dou
 }
 
 MarkingProfileFeatures marking_features(const std::vector<float>& responses, const std::vector<std::uint8_t>& observed,
-                                        double step, const MarkingParams& p, double min_response) {
+                                        double step, const MarkingParams& p, double min_response,
+                                        double weak_share) {
   MarkingProfileFeatures f;
   auto seen = [&](std::size_t i) { return i >= observed.size() || observed[i] != 0; };
   std::vector<float> sorted;
@@ -23,6 +24,19 @@ MarkingProfileFeatures marking_features(const std::vector<float>& responses, con
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k), sorted.end());
   f.peak_response = sorted[k];
   const double threshold = std::max(min_response, p.relative_threshold * f.peak_response);
+  // Painted samples: above the threshold, or (hysteresis) above the weak one and joined to such a sample.
+  std::vector<std::uint8_t> paint(responses.size(), 0);
+  for (std::size_t i = 0; i < responses.size(); ++i) paint[i] = seen(i) && responses[i] > threshold;
+  if (weak_share > 0.0) {
+    const double weak = std::max(min_response, weak_share * f.peak_response);
+    auto weak_at = [&](std::size_t i) { return seen(i) && responses[i] > weak; };
+    for (std::size_t i = 1; i < responses.size(); ++i) {
+      if (!paint[i] && paint[i - 1] && weak_at(i)) paint[i] = 1;
+    }
+    for (std::size_t i = responses.size() - 1; i-- > 0;) {
+      if (!paint[i] && paint[i + 1] && weak_at(i)) paint[i] = 1;
+    }
+  }
   // States of a sample: painted, bare (seen, unpainted), unknown.
   int painted = 0, n_seen = 0, run = 0, total_run = 0, gap = 0, total_gap = 0, bare = 0;
   bool gap_clean = false;  // the gap since the last run holds no unknown sample
@@ -42,7 +56,7 @@ MarkingProfileFeatures marking_features(const std::vector<float>& responses, con
       continue;
     }
     ++n_seen;
-    if (responses[i] > threshold) {
+    if (paint[i]) {
       if (run == 0 && had_run && gap_clean && gap > 0) {  // a seen gap between two runs
         total_gap += gap;
         ++f.seen_gaps;
@@ -75,7 +89,8 @@ std::optional<MarkingType> vote_marking(const MarkingProfileFeatures& f, const M
   if (f.observed_length < p.min_observed_length) return std::nullopt;
   if (f.peak_response < min_response || f.coverage < p.min_coverage) return MarkingType::kNotDetected;
   if (f.coverage >= p.solid_coverage) return MarkingType::kSolid;
-  if (f.runs >= 3 && (f.mean_run_length < p.max_dot_length || (f.seen_gaps >= 2 && f.mean_gap_length < p.max_dot_gap))) {
+  if (f.runs >= 3 && f.longest_run <= p.max_dot_run &&
+      (f.mean_run_length < p.max_dot_length || (f.seen_gaps >= 2 && f.mean_gap_length < p.max_dot_gap))) {
     return MarkingType::kBottsDots;
   }
   // A painted run longer than any dash (censored: at least that long): a solid line partly hidden.

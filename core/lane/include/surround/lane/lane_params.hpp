@@ -76,6 +76,9 @@ struct MarkingParams {
   double max_dot_length = 0.6;      // [m] painted runs shorter than this (on average) are Botts' dots
   double max_dot_gap = 2.5;         // [m] gaps shorter than this (on average, >= 3 runs) are Botts' dots too:
                                     // far dots smear to ~1 m runs in the IPM, but dashes leave ~9 m gaps
+  double max_dot_run = 2.0;         // [m] a profile with a painted run longer than this is no Botts' dots line (a far
+                                    // dot smears to ~1 m, a dash is >= 3 m; a dash cut by a 0.2 m hole next to one
+                                    // dash gap read as dots before session 8). In [0.1, 1000]; 1000: no limit
   double solid_min_run = 8.0;       // [m] a painted run this long makes a boundary solid even below solid_coverage
                                     // (a vehicle hides part of it); dashes are 3 m (US) to 6 m (EU, China)
   double smoothing = 0.2;           // weight of one frame's vote in the temporal filter, (0, 1]
@@ -99,6 +102,26 @@ struct MarkingParams {
                                     // 24 m view): 6 m behind its near end; 40 m kept an old solid type ~0.4 s too
                                     // long after a solid -> dashed change (docs/lanes.md)
   double accumulate_bin = 0.1;      // [m] bin size along the road, in (0, 1]; 0.1 = the IPM's row spacing
+  // Accumulated profiles only (session 8): a sample above this share of the 90th percentile (and above
+  // filter.min_ridge_response) is paint too when it joins, through such samples, a run above relative_threshold
+  // (hysteresis, as Canny's edges). The IPM smears a line the more, the farther and the more lateral it is (one
+  // image row spans ~0.6 m of road at 22 m, where an outer line shifts ~4 px per image row), so an outer line's
+  // response beyond ~22 m is ~1/3 of its near one, and one threshold over the 30 m window, whose bins were seen at
+  // different distances, read that far paint as bare road or as dots. In [0, 1], <= relative_threshold;
+  // 0: off (before session 8).
+  double weak_threshold = 0.15;
+  // Hidden ego boundary (session 8): an ego boundary without a fit while the other ego side is fitted in the same
+  // frame lies at the tracked lane width from it. It is held (reported, and tracked for its outer neighbour) for
+  // up to this distance travelled since it was last fitted, unless the frame's observed part of it contradicts
+  // its type (seen bare road longer than its type's gaps); a frame showing paint on it supports it
+  // (unseen_support), one seeing only a stretch its type allows is neutral. 0: off (before session 8). [m]
+  double hold_ego_travel = 60.0;
+  // Hidden outer boundary (session 8): while unseen for up to this distance travelled, its confidence weighs only
+  // the observed share of its profile (as within max_hidden_travel), and it stays tracked beyond track.max_coast
+  // while that confidence is reportable: a truck alongside hides an outer line for 2-3 s (merge seed 4). 0: off,
+  // max_hidden_travel and max_coast alone (before session 8). [m]
+  double hold_hidden_travel = 60.0;
+  double max_dash_gap = 12.0;       // [m] longest bare stretch a dashed line shows between dashes (US 9 m)
 };
 
 struct CalibrationParams {

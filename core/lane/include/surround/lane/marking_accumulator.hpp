@@ -53,7 +53,8 @@ struct MarkingProfile {
                                         // area, so the sample is not written into a buffer; empty: all clean
 };
 
-// marking_features of a frame's or an accumulated profile.
+// marking_features of a frame's or an accumulated profile, with marking.weak_threshold's hysteresis (the tracker
+// calls it on accumulated profiles only: their samples were seen at different distances).
 MarkingProfileFeatures profile_features(const MarkingProfile& profile, const MarkingParams& p, double min_response);
 
 // marking.accumulate_length must cover the view of one frame (marking.z_max - view_z_min) and

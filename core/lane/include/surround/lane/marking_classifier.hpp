@@ -35,8 +35,11 @@ MarkingProfileFeatures marking_features(const std::vector<float>& responses, dou
                                         double min_response);
 // `observed[i]` == 0: sample i is unknown (outside the image / IPM, under a vehicle box). Sizes must match
 // (a shorter mask leaves the rest observed).
+// weak_share > 0: hysteresis (marking.weak_threshold): a sample above weak_share of the 90th percentile (and above
+// min_response) is paint when it joins a painted sample through observed samples above that level.
 MarkingProfileFeatures marking_features(const std::vector<float>& responses, const std::vector<std::uint8_t>& observed,
-                                        double step, const MarkingParams& p, double min_response);
+                                        double step, const MarkingParams& p, double min_response,
+                                        double weak_share = 0.0);
 
 // One frame's vote: solid (mostly painted, or one painted run longer than any dash: a solid line partly
 // hidden), Botts' dots (short runs or short gaps), dashed (bare road seen for at least marking.min_gap_length
