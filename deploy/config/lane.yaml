@@ -76,6 +76,12 @@ lane:
     accumulate_length: 30.0    # [m] road up to the far end of the view voted on, range [1, 1000];
                                # >= marking.z_max - ipm.z_min (the view, 24 m)
     accumulate_bin: 0.1        # [m] bin size along the road, range [0.01, 1]
+    # Session 8 (issue 4, new seeds)
+    weak_threshold: 0.25       # accumulated profile: a sample above this share of its 90th percentile is paint when
+                               # joined to paint (hysteresis; far outer paint is ~1/3 of near), range [0, 1], 0: off
+    hold_ego_travel: 60.0      # [m] an unfitted ego side is held while the other side is fitted, range [0, 1000], 0: off
+    hold_hidden_travel: 60.0   # [m] a hidden outer boundary is held past track.max_coast, range [0, 1000], 0: off
+    max_dash_gap: 12.0         # [m] longest bare stretch between dashes (a held dashed side), range [0.5, 100]
   # Without a calibration file: a default camera pitched/yawed to the estimated vanishing point
   calibration:
     default_height: 1.3        # [m] camera height, range [0.2, 10]

@@ -51,7 +51,6 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   marking.read("min_coverage", p.marking.min_coverage, 0.0, 1.0);
   marking.read("max_dot_length", p.marking.max_dot_length, 0.05, 5.0);
   marking.read("max_dot_gap", p.marking.max_dot_gap, 0.1, 20.0);
-  marking.read("max_dot_run", p.marking.max_dot_run, 0.1, 1000.0);
   marking.read("solid_min_run", p.marking.solid_min_run, 0.5, 150.0);
   marking.read("smoothing", p.marking.smoothing, 0.01, 1.0);
   marking.read("min_observed_length", p.marking.min_observed_length, 0.0, 150.0);

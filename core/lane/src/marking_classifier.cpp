@@ -89,8 +89,7 @@ std::optional<MarkingType> vote_marking(const MarkingProfileFeatures& f, const M
   if (f.observed_length < p.min_observed_length) return std::nullopt;
   if (f.peak_response < min_response || f.coverage < p.min_coverage) return MarkingType::kNotDetected;
   if (f.coverage >= p.solid_coverage) return MarkingType::kSolid;
-  if (f.runs >= 3 && f.longest_run <= p.max_dot_run &&
-      (f.mean_run_length < p.max_dot_length || (f.seen_gaps >= 2 && f.mean_gap_length < p.max_dot_gap))) {
+  if (f.runs >= 3 && (f.mean_run_length < p.max_dot_length || (f.seen_gaps >= 2 && f.mean_gap_length < p.max_dot_gap))) {
     return MarkingType::kBottsDots;
   }
   // A painted run longer than any dash (censored: at least that long): a solid line partly hidden.

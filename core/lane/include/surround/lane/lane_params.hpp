@@ -76,9 +76,6 @@ struct MarkingParams {
   double max_dot_length = 0.6;      // [m] painted runs shorter than this (on average) are Botts' dots
   double max_dot_gap = 2.5;         // [m] gaps shorter than this (on average, >= 3 runs) are Botts' dots too:
                                     // far dots smear to ~1 m runs in the IPM, but dashes leave ~9 m gaps
-  double max_dot_run = 2.0;         // [m] a profile with a painted run longer than this is no Botts' dots line (a far
-                                    // dot smears to ~1 m, a dash is >= 3 m; a dash cut by a 0.2 m hole next to one
-                                    // dash gap read as dots before session 8). In [0.1, 1000]; 1000: no limit
   double solid_min_run = 8.0;       // [m] a painted run this long makes a boundary solid even below solid_coverage
                                     // (a vehicle hides part of it); dashes are 3 m (US) to 6 m (EU, China)
   double smoothing = 0.2;           // weight of one frame's vote in the temporal filter, (0, 1]
@@ -107,9 +104,10 @@ struct MarkingParams {
   // (hysteresis, as Canny's edges). The IPM smears a line the more, the farther and the more lateral it is (one
   // image row spans ~0.6 m of road at 22 m, where an outer line shifts ~4 px per image row), so an outer line's
   // response beyond ~22 m is ~1/3 of its near one, and one threshold over the 30 m window, whose bins were seen at
-  // different distances, read that far paint as bare road or as dots. In [0, 1], <= relative_threshold;
-  // 0: off (before session 8).
-  double weak_threshold = 0.15;
+  // different distances, read that far paint as bare road or as dots. 0.15 joined dashes through the weak
+  // responses in their gaps (dense seed 2 left-of-left 96.7 -> 91.2 %); 0.25 did not (docs/lanes.md).
+  // In [0, 1], <= relative_threshold; 0: off (before session 8).
+  double weak_threshold = 0.25;
   // Hidden ego boundary (session 8): an ego boundary without a fit while the other ego side is fitted in the same
   // frame lies at the tracked lane width from it. It is held (reported, and tracked for its outer neighbour) for
   // up to this distance travelled since it was last fitted, unless the frame's observed part of it contradicts
