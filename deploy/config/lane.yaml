@@ -82,6 +82,8 @@ lane:
     hold_ego_travel: 60.0      # [m] an unfitted ego side is held while the other side is fitted, range [0, 1000], 0: off
     hold_hidden_travel: 60.0   # [m] a hidden outer boundary is held past track.max_coast, range [0, 1000], 0: off
     max_dash_gap: 12.0         # [m] longest bare stretch between dashes (a held dashed side), range [0.5, 100]
+    far_guard: 0.5             # [m] accumulated samples this much beyond a vehicle box (plus the filter radius) are
+                               # not written (they carry the box's edge), range [0, 5], 0: off
   # Without a calibration file: a default camera pitched/yawed to the estimated vanishing point
   calibration:
     default_height: 1.3        # [m] camera height, range [0.2, 10]

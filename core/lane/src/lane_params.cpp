@@ -64,6 +64,7 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   marking.read("hold_ego_travel", p.marking.hold_ego_travel, 0.0, 1000.0);
   marking.read("hold_hidden_travel", p.marking.hold_hidden_travel, 0.0, 1000.0);
   marking.read("max_dash_gap", p.marking.max_dash_gap, 0.5, 100.0);
+  marking.read("far_guard", p.marking.far_guard, 0.0, 5.0);
   ConfigReader cal = section.section("calibration");
   cal.read("default_height", p.calibration.default_height, 0.2, 10.0);
   cal.read("default_focal_ratio", p.calibration.default_focal_ratio, 0.1, 10.0);

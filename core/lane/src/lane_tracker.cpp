@@ -767,6 +767,8 @@ void LaneTrackerImpl::classify_markings(const VehicleMask& mask, double now) {
     return valid.at<std::uint8_t>(j0, c - guard) && valid.at<std::uint8_t>(j0, c + guard) &&
            valid.at<std::uint8_t>(j1, c - guard) && valid.at<std::uint8_t>(j1, c + guard);
   };
+  const int far_guard = static_cast<int>(std::lround(p_.marking.far_guard / p_.ipm.resolution_z));  // [rows]
+  std::vector<std::uint8_t> boxed_at;  // samples under a vehicle box (accumulating only)
   frame_profile_.z_first = mapper_->z_of_row(r_far);
   frame_profile_.step = -p_.ipm.resolution_z;  // rows run far to near
   for (int s = 0; s < kSlots; ++s) {
@@ -776,15 +778,19 @@ void LaneTrackerImpl::classify_markings(const VehicleMask& mask, double now) {
     profile.clear();
     observed.clear();
     clean.clear();
+    boxed_at.clear();
     for (int j = r_far; j <= r_near; ++j) {
       const double z = mapper_->z_of_row(j);
       const double x = slot_x(s, z);
       const int c = static_cast<int>(std::lround(mapper_->col_of_x(x)));
       bool seen = c - half >= 0 && c + half < ridge_.cols && valid.at<std::uint8_t>(j, c);
+      bool boxed = false;
       if (seen && !mask.empty()) {
         const std::optional<Eigen::Vector2d> uv = mapper_->image_of_ground(x, z);  // Eq. 5.7
-        seen = uv && !mask.covers_pixel(*uv);
+        boxed = uv && mask.covers_pixel(*uv);
+        seen = uv && !boxed;
       }
+      if (accumulate) boxed_at.push_back(boxed ? 1 : 0);
       float m = 0;
       if (seen) {
         const float* r = ridge_.ptr<float>(j);
@@ -793,6 +799,15 @@ void LaneTrackerImpl::classify_markings(const VehicleMask& mask, double now) {
       profile.push_back(m);
       observed.push_back(seen ? 1 : 0);
       if (accumulate) clean.push_back(seen && support_valid(j, c) ? 1 : 0);
+    }
+    // Farther than a stretch under a vehicle box (lower indices: rows run far to near), marking.far_guard more is not
+    // written into the evidence: there each IPM row takes an image row spanning ~0.5 m of road, so it carries the
+    // box's edge, a short piece of "paint" written anew each frame as the vehicle moves along.
+    if (accumulate && far_guard > 0) {
+      for (int i = 0; i < static_cast<int>(clean.size()); ++i) {
+        if (!boxed_at[static_cast<std::size_t>(i)]) continue;
+        for (int k = std::max(0, i - guard - far_guard); k < i; ++k) clean[static_cast<std::size_t>(k)] = 0;
+      }
     }
     // Rows run far to near; the classifier reads the profile in either order alike.
     const MarkingProfileFeatures f =

@@ -144,10 +144,44 @@ TEST(MarkingHysteresis, WeakFarPaintJoinedToTheLineIsPaintButAnIsolatedWeakSampl
   EXPECT_GE(marking_features(r, seen, kStep, p, kMinResponse).runs, 6);
 }
 
+// A dashed left-of-left line (x = -5.4 m) whose near part (z 6-20 m) is under a vehicle alongside (its box given),
+// moving with the ego vehicle, and the box's edge just beyond it: a bright band at z 20.5-20.8 m across the line
+// (as free-flow seed 3's truck left one short spike per frame there). Counts frames typed Botts' dots.
+int dots_beyond_a_box(const LaneParams& params) {
+  const camera::PinholeCamera cam = road_camera();
+  const VehicleBox box = box_over_ground(cam, -6.4, -4.4, 6.0, 20.0);
+  auto tracker = LaneTracker::create(params, cam);
+  EXPECT_TRUE(tracker.ok());
+  int dots = 0;
+  for (int k = 0; k < 100; ++k) {
+    const double travelled = kSpeed * kDt * k;
+    const Ground ground = [&](double x, double z) {
+      if (x > -6.4 && x < -4.4 && z < 20.0) return 70;
+      if (x > -5.6 && x < -5.2 && z >= 20.5 && z < 20.8) return 220;
+      const double s = z + travelled;
+      return (on_line(x, -1.8) || on_line(x, 1.8) || (on_line(x, -5.4) && dash(s, 3.0, 9.0))) ? 220 : 100;
+    };
+    auto out = (*tracker)->process(render_ground(cam, ground, 1300 + k), seconds_to_ns(k * kDt), kSpeed, 0.0, {box});
+    EXPECT_TRUE(out.ok());
+    if (!out.ok() || k < 20) continue;
+    const LaneEstimate* ll = find(*out, BoundaryPosition::kLeftOfLeftLane);
+    dots += ll && ll->boundary.marking == MarkingType::kBottsDots;
+  }
+  return dots;
+}
+
+TEST(LaneHold, TheEdgeJustBeyondAVehicleBoxIsNotWrittenAsPaint) {
+  LaneParams off;
+  off.marking.far_guard = 0.0;  // before session 8
+  const int before = dots_beyond_a_box(off);
+  EXPECT_GT(before, 20);
+  EXPECT_LT(dots_beyond_a_box(LaneParams{}), before / 4);
+}
+
 TEST(LaneParams, SessionEightMarkingKeysAreReadAndChecked) {
   auto cfg = ConfigReader::from_string(
       "lane:\n  marking:\n    weak_threshold: 0.2\n    hold_ego_travel: 40\n"
-      "    hold_hidden_travel: 30\n    max_dash_gap: 10\n");
+      "    hold_hidden_travel: 30\n    max_dash_gap: 10\n    far_guard: 1.0\n");
   ASSERT_TRUE(cfg.ok());
   auto p = load_lane_params(cfg->section("lane"));
   ASSERT_TRUE(p.ok()) << p.status().message();
@@ -155,6 +189,7 @@ TEST(LaneParams, SessionEightMarkingKeysAreReadAndChecked) {
   EXPECT_DOUBLE_EQ(p->marking.hold_ego_travel, 40.0);
   EXPECT_DOUBLE_EQ(p->marking.hold_hidden_travel, 30.0);
   EXPECT_DOUBLE_EQ(p->marking.max_dash_gap, 10.0);
+  EXPECT_DOUBLE_EQ(p->marking.far_guard, 1.0);
   auto above = ConfigReader::from_string("lane:\n  marking:\n    weak_threshold: 0.5\n");
   ASSERT_TRUE(above.ok());
   auto q = load_lane_params(above->section("lane"));

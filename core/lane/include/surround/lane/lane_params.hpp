@@ -119,6 +119,12 @@ struct MarkingParams {
   // while that confidence is reportable: a truck alongside hides an outer line for 2-3 s (merge seed 4). 0: off,
   // max_hidden_travel and max_coast alone (before session 8). [m]
   double hold_hidden_travel = 60.0;
+  // Accumulated evidence (session 8): samples up to this much farther than an unobserved stretch (a vehicle's box)
+  // are not written either, beyond the ridge filter's radius: there the IPM's rows come from image rows spanning
+  // ~0.5 m of road each, so they carry the box's edge, and that edge, written anew each frame as the vehicle moves
+  // along, left a row of short "paint" pieces one frame's travel apart that read as Botts' dots (free-flow seed 3
+  // left-of-left). In [0, 5] m; 0: off (before session 8).
+  double far_guard = 0.5;
   double max_dash_gap = 12.0;       // [m] longest bare stretch a dashed line shows between dashes (US 9 m)
 };
 
