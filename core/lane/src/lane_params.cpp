@@ -64,6 +64,11 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   marking.read("accumulate", p.marking.accumulate);
   marking.read("accumulate_length", p.marking.accumulate_length, 1.0, 1000.0);
   marking.read("accumulate_bin", p.marking.accumulate_bin, 0.01, 1.0);
+  marking.read("weak_threshold", p.marking.weak_threshold, 0.0, 1.0);
+  marking.read("hold_ego_travel", p.marking.hold_ego_travel, 0.0, 1000.0);
+  marking.read("hold_hidden_travel", p.marking.hold_hidden_travel, 0.0, 1000.0);
+  marking.read("max_dash_gap", p.marking.max_dash_gap, 0.5, 100.0);
+  marking.read("far_guard", p.marking.far_guard, 0.0, 5.0);
   ConfigReader cal = section.section("calibration");
   cal.read("default_height", p.calibration.default_height, 0.2, 10.0);
   cal.read("default_focal_ratio", p.calibration.default_focal_ratio, 0.1, 10.0);
@@ -96,6 +101,9 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
     }
     if (p.marking.accumulate_length < p.marking.z_max - p.ipm.z_min) {
       section.fail("marking.accumulate_length", "must be at least marking.z_max - ipm.z_min (one frame's view)");
+    }
+    if (p.marking.weak_threshold > p.marking.relative_threshold) {
+      section.fail("marking.weak_threshold", "must not exceed marking.relative_threshold");
     }
     if (p.marking.min_coverage >= p.marking.solid_coverage) {
       section.fail("marking.min_coverage", "must be below marking.solid_coverage");

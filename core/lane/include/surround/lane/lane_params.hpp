@@ -110,6 +110,35 @@ struct MarkingParams {
                                     // 24 m view): 6 m behind its near end; 40 m kept an old solid type ~0.4 s too
                                     // long after a solid -> dashed change (docs/lanes.md)
   double accumulate_bin = 0.1;      // [m] bin size along the road, in (0, 1]; 0.1 = the IPM's row spacing
+  // Accumulated profiles only (session 8): a sample above this share of the 90th percentile (and above
+  // filter.min_ridge_response) is paint too when it joins, through such samples, a run above relative_threshold
+  // (hysteresis, as Canny's edges). The IPM smears a line the more, the farther and the more lateral it is (one
+  // image row spans ~0.6 m of road at 22 m, where an outer line shifts ~4 px per image row), so an outer line's
+  // response beyond ~22 m is ~1/3 of its near one, and one threshold over the 30 m window, whose bins were seen at
+  // different distances, read that far paint as bare road or as dots. 0.15 joined dashes through the weak
+  // responses in their gaps (dense seed 2 left-of-left 96.7 -> 91.2 %); 0.25 did not (docs/lanes.md).
+  // In [0, 1], <= relative_threshold; 0: off (before session 8). Off by default: 0.25 fixed development drives
+  // (urban-4 left-of-left 92.3 -> 98.5 %) but on the fresh seeds 7-8 it joined far-smeared Botts' dots into solid
+  // runs (dense-8 left-of-left 80.6 -> 61.7 %, merge-8 95.1 -> 91.2 % with the boxes), so the held-out seeds decide.
+  double weak_threshold = 0.0;
+  // Hidden ego boundary (session 8): an ego boundary without a fit while the other ego side is fitted in the same
+  // frame lies at the tracked lane width from it. It is held (reported, and tracked for its outer neighbour) for
+  // up to this distance travelled since it was last fitted, unless the frame's observed part of it contradicts
+  // its type (seen bare road longer than its type's gaps); a frame showing paint on it supports it
+  // (unseen_support), one seeing only a stretch its type allows is neutral. 0: off (before session 8). [m]
+  double hold_ego_travel = 60.0;
+  // Hidden outer boundary (session 8): while unseen for up to this distance travelled, its confidence weighs only
+  // the observed share of its profile (as within max_hidden_travel), and it stays tracked beyond track.max_coast
+  // while that confidence is reportable: a truck alongside hides an outer line for 2-3 s (merge seed 4). 0: off,
+  // max_hidden_travel and max_coast alone (before session 8). [m]
+  double hold_hidden_travel = 60.0;
+  // Accumulated evidence (session 8): samples up to this much farther than an unobserved stretch (a vehicle's box)
+  // are not written either, beyond the ridge filter's radius: there the IPM's rows come from image rows spanning
+  // ~0.5 m of road each, so they carry the box's edge, and that edge, written anew each frame as the vehicle moves
+  // along, left a row of short "paint" pieces one frame's travel apart that read as Botts' dots (free-flow seed 3
+  // left-of-left). In [0, 5] m; 0: off (before session 8).
+  double far_guard = 0.5;
+  double max_dash_gap = 12.0;       // [m] longest bare stretch a dashed line shows between dashes (US 9 m)
 };
 
 struct CalibrationParams {
