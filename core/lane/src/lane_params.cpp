@@ -88,6 +88,8 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   mask.read("vehicle_width", p.vehicle_mask.vehicle_width, 0.0, 5.0);
   mask.read("fringe_px", p.vehicle_mask.fringe_px, 0.0, 50.0);
   mask.read("fringe_side_contrast", p.vehicle_mask.fringe_side_contrast, 0.0, 255.0);
+  mask.read("fringe_relative_contrast", p.vehicle_mask.fringe_relative_contrast, 0.0, 2.0);
+  mask.read("fringe_reference_quantile", p.vehicle_mask.fringe_reference_quantile, 0.0, 1.0);
   if (section.status().ok()) {
     if (p.ipm.z_max <= p.ipm.z_min) section.fail("ipm.z_max", "must exceed ipm.z_min");
     if (p.track.max_lane_width <= p.track.min_lane_width) {

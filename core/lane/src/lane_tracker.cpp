@@ -304,12 +304,13 @@ int LaneTrackerImpl::remove_vehicle_candidates(const VehicleMask& mask, const st
     if (grown.ok()) fringe = std::move(*grown);
   }
   const int side = std::max(2, static_cast<int>(std::lround(2.5 * p_.filter.sigma_px)));  // [px] as find_candidates
-  auto is_bar = [&](const Candidate& c) {
+  // [grey levels] how much brighter than both sides (at +-side) the IPM is at the candidate; nullopt off the image.
+  auto side_contrast = [&](const Candidate& c) -> std::optional<double> {
     const int i = static_cast<int>(std::lround(mapper_->col_of_x(c.x)));
     const int j = std::clamp(static_cast<int>(std::lround(mapper_->row_of_z(c.z))), 0, ipm_smooth_.rows - 1);
-    if (i - side < 0 || i + side >= ipm_smooth_.cols) return false;
+    if (i - side < 0 || i + side >= ipm_smooth_.cols) return std::nullopt;
     const std::uint8_t* g = ipm_smooth_.ptr<std::uint8_t>(j);
-    return g[i] >= std::max(g[i - side], g[i + side]) + p_.vehicle_mask.fringe_side_contrast;
+    return static_cast<double>(g[i]) - static_cast<double>(std::max(g[i - side], g[i + side]));
   };
   cv::Mat ipm_mask;
   if (p_.vehicle_mask.mask_ridge) {
@@ -317,9 +318,13 @@ int LaneTrackerImpl::remove_vehicle_candidates(const VehicleMask& mask, const st
     mapper_->warp(image_mask, ipm_mask);
     cv::threshold(ipm_mask, ipm_mask, 127, 255, cv::THRESH_BINARY);
   }
-  const std::size_t before = cands_.size();
-  std::erase_if(cands_, [&](const Candidate& c) {
-    // One projection per candidate serves the diagnosis (every candidate) and the mask.
+  // One projection per candidate serves the diagnosis (every candidate), the mask and the fringe.
+  enum class Where : std::uint8_t { kKeep, kRemove, kFringe };
+  std::vector<Where> where(cands_.size(), Where::kKeep);
+  std::vector<double> contrast(cands_.size(), -1.0);  // [grey levels]; -1: off the IPM
+  std::vector<double> reference;                      // [grey levels] side contrasts outside every grown box
+  for (std::size_t k = 0; k < cands_.size(); ++k) {
+    const Candidate& c = cands_[k];
     const std::optional<Eigen::Vector2d> uv = mapper_->image_of_ground(c.x, c.z);  // Eq. 5.7
     if (uv && contact_mask.ok() && contact_mask->in_contact_triangle(*uv)) {
       out.beside_vehicle_points.emplace_back(c.x, c.z);
@@ -327,11 +332,39 @@ int LaneTrackerImpl::remove_vehicle_candidates(const VehicleMask& mask, const st
     if (!ipm_mask.empty()) {
       const int i = std::clamp(static_cast<int>(std::lround(mapper_->col_of_x(c.x))), 0, ipm_mask.cols - 1);
       const int j = std::clamp(static_cast<int>(std::lround(mapper_->row_of_z(c.z))), 0, ipm_mask.rows - 1);
-      if (ipm_mask.at<std::uint8_t>(j, i)) return true;
+      if (ipm_mask.at<std::uint8_t>(j, i)) { where[k] = Where::kRemove; continue; }
     }
-    if (!uv) return false;
-    if (used.covers_marking(*uv)) return true;  // Eq. 5.8
-    return fringe && fringe->covers_marking(*uv) && !is_bar(c);
+    if (!uv) continue;
+    if (used.covers_marking(*uv)) { where[k] = Where::kRemove; continue; }  // Eq. 5.8
+    if (!fringe) continue;
+    const std::optional<double> sc = side_contrast(c);
+    if (sc) contrast[k] = *sc;
+    if (fringe->covers_marking(*uv)) {
+      where[k] = Where::kFringe;
+    } else if (sc && *sc >= p_.filter.min_side_contrast) {
+      reference.push_back(*sc);
+    }
+  }
+  // The fringe's bar threshold: absolute (session 8) or relative to this frame's own paint contrast.
+  std::optional<double> threshold;  // [grey levels]; nullopt: the fringe removes nothing this frame
+  if (p_.vehicle_mask.fringe_relative_contrast > 0.0) {
+    constexpr std::size_t kMinReference = 8;
+    if (reference.size() >= kMinReference) {
+      const auto q = static_cast<std::size_t>(
+          std::lround(p_.vehicle_mask.fringe_reference_quantile * static_cast<double>(reference.size() - 1)));
+      std::nth_element(reference.begin(), reference.begin() + static_cast<std::ptrdiff_t>(q), reference.end());
+      threshold = p_.vehicle_mask.fringe_relative_contrast * reference[q];
+    }
+  } else {
+    threshold = p_.vehicle_mask.fringe_side_contrast;
+  }
+  const std::size_t before = cands_.size();
+  std::size_t k = 0;
+  std::erase_if(cands_, [&](const Candidate&) {
+    const std::size_t n = k++;
+    if (where[n] == Where::kRemove) return true;
+    if (where[n] == Where::kFringe && threshold) return contrast[n] < 0.0 ? true : contrast[n] < *threshold;
+    return false;
   });
   if (contact_mask.ok()) out.candidates_beside_vehicles = static_cast<int>(out.beside_vehicle_points.size());
   if (!ipm_mask.empty()) ridge_.setTo(0.0f, ipm_mask);

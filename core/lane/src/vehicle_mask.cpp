@@ -44,6 +44,12 @@ Result<VehicleMask> VehicleMask::create(const std::vector<VehicleBox>& boxes, co
   if (!(params.fringe_side_contrast >= 0.0 && params.fringe_side_contrast <= 255.0)) {
     return invalid_argument("lane.vehicle_mask.fringe_side_contrast must lie in [0, 255] grey levels");
   }
+  if (!(params.fringe_relative_contrast >= 0.0 && params.fringe_relative_contrast <= 2.0)) {
+    return invalid_argument("lane.vehicle_mask.fringe_relative_contrast must lie in [0, 2]");
+  }
+  if (!(params.fringe_reference_quantile >= 0.0 && params.fringe_reference_quantile <= 1.0)) {
+    return invalid_argument("lane.vehicle_mask.fringe_reference_quantile must lie in [0, 1]");
+  }
   const bool use_contact = params.ground_contact && contact.has_value();
   if (use_contact) {
     if (!(contact->camera_height > 0.0) || !std::isfinite(contact->camera_height)) {

@@ -133,6 +133,85 @@ TEST(LaneTrackerVehicleFringe, NoBoxesNoFringe) {
   }
 }
 
+// Session 8, second pass: the relative bar test (fringe_relative_contrast) sets the fringe's threshold from the
+// frame's own paint, so faint paint (50 grey levels above the road, below the absolute 60) beside a box stays.
+TEST(LaneTrackerVehicleFringe, RelativeTestKeepsFaintPaintInTheFringe) {
+  const camera::PinholeCamera cam = road_camera();
+  const VehicleBox box = box_over_ground(cam, 2.6, 4.4, 10.0, 22.0, 1.5);
+  auto faint_road = [](double x, double) { return std::abs(std::abs(x) - 1.8) < 0.075 ? 150 : 100; };
+  LaneParams plain;
+  LaneParams absolute = plain;
+  absolute.vehicle_mask.fringe_px = 50.0;
+  absolute.vehicle_mask.fringe_side_contrast = 60.0;
+  LaneParams relative = absolute;
+  relative.vehicle_mask.fringe_relative_contrast = 0.4;
+  relative.vehicle_mask.fringe_reference_quantile = 0.9;
+  auto a = LaneTracker::create(plain, cam);
+  auto b = LaneTracker::create(absolute, cam);
+  auto c = LaneTracker::create(relative, cam);
+  ASSERT_TRUE(a.ok() && b.ok() && c.ok());
+  int absolute_extra = 0, relative_extra = 0;
+  for (int k = 0; k < 10; ++k) {
+    const cv::Mat img = render_ground(cam, faint_road, 40 + k);
+    auto oa = (*a)->process(img, seconds_to_ns(k / 25.0), 20.0, 0.0, {box});
+    auto ob = (*b)->process(img, seconds_to_ns(k / 25.0), 20.0, 0.0, {box});
+    auto oc = (*c)->process(img, seconds_to_ns(k / 25.0), 20.0, 0.0, {box});
+    ASSERT_TRUE(oa.ok() && ob.ok() && oc.ok());
+    absolute_extra += ob->candidates_on_vehicles - oa->candidates_on_vehicles;
+    relative_extra += oc->candidates_on_vehicles - oa->candidates_on_vehicles;
+    EXPECT_LE(oc->candidates_on_vehicles - oa->candidates_on_vehicles, 5) << k;
+    if (k < 3) continue;
+    const LaneEstimate* r = find(*oc, BoundaryPosition::kEgoRight);
+    ASSERT_NE(r, nullptr) << k;
+    EXPECT_NEAR(lane_boundary_x(r->boundary, 20.0), 1.8, 0.05) << k;
+  }
+  // The absolute threshold drops the faint line's candidates in the band (about one per IPM row).
+  EXPECT_GT(absolute_extra, relative_extra + 100) << absolute_extra << " vs " << relative_extra;
+}
+
+TEST(LaneTrackerVehicleFringe, RelativeTestDropsTheVehicleCandidates) {
+  ShadowGapScene scene;
+  LaneParams plain;
+  LaneParams relative;
+  relative.vehicle_mask.fringe_px = 12.0;
+  relative.vehicle_mask.fringe_relative_contrast = 0.4;
+  relative.vehicle_mask.fringe_reference_quantile = 0.9;
+  const RunResult without = run(scene, plain);
+  const RunResult with = run(scene, relative);
+  scene.drawn = false;
+  const RunResult control_without = run(scene, plain);
+  const RunResult control_with = run(scene, relative);
+  const int beside_vehicle = with.removed - without.removed;
+  const int bare_road = control_with.removed - control_without.removed;
+  EXPECT_GT(beside_vehicle, bare_road + 30) << beside_vehicle << " vs " << bare_road;
+  EXPECT_LT(with.right_error, 0.1);
+  EXPECT_LE(with.right_error, without.right_error + 0.01);
+}
+
+TEST(LaneParams, RelativeFringeKeysAreReadAndRangeChecked) {
+  auto cfg = ConfigReader::from_string(
+      "lane:\n  vehicle_mask:\n    fringe_relative_contrast: 0.4\n    fringe_reference_quantile: 0.9\n");
+  ASSERT_TRUE(cfg.ok());
+  auto p = load_lane_params(cfg->section("lane"));
+  ASSERT_TRUE(p.ok()) << p.status().to_string();
+  EXPECT_TRUE(cfg->finish().ok());
+  EXPECT_DOUBLE_EQ(p->vehicle_mask.fringe_relative_contrast, 0.4);
+  EXPECT_DOUBLE_EQ(p->vehicle_mask.fringe_reference_quantile, 0.9);
+  for (const char* bad : {"lane:\n  vehicle_mask:\n    fringe_relative_contrast: 2.5\n",
+                          "lane:\n  vehicle_mask:\n    fringe_reference_quantile: 1.5\n"}) {
+    auto c = ConfigReader::from_string(bad);
+    ASSERT_TRUE(c.ok());
+    auto q = load_lane_params(c->section("lane"));
+    ASSERT_FALSE(q.ok()) << bad;
+    EXPECT_NE(q.status().message().find("lane.vehicle_mask.fringe_re"), std::string::npos) << q.status().message();
+  }
+  LaneParams direct;
+  direct.vehicle_mask.fringe_reference_quantile = -0.1;
+  auto m = VehicleMask::create({}, direct.vehicle_mask);
+  ASSERT_FALSE(m.ok());
+  EXPECT_NE(m.status().message().find("fringe_reference_quantile"), std::string::npos) << m.status().message();
+}
+
 TEST(LaneParams, FringeKeysAreReadAndRangeChecked) {
   auto cfg = ConfigReader::from_string("lane:\n  vehicle_mask:\n    fringe_px: 12\n    fringe_side_contrast: 60\n");
   ASSERT_TRUE(cfg.ok());

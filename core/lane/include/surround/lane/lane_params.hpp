@@ -187,6 +187,13 @@ struct VehicleMaskParams {
   double fringe_side_contrast = 60.0;  // [grey levels] of the IPM image; [0, 255]; 60 is just below the rendered
                                        // paint's contrast in a shadow band (0.55 x 130) and at the asphalt-to-shadow
                                        // step (95 - 35): the value measured best on the development drives
+  // Session 8, second pass: a bar test that does not depend on absolute grey levels. With
+  // fringe_relative_contrast > 0 the fringe's threshold is that fraction of the frame's own reference
+  // contrast, the fringe_reference_quantile of the side contrasts of the candidates outside every grown box
+  // (mostly the frame's visible paint), instead of fringe_side_contrast. Fewer than 8 reference candidates:
+  // the fringe removes nothing that frame.
+  double fringe_relative_contrast = 0.0;   // [-] fraction of the reference contrast; 0 = off (absolute); [0, 2]
+  double fringe_reference_quantile = 0.5;  // [-] quantile of the reference candidates' side contrasts; [0, 1]
 };
 
 struct LaneParams {
