@@ -122,8 +122,12 @@ lane:
     vehicle_width: 3.0         # [m] lateral distance from the box's outer bottom corner to the vehicle's near side
                                # (cars 1.75-1.95 m, trucks 2.5 m in the simulator), range [0, 5]; 2.0 and 2.4 (nearer
                                # the true widths) raised the lane error on the development drives, 3.0 did not
-    fringe_px: 0.0             # session 8 (issue 6): > 0: a candidate within this many px of a (grown) box, not removed by it,
+    fringe_px: 12.0            # session 8 (issue 6): > 0: a candidate within this many px of a (grown) box, not removed by it,
                                # stays only if it is brighter than the IPM on both sides (at 2.5 filter.sigma_px) by
                                # fringe_side_contrast (paint beside a vehicle is a bright bar; the filter's lobe beside a dark
-                               # body's or shadow's edge is not); 0 = off, range [0, 50]
+                               # body's or shadow's edge is not); 0 = off, range [0, 50]; 12 (on) since session 8's second pass
     fringe_side_contrast: 60.0 # [grey levels] of the IPM image, range [0, 255]
+    fringe_relative_contrast: 0.4   # session 8, second pass: > 0: the fringe's threshold is this fraction of the frame's own
+                                    # reference contrast (below) instead of fringe_side_contrast, range [0, 2]; 0 = absolute
+    fringe_reference_quantile: 0.9  # quantile of the side contrasts of the candidates outside every grown box (mostly the
+                                    # frame's visible paint), range [0, 1]; fewer than 8 such candidates: no fringe that frame

@@ -67,8 +67,10 @@ RunResult run(const ShadowGapScene& scene, const LaneParams& params) {
 
 TEST(LaneTrackerVehicleFringe, NonBarCandidatesBesideAVehicleAreDroppedAndThePaintKept) {
   ShadowGapScene scene;
-  LaneParams plain;  // fringe off (the default)
+  LaneParams plain;  // fringe off
+  plain.vehicle_mask.fringe_px = 0.0;
   LaneParams fringe;
+  fringe.vehicle_mask.fringe_relative_contrast = 0.0;  // the absolute test
   fringe.vehicle_mask.fringe_px = 12.0;
   fringe.vehicle_mask.fringe_side_contrast = 60.0;
   const RunResult without = run(scene, plain);
@@ -94,9 +96,11 @@ TEST(LaneTrackerVehicleFringe, PaintInTheFringeIsKept) {
   const std::vector<testing::PaintedBoundary> road = {{-1.8, MarkingType::kSolid}, {1.8, MarkingType::kSolid}};
   const VehicleBox box = box_over_ground(cam, 2.6, 4.4, 10.0, 22.0, 1.5);
   LaneParams plain;
+  plain.vehicle_mask.fringe_px = 0.0;
   LaneParams wide = plain;
   wide.vehicle_mask.fringe_px = 50.0;
   wide.vehicle_mask.fringe_side_contrast = 60.0;
+  wide.vehicle_mask.fringe_relative_contrast = 0.0;  // the absolute test
   auto a = LaneTracker::create(plain, cam);
   auto b = LaneTracker::create(wide, cam);
   ASSERT_TRUE(a.ok() && b.ok());
@@ -118,7 +122,9 @@ TEST(LaneTrackerVehicleFringe, NoBoxesNoFringe) {
   const std::vector<testing::PaintedBoundary> road = {{-1.8, MarkingType::kSolid}, {1.8, MarkingType::kDashed}};
   LaneParams fringe;
   fringe.vehicle_mask.fringe_px = 12.0;
-  auto a = LaneTracker::create(LaneParams{}, cam);
+  LaneParams off;
+  off.vehicle_mask.fringe_px = 0.0;
+  auto a = LaneTracker::create(off, cam);
   auto b = LaneTracker::create(fringe, cam);
   ASSERT_TRUE(a.ok() && b.ok());
   for (int k = 0; k < 10; ++k) {
@@ -140,9 +146,11 @@ TEST(LaneTrackerVehicleFringe, RelativeTestKeepsFaintPaintInTheFringe) {
   const VehicleBox box = box_over_ground(cam, 2.6, 4.4, 10.0, 22.0, 1.5);
   auto faint_road = [](double x, double) { return std::abs(std::abs(x) - 1.8) < 0.075 ? 150 : 100; };
   LaneParams plain;
+  plain.vehicle_mask.fringe_px = 0.0;
   LaneParams absolute = plain;
   absolute.vehicle_mask.fringe_px = 50.0;
   absolute.vehicle_mask.fringe_side_contrast = 60.0;
+  absolute.vehicle_mask.fringe_relative_contrast = 0.0;
   LaneParams relative = absolute;
   relative.vehicle_mask.fringe_relative_contrast = 0.4;
   relative.vehicle_mask.fringe_reference_quantile = 0.9;
@@ -172,6 +180,7 @@ TEST(LaneTrackerVehicleFringe, RelativeTestKeepsFaintPaintInTheFringe) {
 TEST(LaneTrackerVehicleFringe, RelativeTestDropsTheVehicleCandidates) {
   ShadowGapScene scene;
   LaneParams plain;
+  plain.vehicle_mask.fringe_px = 0.0;
   LaneParams relative;
   relative.vehicle_mask.fringe_px = 12.0;
   relative.vehicle_mask.fringe_relative_contrast = 0.4;
@@ -220,7 +229,7 @@ TEST(LaneParams, FringeKeysAreReadAndRangeChecked) {
   EXPECT_TRUE(cfg->finish().ok());
   EXPECT_DOUBLE_EQ(p->vehicle_mask.fringe_px, 12.0);
   EXPECT_DOUBLE_EQ(p->vehicle_mask.fringe_side_contrast, 60.0);
-  EXPECT_DOUBLE_EQ(LaneParams{}.vehicle_mask.fringe_px, 0.0);  // off by default
+  EXPECT_DOUBLE_EQ(LaneParams{}.vehicle_mask.fringe_px, 12.0);  // on by default since session 8's second pass
   for (const char* bad : {"lane:\n  vehicle_mask:\n    fringe_px: 51\n",
                           "lane:\n  vehicle_mask:\n    fringe_side_contrast: -1\n"}) {
     auto c = ConfigReader::from_string(bad);

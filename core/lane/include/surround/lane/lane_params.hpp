@@ -183,7 +183,8 @@ struct VehicleMaskParams {
   // filter's lobe on the road side of the dark body's or shadow's edge). A candidate within fringe_px of a box
   // (but not removed by it) is kept only if it is brighter than the IPM on both sides (at the filter's
   // 2.5 sigma_px) by fringe_side_contrast: paint beside a vehicle is a bright bar, an edge's lobe is not.
-  double fringe_px = 0.0;              // [px] width of the band around each (grown) box; 0 switches it off; [0, 50]
+  double fringe_px = 12.0;             // [px] width of the band around each (grown) box; 0 switches it off; [0, 50];
+                                       // on by default since session 8's second pass (with the relative test below)
   double fringe_side_contrast = 60.0;  // [grey levels] of the IPM image; [0, 255]; 60 is just below the rendered
                                        // paint's contrast in a shadow band (0.55 x 130) and at the asphalt-to-shadow
                                        // step (95 - 35): the value measured best on the development drives
@@ -192,8 +193,8 @@ struct VehicleMaskParams {
   // contrast, the fringe_reference_quantile of the side contrasts of the candidates outside every grown box
   // (mostly the frame's visible paint), instead of fringe_side_contrast. Fewer than 8 reference candidates:
   // the fringe removes nothing that frame.
-  double fringe_relative_contrast = 0.0;   // [-] fraction of the reference contrast; 0 = off (absolute); [0, 2]
-  double fringe_reference_quantile = 0.5;  // [-] quantile of the reference candidates' side contrasts; [0, 1]
+  double fringe_relative_contrast = 0.4;   // [-] fraction of the reference contrast; 0 = off (absolute); [0, 2]
+  double fringe_reference_quantile = 0.9;  // [-] quantile of the reference candidates' side contrasts; [0, 1]
 };
 
 struct LaneParams {
