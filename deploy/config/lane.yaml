@@ -38,6 +38,9 @@ lane:
     lead_vehicle_max_offset: 0.5  # [m] lead vehicle's distance from the fitted lane's centre that is tolerated, range [0, 5]
     lead_vehicle_max_range: 25.0  # [m] farthest lead vehicle (its box's bottom on the ground), range [1, 200]
     lead_vehicle_min_width: 1.2   # [m] narrowest lead vehicle box (narrower: a fragment of a car), range [0, 10]
+    lead_vehicle_refit_kept_side: true  # before mirroring, the kept side's offset and heading are refitted to its own
+                                        # paint (the joint fit's heading was shared with the replaced car edge)
+    lead_vehicle_refit_gate: 0.3  # [m] lateral gate around the kept side for that refit, range [0.05, 3]
   # Kalman tracking of the lane state (Eq. 5.6); process noise per sqrt(second)
   track:
     sigma_phi: 0.25            # [m/sqrt(s)] lateral position in the lane, range [1e-4, 10]

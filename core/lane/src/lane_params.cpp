@@ -30,6 +30,8 @@ Result<LaneParams> load_lane_params(ConfigReader section) {
   fit.read("lead_vehicle_max_offset", p.fit.lead_vehicle_max_offset, 0.0, 5.0);
   fit.read("lead_vehicle_min_width", p.fit.lead_vehicle_min_width, 0.0, 10.0);
   fit.read("lead_vehicle_max_range", p.fit.lead_vehicle_max_range, 1.0, 200.0);
+  fit.read("lead_vehicle_refit_kept_side", p.fit.lead_vehicle_refit_kept_side);
+  fit.read("lead_vehicle_refit_gate", p.fit.lead_vehicle_refit_gate, 0.05, 3.0);
   fit.read("initial_search_length", p.fit.initial_search_length, 1.0, 150.0);
   ConfigReader track = section.section("track");
   track.read("sigma_phi", p.track.sigma_phi, 1e-4, 10.0);

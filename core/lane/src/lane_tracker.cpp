@@ -128,6 +128,7 @@ class LaneTrackerImpl final : public LaneTracker {
   bool hold_ego_side(int slot, const MarkingProfileFeatures& f, double now);
   bool initialise_ego(double now, const std::vector<VehicleBox>& boxes);
   bool centre_on_lead_vehicle(RoadFit& fit, const std::vector<VehicleBox>& boxes) const;
+  std::optional<Eigen::Vector2d> lead_vehicle(const std::vector<VehicleBox>& boxes) const;
   void complete_lane(RoadFit& fit, double prior_width);
   void track_ego(double now);
   void track_outer(double now);
@@ -438,10 +439,9 @@ void LaneTrackerImpl::complete_lane(RoadFit& fit, double prior_width) {
 // a detector's box often ends above the wheels, which puts it too far away, but the lane's centre line runs
 // nearly along an image column ahead of the camera, so the column still gives the centre, and the sides are
 // compared at the same row. Returns whether a side was replaced.
-bool LaneTrackerImpl::centre_on_lead_vehicle(RoadFit& fit, const std::vector<VehicleBox>& boxes) const {
-  BoundaryFit& l = fit.boundaries[0];
-  BoundaryFit& r = fit.boundaries[1];
-  if (!l.valid || !r.valid || boxes.empty()) return false;
+// lead_vehicle(): the lead vehicle's centre (x, z) [m] on the ground, chosen as described above.
+std::optional<Eigen::Vector2d> LaneTrackerImpl::lead_vehicle(const std::vector<VehicleBox>& boxes) const {
+  if (boxes.empty()) return std::nullopt;
   const double horizon = camera_->horizon_row_px();
   double lead_width_px = 0, lead_x = 0, lead_z = 0;  // [px], [m], [m]
   for (const VehicleBox& b : boxes) {
@@ -457,7 +457,17 @@ bool LaneTrackerImpl::centre_on_lead_vehicle(RoadFit& fit, const std::vector<Veh
     lead_x = gc->x();
     lead_z = gc->y();
   }
-  if (lead_width_px <= 0) return false;
+  if (lead_width_px <= 0) return std::nullopt;
+  return Eigen::Vector2d(lead_x, lead_z);
+}
+
+bool LaneTrackerImpl::centre_on_lead_vehicle(RoadFit& fit, const std::vector<VehicleBox>& boxes) const {
+  BoundaryFit& l = fit.boundaries[0];
+  BoundaryFit& r = fit.boundaries[1];
+  if (!l.valid || !r.valid) return false;
+  const std::optional<Eigen::Vector2d> lead = lead_vehicle(boxes);
+  if (!lead) return false;
+  const double lead_x = lead->x(), lead_z = lead->y();  // [m]
   const double xl = l.x(lead_z, fit.C), xr = r.x(lead_z, fit.C);
   if (lead_x <= xl || lead_x >= xr) return false;  // the vehicle is not inside this lane
   const double offset = lead_x - 0.5 * (xl + xr);  // [m] of the vehicle from the fitted lane's centre
@@ -465,12 +475,35 @@ bool LaneTrackerImpl::centre_on_lead_vehicle(RoadFit& fit, const std::vector<Veh
   // The side farther from the vehicle is replaced by the nearer one mirrored about the vehicle (parallel,
   // same curvature): the lane is 2 |lead_x - keep| wide.
   const bool replace_right = offset < 0;
-  const BoundaryFit& keep = replace_right ? l : r;
+  BoundaryFit keep = replace_right ? l : r;
+  double C = fit.C;  // [1/m]
+  // The joint fit's heading was shared with the replaced side (one lane heading for both, Eq. 5.5), i.e. pulled
+  // by the car's edge, and the mirror copies it: the kept side's offset and heading are refitted to its own
+  // paint, tightly gated (fit.lead_vehicle_refit_gate), with the joint curvature held (refitting it too
+  // bent correct sides: docs/lanes.md, session 8 second pass).
+  if (p_.fit.lead_vehicle_refit_kept_side) {
+    std::vector<MarkingPoint> pts;
+    for (const Candidate& c : cands_) {
+      if (std::abs(c.x - keep.x(c.z, fit.C)) < p_.fit.lead_vehicle_refit_gate) pts.push_back({c.x, c.z, c.w, 0});
+    }
+    std::seed_seq seq{p_.fit.seed, kInitialHypotheses + 1};
+    std::mt19937 rng(seq);
+    RansacOptions o = ransac_options();
+    o.max_curvature = p_.fit.initial_max_curvature;
+    const RoadFit own = fit_road_model(pts, 1, o, rng, fit.C);
+    const double sign = replace_right ? -1.0 : 1.0;  // the kept side's direction from the camera
+    if (own.valid && sign * (own.boundaries[0].x(camera_z_, own.C) - camera_x_) > 0.0) {
+      keep = own.boundaries[0];
+      C = own.C;
+    }
+  }
   BoundaryFit mirrored = keep;
-  mirrored.a = keep.a + 2.0 * (lead_x - keep.x(lead_z, fit.C));
+  mirrored.a = keep.a + 2.0 * (lead_x - keep.x(lead_z, C));
   const double width = std::abs(mirrored.a - keep.a);
   if (width < p_.track.min_lane_width || width > p_.track.max_lane_width) return false;
   (replace_right ? r : l) = mirrored;
+  (replace_right ? l : r) = keep;
+  fit.C = C;
   return true;
 }
 

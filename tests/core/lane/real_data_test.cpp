@@ -133,9 +133,9 @@ TEST(LaneRealData, CulaneSampleWithVehicleDetectorMasksFindsMoreEgoLanes) {
   ASSERT_TRUE(plain.ok() && masked.ok());
   const DetectionCounts without = score_ego(**plain, images);
   const DetectionCounts with = score_ego(**masked, images, detector->get());
-  // Measured 0.578 with the boxes (the lead-vehicle centring acts only with them), 0.414 without
-  // (docs/lanes.md, seventh round).
-  EXPECT_GT(with.f1(), 0.53) << "TP " << with.true_positives << " FP " << with.false_positives << " FN "
+  // Measured 0.596 with the boxes (0.578 before the kept side's refit; the lead-vehicle centring acts only with
+  // them), 0.414 without (docs/lanes.md, seventh round and session 8 second pass).
+  EXPECT_GT(with.f1(), 0.56) << "TP " << with.true_positives << " FP " << with.false_positives << " FN "
                              << with.false_negatives;
   EXPECT_GT(with.f1(), without.f1());
 }
@@ -161,12 +161,19 @@ TEST(LaneRealData, CulaneSampleSelfCalibratedWithVehicleDetectorCentresOnTheLead
   auto centred = LaneTracker::create(LaneParams{}, camera);
   auto plain = LaneTracker::create(off, camera);
   ASSERT_TRUE(centred.ok() && plain.ok());
+  LaneParams unrefitted;
+  unrefitted.fit.lead_vehicle_refit_kept_side = false;
+  auto mirrored_only = LaneTracker::create(unrefitted, camera);
+  ASSERT_TRUE(mirrored_only.ok());
   const DetectionCounts with = score_ego(**centred, images, detector->get());
   const DetectionCounts without = score_ego(**plain, images, detector->get());
-  // Measured 0.652 (73 / 37 / 41), 0.511 without the centring (docs/lanes.md, seventh round); target 0.70.
-  EXPECT_GT(with.f1(), 0.61) << "TP " << with.true_positives << " FP " << with.false_positives << " FN "
+  const DetectionCounts without_refit = score_ego(**mirrored_only, images, detector->get());
+  // Measured 0.670 (75 / 35 / 39; 0.652, 73 / 37 / 41 without the kept side's refit), 0.511 without the
+  // centring (docs/lanes.md, seventh round and session 8 second pass); target 0.70.
+  EXPECT_GT(with.f1(), 0.64) << "TP " << with.true_positives << " FP " << with.false_positives << " FN "
                              << with.false_negatives;
   EXPECT_GT(with.true_positives, without.true_positives + 8);
+  EXPECT_GT(with.true_positives, without_refit.true_positives) << "the kept side's refit (lead_vehicle_refit_kept_side)";
 }
 
 TEST(LaneRealData, SolidWhiteRightIsDashedLeftSolidRight) {

@@ -52,6 +52,11 @@ struct FitParams {
                                          // centre are decimetres (CULane: cars at 35 m moved correct lines; the
                                          // jam's lead car reads 20 m, so 20 m drops it; docs/lanes.md)
   double lead_vehicle_min_width = 1.2;   // [m] narrowest lead vehicle box (narrower: a fragment of a car)
+  // Before mirroring, the kept side's offset and heading are refitted to its own paint (within
+  // lead_vehicle_refit_gate of it, the joint curvature held): the joint fit's heading was shared with the car's
+  // edge that is being replaced.
+  bool lead_vehicle_refit_kept_side = true;
+  double lead_vehicle_refit_gate = 0.3;  // [m] lateral gate around the kept side for its refit
 };
 
 struct TrackParams {
