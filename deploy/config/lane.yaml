@@ -40,7 +40,7 @@ lane:
     lead_vehicle_min_width: 1.2   # [m] narrowest lead vehicle box (narrower: a fragment of a car), range [0, 10]
     lead_vehicle_refit_kept_side: true  # before mirroring, the kept side's offset and heading are refitted to its own
                                         # paint (the joint fit's heading was shared with the replaced car edge)
-    lead_vehicle_refit_gate: 0.3  # [m] lateral gate around the kept side for that refit, range [0.05, 3]
+    lead_vehicle_refit_gate: 0.4  # [m] lateral gate around the kept side for that refit, range [0.05, 3]
   # Kalman tracking of the lane state (Eq. 5.6); process noise per sqrt(second)
   track:
     sigma_phi: 0.25            # [m/sqrt(s)] lateral position in the lane, range [1e-4, 10]

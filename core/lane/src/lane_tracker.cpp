@@ -479,7 +479,7 @@ bool LaneTrackerImpl::centre_on_lead_vehicle(RoadFit& fit, const std::vector<Veh
   double C = fit.C;  // [1/m]
   // The joint fit's heading was shared with the replaced side (one lane heading for both, Eq. 5.5), i.e. pulled
   // by the car's edge, and the mirror copies it: the kept side's offset and heading are refitted to its own
-  // paint, tightly gated (fit.lead_vehicle_refit_gate), with the joint curvature held (refitting it too
+  // paint, tightly gated (fit.lead_vehicle_refit_gate, 0.4 m), with the joint curvature held (refitting it too
   // bent correct sides: docs/lanes.md, session 8 second pass).
   if (p_.fit.lead_vehicle_refit_kept_side) {
     std::vector<MarkingPoint> pts;

@@ -56,7 +56,7 @@ struct FitParams {
   // lead_vehicle_refit_gate of it, the joint curvature held): the joint fit's heading was shared with the car's
   // edge that is being replaced.
   bool lead_vehicle_refit_kept_side = true;
-  double lead_vehicle_refit_gate = 0.3;  // [m] lateral gate around the kept side for its refit
+  double lead_vehicle_refit_gate = 0.4;  // [m] lateral gate around the kept side for its refit (0.3-0.5 measured)
 };
 
 struct TrackParams {
