@@ -93,8 +93,14 @@ struct SlotState {
   BoundaryFit fit;  // this frame's fit (valid or not)
 };
 
+// [-] weight of one frame's evidence in a boundary's confidence (exponential smoothing).
+constexpr double kFrameConfidenceWeight = 0.3;
+
 struct Candidate {
   double x, z, w;
+  // [grey levels] how much brighter the smoothed IPM is at the candidate than the brighter of its two sides at
+  // 2.5 sigma_px (the stripe test of find_candidates); -1 when a side lies off the IPM (not tested).
+  double side_contrast = -1.0;
 };
 
 class LaneTrackerImpl final : public LaneTracker {
@@ -265,9 +271,10 @@ void LaneTrackerImpl::find_candidates() {
       const float v = r[i];
       if (v < min_r || v < r[i - 1] || v <= r[i + 1] || !ok[i]) continue;
       // A stripe: brighter than the road on both sides (a step edge has one side as bright).
-      if (i - side >= 0 && i + side < ridge_.cols &&
-          g[i] < std::max(g[i - side], g[i + side]) + min_contrast) {
-        continue;
+      double contrast = -1.0;  // [grey levels]
+      if (i - side >= 0 && i + side < ridge_.cols) {
+        contrast = static_cast<double>(g[i]) - static_cast<double>(std::max(g[i - side], g[i + side]));
+        if (contrast < min_contrast) continue;
       }
       // Orientation gate: the stripe runs along theta_max; (cos, sin) of it in (x, z) metres.
       const float gxx = resp_.gxx.at<float>(j, i), gyy = resp_.gyy.at<float>(j, i), gxy = resp_.gxy.at<float>(j, i);
@@ -277,7 +284,7 @@ void LaneTrackerImpl::find_candidates() {
       // Sub-pixel peak along x.
       const double den = r[i - 1] - 2.0 * v + r[i + 1];
       const double off = den < 0 ? 0.5 * (r[i - 1] - r[i + 1]) / den : 0.0;
-      cands_.push_back({mapper_->x_of_col(i + off), z, v});
+      cands_.push_back({mapper_->x_of_col(i + off), z, v, contrast});
     }
   }
 }
@@ -304,15 +311,6 @@ int LaneTrackerImpl::remove_vehicle_candidates(const VehicleMask& mask, const st
     auto grown = VehicleMask::create(boxes, fringe_params);
     if (grown.ok()) fringe = std::move(*grown);
   }
-  const int side = std::max(2, static_cast<int>(std::lround(2.5 * p_.filter.sigma_px)));  // [px] as find_candidates
-  // [grey levels] how much brighter than both sides (at +-side) the IPM is at the candidate; nullopt off the image.
-  auto side_contrast = [&](const Candidate& c) -> std::optional<double> {
-    const int i = static_cast<int>(std::lround(mapper_->col_of_x(c.x)));
-    const int j = std::clamp(static_cast<int>(std::lround(mapper_->row_of_z(c.z))), 0, ipm_smooth_.rows - 1);
-    if (i - side < 0 || i + side >= ipm_smooth_.cols) return std::nullopt;
-    const std::uint8_t* g = ipm_smooth_.ptr<std::uint8_t>(j);
-    return static_cast<double>(g[i]) - static_cast<double>(std::max(g[i - side], g[i + side]));
-  };
   cv::Mat ipm_mask;
   if (p_.vehicle_mask.mask_ridge) {
     const cv::Mat image_mask = mask.image_mask(cv::Size(camera_->intrinsics().width_px, camera_->intrinsics().height_px));
@@ -322,8 +320,7 @@ int LaneTrackerImpl::remove_vehicle_candidates(const VehicleMask& mask, const st
   // One projection per candidate serves the diagnosis (every candidate), the mask and the fringe.
   enum class Where : std::uint8_t { kKeep, kRemove, kFringe };
   std::vector<Where> where(cands_.size(), Where::kKeep);
-  std::vector<double> contrast(cands_.size(), -1.0);  // [grey levels]; -1: off the IPM
-  std::vector<double> reference;                      // [grey levels] side contrasts outside every grown box
+  std::vector<double> reference;  // [grey levels] side contrasts of the candidates outside every grown box
   for (std::size_t k = 0; k < cands_.size(); ++k) {
     const Candidate& c = cands_[k];
     const std::optional<Eigen::Vector2d> uv = mapper_->image_of_ground(c.x, c.z);  // Eq. 5.7
@@ -338,12 +335,10 @@ int LaneTrackerImpl::remove_vehicle_candidates(const VehicleMask& mask, const st
     if (!uv) continue;
     if (used.covers_marking(*uv)) { where[k] = Where::kRemove; continue; }  // Eq. 5.8
     if (!fringe) continue;
-    const std::optional<double> sc = side_contrast(c);
-    if (sc) contrast[k] = *sc;
     if (fringe->covers_marking(*uv)) {
       where[k] = Where::kFringe;
-    } else if (sc && *sc >= p_.filter.min_side_contrast) {
-      reference.push_back(*sc);
+    } else if (c.side_contrast >= 0.0 && c.side_contrast >= p_.filter.min_side_contrast) {
+      reference.push_back(c.side_contrast);
     }
   }
   // The fringe's bar threshold: absolute (session 8) or relative to this frame's own paint contrast.
@@ -360,13 +355,14 @@ int LaneTrackerImpl::remove_vehicle_candidates(const VehicleMask& mask, const st
     threshold = p_.vehicle_mask.fringe_side_contrast;
   }
   const std::size_t before = cands_.size();
-  std::size_t k = 0;
-  std::erase_if(cands_, [&](const Candidate&) {
-    const std::size_t n = k++;
-    if (where[n] == Where::kRemove) return true;
-    if (where[n] == Where::kFringe && threshold) return contrast[n] < 0.0 ? true : contrast[n] < *threshold;
-    return false;
-  });
+  std::size_t kept = 0;
+  for (std::size_t n = 0; n < cands_.size(); ++n) {
+    const Candidate& c = cands_[n];
+    const bool removed = where[n] == Where::kRemove ||
+                         (where[n] == Where::kFringe && threshold && (c.side_contrast < 0.0 || c.side_contrast < *threshold));
+    if (!removed) cands_[kept++] = c;
+  }
+  cands_.resize(kept);
   if (contact_mask.ok()) out.candidates_beside_vehicles = static_cast<int>(out.beside_vehicle_points.size());
   if (!ipm_mask.empty()) ridge_.setTo(0.0f, ipm_mask);
   return static_cast<int>(before - cands_.size());
@@ -968,8 +964,9 @@ void LaneTrackerImpl::classify_markings(const VehicleMask& mask, double now) {
     // long) the frames this added were ~45 cm off at 20 m, four times the others (docs/lanes.md); an ego side is
     // held only while the other side is fitted (hold_ego_side).
     if (held) continue;
-    double q = 0, weight = 0.3;
+    double q = 0, weight = kFrameConfidenceWeight;
     const bool outer = !ego;
+    const double unseen_travel = (now - st.last_seen) * std::abs(speed_);  // [m] since its last fit
     if (st.seen_this_frame) {
       const double span = (p_.ipm.z_max - p_.ipm.z_min);
       const double len = std::clamp((st.fit.z_max - st.fit.z_min) / (0.5 * span), 0.0, 1.0);
@@ -978,15 +975,14 @@ void LaneTrackerImpl::classify_markings(const VehicleMask& mask, double now) {
       if (f.peak_response >= p_.filter.min_ridge_response && f.longest_run >= p_.fit.min_length) {
         q = p_.marking.unseen_support;
       }
-      const double hidden_travel = (now - st.last_seen) * std::abs(speed_);  // [m]
-      if (hidden_travel <= std::max(p_.marking.max_hidden_travel, p_.marking.hold_hidden_travel)) {
+      if (unseen_travel <= std::max(p_.marking.max_hidden_travel, p_.marking.hold_hidden_travel)) {
         weight *= std::clamp(f.observed_length / (p_.ipm.resolution_z * static_cast<double>(profile.size())), 0.0, 1.0);
       }
     }
     st.confidence = st.confidence <= 0 ? q : (1.0 - weight) * st.confidence + weight * q;
     // Held beyond track.max_coast while its confidence stays reportable: hidden behind a vehicle alongside.
     if (outer && !st.seen_this_frame && st.confidence >= p_.output.min_confidence &&
-        (now - st.last_seen) * std::abs(speed_) <= p_.marking.hold_hidden_travel) {
+        unseen_travel <= p_.marking.hold_hidden_travel) {
       st.last_held = now;
     }
   }
@@ -1013,7 +1009,7 @@ bool LaneTrackerImpl::hold_ego_side(int slot, const MarkingProfileFeatures& f, d
     case MarkingType::kBottsDots: allowed_bare = p_.marking.max_dot_gap; break;
     case MarkingType::kNotDetected: break;
   }
-  const double weight = 0.3;
+  const double weight = kFrameConfidenceWeight;
   if (f.observed_length > 0 && f.peak_response >= p_.filter.min_ridge_response && f.longest_run >= kMinPaintRun) {
     st.confidence = (1.0 - weight) * st.confidence + weight * p_.marking.unseen_support;
   } else if (f.longest_bare > allowed_bare) {

@@ -47,7 +47,9 @@ std::optional<double> right_x(const LaneParams& p, const std::vector<PaintedBoun
   if (!out.ok()) return std::nullopt;
   const LaneEstimate* l = find(*out, BoundaryPosition::kEgoLeft);
   EXPECT_NE(l, nullptr);
-  if (l) EXPECT_NEAR(lane_boundary_x(l->boundary, z), kLeftX, 0.1);
+  if (l) {
+    EXPECT_NEAR(lane_boundary_x(l->boundary, z), kLeftX, 0.1);
+  }
   const LaneEstimate* r = find(*out, BoundaryPosition::kEgoRight);
   if (!r) return std::nullopt;
   return lane_boundary_x(r->boundary, z);
